@@ -1,0 +1,76 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.25)
+project(ResetLab
+  VERSION 0.1.0
+  DESCRIPTION "Workbench for designing and tuning reset controllers"
+  HOMEPAGE_URL "https://resetlab.example.org"
+  LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_INSTALL_DOCDIR "${CMAKE_INSTALL_DATAROOTDIR}/doc/resetlab" CACHE PATH "Documentation folder")
+include(GNUInstallDirs)
+include(CTest)
+
+option(RESETLAB_WERROR "Treat compiler warnings as errors" OFF)
+option(RESETLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RESETLAB_BUILD_UI "Build the Qt window, the report renderer and the GUI tests" ON)
+option(RESETLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+# Flags every ResetLab target gets (third-party code is not compiled here).
+add_library(resetlab_warnings INTERFACE)
+target_compile_options(resetlab_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+  -Woverloaded-virtual -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough
+  $<$<BOOL:${RESETLAB_WERROR}>:-Werror>)
+if(RESETLAB_SANITIZE)
+  target_compile_options(resetlab_warnings INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(resetlab_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+
+if(RESETLAB_BUILD_UI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport OpenGL OpenGLWidgets Svg Test)
+  find_package(QCustomPlotQt6 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+    add_subdirectory(ui)
+  endif()
+endif()
+
+add_subdirectory(app)
+
+if(BUILD_TESTING)
+  find_package(GTest 1.10 REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(RESETLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/packaging/CMakeLists.txt)
+  add_subdirectory(packaging)
+endif()
+
+set(_resetlab_found "Eigen ${Eigen3_VERSION}, nlohmann_json ${nlohmann_json_VERSION}, CLI11 ${CLI11_VERSION}")
+if(RESETLAB_BUILD_UI)
+  string(APPEND _resetlab_found ", Qt ${Qt6_VERSION}, QCustomPlot, OSMesa ${OSMesa_VERSION}")
+endif()
+message(STATUS "ResetLab ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, UI ${RESETLAB_BUILD_UI}, "
+               "tests ${BUILD_TESTING}, Werror ${RESETLAB_WERROR}, sanitizers ${RESETLAB_SANITIZE}, "
+               "fuzzers ${RESETLAB_FUZZ}; found ${_resetlab_found}")

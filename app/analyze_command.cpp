@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// resetlab analyze [DESIGN] [--json]: tuned gains, metrics, stability and time-domain results.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "resetlab/analysis_json.hpp"
+#include "resetlab/time_domain.hpp"
+#include "text_table.hpp"
+
+namespace resetlab::app {
+
+namespace {
+
+std::string hzOf(const std::optional<double>& omega) {
+  return omega ? formatFixed(radPerSecToHz(*omega), 1) : "none";
+}
+
+std::string opt(const std::optional<double>& v, int decimals, const char* none = "none") {
+  return v ? formatFixed(*v, decimals) : none;
+}
+
+std::string nm(const std::optional<ErrorSummary>& e, bool rms) {
+  if (!e) return "—";
+  return formatFixed((rms ? e->rms : e->max) * 1e9, 2);
+}
+
+void printHuman(const StudyResult& study, std::ostream& out) {
+  const Design& d = study.design;
+  out << "ResetLab " RESETLAB_VERSION " — " << d.name << "\n";
+  out << "Plant: mass-spring-damper m = " << formatNumber(d.plant.mass) << " kg, c = " << formatNumber(d.plant.damping)
+      << " N·s/m, k = " << formatNumber(d.plant.stiffness) << " N/m (resonance "
+      << formatFixed(radPerSecToHz(d.plant.naturalFrequency()), 1) << " Hz, ζ = " << formatFixed(d.plant.dampingRatio(), 3)
+      << ")\n";
+  out << "Sampling " << formatNumber(d.samplingHz / 1000.0) << " kHz; gains probed at " << formatNumber(d.probes.lowHz)
+      << " Hz and " << formatNumber(d.probes.highHz) << " Hz\n\n";
+
+  TextTable t;
+  std::vector<std::string> header{""};
+  for (const ControllerResult& c : study.controllers) header.push_back(c.spec.label);
+  t.addRow(header);
+  t.addRule();
+  auto row = [&](const std::string& name, auto cell) {
+    std::vector<std::string> r{name};
+    for (const ControllerResult& c : study.controllers) r.push_back(c.ok() ? cell(c) : std::string("error"));
+    t.addRow(r);
+  };
+  row("Kp", [](const ControllerResult& c) { return formatNumber(c.kp, 4); });
+  row("γ", [](const ControllerResult& c) { return c.gamma ? formatFixed(*c.gamma, 4) : std::string("—"); });
+  row("Crossover (Hz)", [](const ControllerResult& c) { return hzOf(c.metrics.crossover); });
+  row("Phase margin (°)", [](const ControllerResult& c) { return opt(c.metrics.phaseMarginDeg, 2); });
+  row("Gain margin (dB)", [](const ControllerResult& c) { return opt(c.metrics.gainMarginDb, 2); });
+  row("Bandwidth, |T| = −3 dB (Hz)", [](const ControllerResult& c) { return hzOf(c.metrics.bandwidth); });
+  row("Peak |S| (dB)", [](const ControllerResult& c) { return formatFixed(c.metrics.peakSensitivityDb, 2); });
+  row("|C| at " + formatNumber(study.design.probes.lowHz) + " Hz (dB)",
+      [](const ControllerResult& c) { return formatFixed(c.metrics.lowFrequencyGainDb, 2); });
+  row("|C| at " + formatNumber(study.design.probes.highHz) + " Hz (dB)",
+      [](const ControllerResult& c) { return formatFixed(c.metrics.highFrequencyGainDb, 2); });
+  row("RMS tracking error (nm)", [](const ControllerResult& c) { return nm(c.tracking, true); });
+  row("Max tracking error (nm)", [](const ControllerResult& c) { return nm(c.tracking, false); });
+  row("RMS error, noise (nm)", [](const ControllerResult& c) { return nm(c.noise, true); });
+  row("Max error, noise (nm)", [](const ControllerResult& c) { return nm(c.noise, false); });
+  row("Base linear loop", [](const ControllerResult& c) { return std::string(c.stability.baseLinearStable ? "stable" : "unstable"); });
+  row("H_β", [](const ControllerResult& c) { return std::string(toString(c.stability.hBeta)); });
+  t.print(out);
+
+  out << "\nStability and notes:\n";
+  for (const ControllerResult& c : study.controllers) {
+    if (!c.ok()) {
+      out << "  " << c.spec.name << ": cannot be computed: " << *c.error << "\n";
+      continue;
+    }
+    out << "  " << c.spec.name << ": " << c.stability.reason << "\n";
+    if (c.timeDomainError) out << "  " << c.spec.name << ": " << *c.timeDomainError << "\n";
+  }
+  out << "\nThe stage is a fitted stand-in for the paper's (unpublished) model; see the report.\n";
+}
+
+}  // namespace
+
+void addAnalyzeCommand(CLI::App& app, Action& action) {
+  struct Options {
+    std::string design;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("analyze", "Tune every controller of the design and print gains, loop metrics, "
+                                                "stability verdicts and time-domain errors");
+  cmd->add_option("design", o->design, "Design file (default: the built-in paper design)");
+  cmd->add_flag("--json", o->json, "Print the resetlab.analysis/1 JSON document instead of a table");
+  cmd->callback([o, &action] {
+    action = [o] {
+      StudyResult study = tuneAndAnalyse(designFromArgument(o->design));
+      addTimeDomain(study);
+      if (o->json) std::cout << analysisJson(study);
+      else printHuman(study, std::cout);
+      bool anyFailed = false;
+      for (const ControllerResult& c : study.controllers) anyFailed = anyFailed || !c.ok();
+      return anyFailed ? kExitCannotCompute : kExitOk;
+    };
+  });
+}
+
+}  // namespace resetlab::app

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// resetlab bench [--json] [--repeats N]: the performance measurements of DESIGN §7, each the
+// median over repeated runs.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "bench_ui.hpp"
+#include "commands.hpp"
+#include "resetlab/benchmarks.hpp"
+#include "resetlab/time_domain.hpp"
+
+namespace resetlab::app {
+
+namespace {
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// analyze_ms: tune, analyse and simulate the built-in design, as `resetlab analyze` does.
+double measureAnalyzeMs(int repeats) {
+  const Design design = paperDesign();
+  std::vector<double> ms;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    StudyResult study = tuneAndAnalyse(design);
+    addTimeDomain(study);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return median(ms);
+}
+
+struct Target {
+  const char* key;
+  const char* unit;
+  double target;
+  bool atLeast;  ///< true: the value must be ≥ target; false: ≤ target
+};
+
+constexpr Target kTargets[] = {
+    {"df_points_per_s", "points/s", 2e7, true},    {"sim_samples_per_s", "samples/s", 1e7, true},
+    {"analyze_ms", "ms", 150.0, false},            {"report_paper_ms", "ms", 2000.0, false},
+    {"ui_update_p50_ms", "ms", 16.0, false},       {"ui_update_p95_ms", "ms", 16.0, false},
+};
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv) {
+  struct Options {
+    bool json = false;
+    int repeats = 7;
+    bool skipUi = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("bench", "Measure the performance targets (medians over repeated runs, one core "
+                                              "for the DF and simulation rates)");
+  cmd->add_flag("--json", o->json, "Print a JSON object instead of a table");
+  cmd->add_option("--repeats", o->repeats, "Runs per measurement (median reported)")->check(CLI::Range(1, 100))->capture_default_str();
+  cmd->add_flag("--no-ui", o->skipUi, "Skip the measurements that need Qt (report and window)");
+  cmd->callback([o, &action, argc, argv] {
+    action = [o, argc, argv] {
+      nlohmann::ordered_json j;
+      j["df_points_per_s"] = measureDescribingFunctionPointsPerSecond(o->repeats);
+      j["sim_samples_per_s"] = measureSimulationSamplesPerSecond(o->repeats);
+      j["analyze_ms"] = measureAnalyzeMs(std::max(o->repeats, 9));
+      if (!o->skipUi) {
+        for (const auto& [key, value] : measureUiBenchmarks(argc, argv, o->repeats)) j[key] = value;
+      }
+      j["repeats"] = o->repeats;
+      if (o->json) {
+        std::cout << j.dump(2) << "\n";
+        return kExitOk;
+      }
+      for (const Target& t : kTargets) {
+        if (!j.contains(t.key) || !j[t.key].is_number()) continue;
+        const double v = j[t.key].get<double>();
+        const bool met = t.atLeast ? v >= t.target : v <= t.target;
+        std::printf("%-20s %14.4g %-10s target %s %-8.4g %s\n", t.key, v, t.unit, t.atLeast ? "≥" : "≤", t.target,
+                    met ? "met" : "MISSED");
+      }
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace resetlab::app

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The benchmarks that need Qt: report_paper_ms (the full --paper PDF of the built-in design) and
+// the window's slider-to-repaint latency, on the offscreen platform unless a display is chosen.
+#include "bench_ui.hpp"
+
+#include <QApplication>
+#include <QDir>
+#include <QTemporaryDir>
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <memory>
+
+#include "report/report.hpp"
+#include "window/ui_benchmark.hpp"
+
+namespace resetlab::app {
+
+std::vector<std::pair<std::string, double>> measureUiBenchmarks(int argc, char** argv, int repeats) {
+  const char* platform = std::getenv("QT_QPA_PLATFORM");
+  if (!platform || !*platform) qputenv("QT_QPA_PLATFORM", "offscreen");
+  std::unique_ptr<QApplication> app;
+  if (!QApplication::instance()) app = std::make_unique<QApplication>(argc, argv);
+
+  std::vector<std::pair<std::string, double>> out;
+  QTemporaryDir dir;
+  if (dir.isValid()) {
+    const ui::ReportSource source = ui::builtInReportSource();
+    ui::ReportOptions options;
+    options.paper = true;
+    std::vector<double> ms;
+    for (int i = 0; i < std::max(1, std::min(repeats, 5)); ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      ui::writeReport(source, QDir(dir.path()).filePath(QStringLiteral("paper.pdf")).toStdString(), options);
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(ms.begin(), ms.end());
+    out.emplace_back("report_paper_ms", ms[ms.size() / 2]);
+  }
+  const ui::UiLatency latency = ui::measureUiUpdateLatency(300);
+  out.emplace_back("ui_update_p50_ms", latency.p50Ms);
+  out.emplace_back("ui_update_p95_ms", latency.p95Ms);
+  return out;
+}
+
+}  // namespace resetlab::app

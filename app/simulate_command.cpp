@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// resetlab simulate [DESIGN] --controller NAME --case tracking|noise → CSV t,r,y,e,u,reset
+// (SI units: s, m, m, m, N; reset is 1 at the samples where the reset fired).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "controller_lookup.hpp"
+#include "resetlab/errors.hpp"
+#include "resetlab/time_domain.hpp"
+
+namespace resetlab::app {
+
+void addSimulateCommand(CLI::App& app, Action& action) {
+  struct Options {
+    std::string design, controller, which = "tracking";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Simulate the sampled closed loop (20 kHz by default) and print "
+                                                 "CSV t,r,y,e,u,reset in SI units (s, m, m, m, N, 0/1)");
+  cmd->add_option("design", o->design, "Design file (default: the built-in paper design)");
+  cmd->add_option("--controller", o->controller, "Controller name, e.g. pid, reset_a, reset_b")->required();
+  cmd->add_option("--case", o->which, "tracking: the triangular reference with feedforward; noise: r = 0 with "
+                                      "uniform measurement noise")
+      ->check(CLI::IsMember({"tracking", "noise"}))
+      ->capture_default_str();
+  cmd->callback([o, &action] {
+    action = [o] {
+      const TunedController tuned = tuneNamedController(designFromArgument(o->design), o->controller);
+      const SimulationResult run = simulate(tuned.study, tuned.result(), parseSimulationCase(o->which));
+      std::printf("t,r,y,e,u,reset\n");
+      for (std::size_t k = 0; k < run.t.size(); ++k)
+        std::printf("%.8g,%.10g,%.10g,%.10g,%.10g,%d\n", run.t[k], run.r[k], run.y[k], run.e[k], run.u[k],
+                    static_cast<int>(run.reset[k]));
+      if (run.diverged) {
+        std::fflush(stdout);
+        throw DesignError(o->controller + ": the " + o->which + " simulation diverged at t = " +
+                          std::to_string(run.divergenceTime.value_or(0.0)) + " s; the rows above stop there");
+      }
+      return kExitOk;
+    };
+  });
+}
+
+}  // namespace resetlab::app

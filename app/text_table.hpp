@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// A plain-text table for terminals: the first column left-aligned, the others right-aligned,
+// widths measured in characters (UTF-8 code points), not bytes.
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace resetlab::app {
+
+class TextTable {
+public:
+  void addRow(std::vector<std::string> cells) { rows_.push_back(std::move(cells)); }
+  void addRule() { rows_.push_back({}); }
+  void print(std::ostream& out) const;
+
+private:
+  std::vector<std::vector<std::string>> rows_;
+};
+
+/// A number with `precision` significant digits ("%.*g"), or "—" when not finite.
+std::string formatNumber(double v, int precision = 4);
+/// A number with `decimals` digits after the point ("%.*f"), or "—" when not finite.
+std::string formatFixed(double v, int decimals);
+
+}  // namespace resetlab::app

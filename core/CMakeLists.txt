@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The core library: C++20 + Eigen, no Qt. One concept per file; sources are picked up by glob.
+file(GLOB RESETLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB RESETLAB_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/resetlab/*.hpp)
+
+add_library(resetlab_core STATIC ${RESETLAB_CORE_SOURCES} ${RESETLAB_CORE_HEADERS})
+add_library(ResetLab::core ALIAS resetlab_core)
+target_include_directories(resetlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(resetlab_core
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json resetlab_warnings)
+target_compile_definitions(resetlab_core PUBLIC RESETLAB_VERSION="${PROJECT_VERSION}")
+set_target_properties(resetlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The built-in paper design: resources/paper_design.json compiled into the library.
+set(RESETLAB_PAPER_DESIGN ${PROJECT_SOURCE_DIR}/resources/paper_design.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RESETLAB_PAPER_DESIGN})
+file(READ ${RESETLAB_PAPER_DESIGN} RESETLAB_PAPER_DESIGN_JSON)
+configure_file(paper_design_json.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_design_json.hpp @ONLY)
+target_include_directories(resetlab_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

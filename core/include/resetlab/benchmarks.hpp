@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file benchmarks.hpp
+/// Throughput measurements for the performance targets of DESIGN §7 (used by `resetlab bench`).
+/// Each returns the median over `repeats` runs of the rate on the calling thread (one core),
+/// measured with std::chrono::steady_clock. These are measurements, not checks.
+#include <cstddef>
+
+namespace resetlab {
+
+/// sim_samples_per_s: simulateClosedLoop (full recording of t, r, y, e, u, reset) of the paper's
+/// Reset PID A, tuned on the default stage at 20 kHz, over `samples` samples of a 400 nm, 50 Hz
+/// sine reference with ±50 nm uniform measurement noise (so the reset fires as in the
+/// experiments). Includes the discretisation; the recording buffers are reused between runs (the
+/// form that fills a SimulationResult in place), so the first-touch cost of fresh memory, which
+/// depends on the operating system rather than on the simulation, is not counted.
+/// Throws InputError if repeats < 1 or samples < 1.
+double measureSimulationSamplesPerSecond(int repeats = 7, std::size_t samples = 1'000'000);
+
+/// df_points_per_s: the batch sidf() (order 1) of a one-state GFORE (ω_r = 2π·100 rad/s,
+/// γ = 0.5) over `points` log-spaced frequencies from 2π·0.1 to 2π·10⁵ rad/s.
+/// Throws InputError if repeats < 1 or points < 2.
+double measureDescribingFunctionPointsPerSecond(int repeats = 7, std::size_t points = 1'000'000);
+
+}  // namespace resetlab

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file design.hpp
+/// A design: what a `resetlab.design/1` file holds. Plain values in SI units (positions in m,
+/// frequencies in Hz as in the file, converted to rad/s where the core computes).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "resetlab/controller.hpp"
+#include "resetlab/plant.hpp"
+#include "resetlab/tuning.hpp"
+
+namespace resetlab {
+
+/// How a Reset PID's Kp is chosen.
+enum class GainRule {
+  Crossover,               ///< |L_DF(jω_c)| = 1 at the given crossover (Controllers A and B)
+  MatchHighFrequencyGain,  ///< the paper's theoretical rule for B: raise Kp to the reference's HF gain
+};
+
+/// One controller of a design, by its tuning rule.
+struct ControllerSpec {
+  std::string name;                  ///< identifier used on the command line ("pid", "reset_a")
+  std::string label;                 ///< shown in plots and reports ("Reset PID A")
+  ControllerKind kind = ControllerKind::Pid;
+  double crossoverHz = 150.0;        ///< f_c
+  double phaseMarginDeg = 45.0;      ///< target PM
+  TuningRatios ratios;
+  double alpha = 0.7;                ///< α (Reset PID)
+  std::optional<double> gamma;       ///< γ (Reset PID); empty = "auto": solved for the PM
+  GainRule gainRule = GainRule::Crossover;
+  std::string reference;             ///< for MatchHighFrequencyGain: the PID controller's name
+};
+
+enum class FeedforwardKind { None, Acceleration, Inverse };
+const char* toString(FeedforwardKind k);  ///< "none" | "acceleration" | "inverse"
+
+struct TrajectorySpec {
+  double amplitude = 400e-9;     ///< m, the triangle wave goes between ±amplitude
+  int moves = 4;                 ///< number of 2·amplitude moves after the first one
+  double maxVelocity = 10e-6;    ///< m/s
+  double maxAcceleration = 1e-3; ///< m/s²
+  double maxJerk = 0.25;         ///< m/s³
+  double maxSnap = 500.0;        ///< m/s⁴
+};
+
+struct FeedforwardSpec {
+  FeedforwardKind kind = FeedforwardKind::Acceleration;
+  double mismatch = 1.0;  ///< the model used by feedforward is the stage times this factor
+};
+
+struct NoiseSpec {
+  double amplitude = 50e-9;  ///< m, uniform in [−amplitude, amplitude]
+  std::uint64_t seed = 1;
+  double duration = 1.0;     ///< s
+  double window = 0.5;       ///< s, metrics over the last `window` seconds
+};
+
+struct IdentificationSpec {
+  double startHz = 10.0;
+  double stopHz = 2000.0;
+  int points = 40;
+  double amplitude = 100e-9;   ///< m, injected sine at the sensor
+  double settleTime = 0.2;     ///< s, at least
+  int settlePeriods = 20;      ///< and at least this many periods
+  int measurePeriods = 10;     ///< whole periods used for the first harmonic
+};
+
+struct ScenarioSpec {
+  TrajectorySpec trajectory;
+  FeedforwardSpec feedforward;
+  NoiseSpec noise;
+  IdentificationSpec identification;
+};
+
+struct ProbeSpec {
+  double lowHz = 5.0;     ///< tracking index: controller gain here
+  double highHz = 1500.0; ///< precision index
+};
+
+struct Design {
+  std::string name = "Paper design";
+  MassSpringDamper plant;
+  double samplingHz = 20000.0;
+  std::vector<ControllerSpec> controllers;
+  ScenarioSpec scenario;
+  ProbeSpec probes;
+
+  /// The controller named `name`, or nullptr.
+  const ControllerSpec* find(const std::string& name) const;
+};
+
+/// The paper's design (resources/paper_design.json, built into the library).
+Design paperDesign();
+/// The text of the built-in paper design file.
+const char* paperDesignJson();
+
+/// Checks ranges and cross references; throws InputError naming the key and the expected value.
+void validate(const Design& design);
+
+}  // namespace resetlab

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "resetlab/benchmarks.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "resetlab/design.hpp"
+#include "resetlab/errors.hpp"
+#include "resetlab/loop_metrics.hpp"
+#include "resetlab/measurement_noise.hpp"
+#include "resetlab/reset_element.hpp"
+#include "resetlab/simulation.hpp"
+#include "resetlab/study.hpp"
+
+namespace resetlab {
+
+namespace {
+
+void requireRepeats(int repeats) {
+  if (repeats < 1) throw InputError("benchmark repeats must be >= 1, got " + std::to_string(repeats));
+}
+
+template <typename F>
+double medianRate(int repeats, double itemsPerRun, F&& body) {
+  std::vector<double> rates;
+  rates.reserve(static_cast<std::size_t>(repeats));
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    body();
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    rates.push_back(itemsPerRun / std::max(elapsed.count(), 1e-12));
+  }
+  std::sort(rates.begin(), rates.end());
+  const std::size_t mid = rates.size() / 2;
+  return rates.size() % 2 ? rates[mid] : 0.5 * (rates[mid - 1] + rates[mid]);
+}
+
+}  // namespace
+
+double measureSimulationSamplesPerSecond(int repeats, std::size_t samples) {
+  requireRepeats(repeats);
+  if (samples < 1) throw InputError("benchmark samples must be >= 1");
+  const Design design = paperDesign();
+  const ControllerSpec* spec = design.find("reset_a");
+  if (!spec) throw DesignError("the paper design has no controller 'reset_a'");
+  StudyResult study;
+  study.design = design;
+  study.plant = design.plant.transferFunction();
+  const ControllerResult a = tuneController(design, *spec, study);
+  SimulationInput in;
+  in.reference.resize(samples);
+  for (std::size_t k = 0; k < samples; ++k)
+    in.reference[k] = 400e-9 * std::sin(2.0 * kPi * 50.0 * static_cast<double>(k) / design.samplingHz);
+  in.noise = uniformWhiteNoise(samples, 50e-9, 1);
+  // One untimed run sizes (and touches) the recording buffers that the timed runs reuse.
+  SimulationResult r;
+  simulateClosedLoop(a.controller, design.plant, design.samplingHz, in, {}, r);
+  volatile double sink = 0.0;
+  return medianRate(repeats, static_cast<double>(samples), [&] {
+    simulateClosedLoop(a.controller, design.plant, design.samplingHz, in, {}, r);
+    sink = sink + (r.y.empty() ? 0.0 : r.y.back());
+  });
+}
+
+double measureDescribingFunctionPointsPerSecond(int repeats, std::size_t points) {
+  requireRepeats(repeats);
+  if (points < 2) throw InputError("benchmark points must be >= 2");
+  const ResetElement element = gfore(2.0 * kPi * 100.0, 0.5);
+  const std::vector<double> omega = logspace(2.0 * kPi * 0.1, 2.0 * kPi * 1e5, static_cast<int>(points));
+  std::vector<Complex> out(points);
+  volatile double sink = 0.0;
+  return medianRate(repeats, static_cast<double>(points), [&] {
+    sidf(element, omega, 1, out);
+    sink = sink + out.back().real();
+  });
+}
+
+}  // namespace resetlab

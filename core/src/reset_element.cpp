@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "resetlab/reset_element.hpp"
+
+#include <cmath>
+#include <string>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "resetlab/errors.hpp"
+
+namespace resetlab {
+
+using Eigen::MatrixXcd;
+using Eigen::MatrixXd;
+
+int ResetElement::resetStateCount() const {
+  int count = 0;
+  for (Eigen::Index i = 0; i < aRho.rows(); ++i) {
+    Eigen::RowVectorXd identityRow = Eigen::RowVectorXd::Zero(aRho.cols());
+    identityRow(i) = 1.0;
+    if (aRho.row(i) != identityRow) ++count;
+  }
+  return count;
+}
+
+ResetElement gfore(double cornerRadPerSec, double gamma) {
+  if (!(cornerRadPerSec > 0.0) || !std::isfinite(cornerRadPerSec))
+    throw InputError("reset element corner frequency must be > 0, got " + std::to_string(cornerRadPerSec));
+  return resetElement(MatrixXd::Constant(1, 1, -cornerRadPerSec), MatrixXd::Constant(1, 1, cornerRadPerSec),
+                      MatrixXd::Constant(1, 1, 1.0), MatrixXd::Zero(1, 1), MatrixXd::Constant(1, 1, gamma));
+}
+
+ResetElement cleggIntegrator(double gamma) {
+  return resetElement(MatrixXd::Zero(1, 1), MatrixXd::Constant(1, 1, 1.0), MatrixXd::Constant(1, 1, 1.0),
+                      MatrixXd::Zero(1, 1), MatrixXd::Constant(1, 1, gamma));
+}
+
+ResetElement resetElement(MatrixXd aR, MatrixXd bR, MatrixXd cR, MatrixXd dR, MatrixXd aRho) {
+  const Eigen::Index n = aR.rows();
+  if (n < 1 || aR.cols() != n) throw InputError("reset element: A_R must be square with at least one state");
+  if (bR.rows() != n || bR.cols() != 1) throw InputError("reset element: B_R must be n×1");
+  if (cR.rows() != 1 || cR.cols() != n) throw InputError("reset element: C_R must be 1×n");
+  if (dR.rows() != 1 || dR.cols() != 1) throw InputError("reset element: D_R must be 1×1");
+  if (aRho.rows() != n || aRho.cols() != n) throw InputError("reset element: A_rho must be n×n");
+  if (!aR.allFinite() || !bR.allFinite() || !cR.allFinite() || !dR.allFinite() || !aRho.allFinite())
+    throw InputError("reset element: every matrix entry must be finite");
+  return {std::move(aR), std::move(bR), std::move(cR), std::move(dR), std::move(aRho)};
+}
+
+double theta1(double a, double gamma, double omega) {
+  const double e = std::exp(kPi * a / omega);
+  return (2.0 * omega * omega / kPi) * (1.0 - gamma) * (1.0 + e) / ((1.0 + gamma * e) * (omega * omega + a * a));
+}
+
+namespace {
+
+void requireFrequencyAndOrder(double omega, int order) {
+  if (order < 1) throw InputError("SIDF order must be >= 1, got " + std::to_string(order));
+  if (!(omega > 0.0) || !std::isfinite(omega))
+    throw InputError("describing function needs a frequency > 0, got " + std::to_string(omega));
+}
+
+// Θ_D(ω) for the general n-state element.
+MatrixXd thetaD(const ResetElement& r, double omega) {
+  const Eigen::Index n = r.order();
+  const MatrixXd id = MatrixXd::Identity(n, n);
+  const MatrixXd lambda = omega * omega * id + r.A_R * r.A_R;
+  const MatrixXd expA = (r.A_R * (kPi / omega)).exp();
+  const MatrixXd delta = id + expA;
+  const MatrixXd deltaD = id + r.aRho * expA;
+  const MatrixXd lambdaInv = lambda.inverse();
+  const MatrixXd gammaD = deltaD.partialPivLu().solve(r.aRho * delta * lambdaInv);
+  return -(2.0 * omega * omega / kPi) * delta * (gammaD - lambdaInv);
+}
+
+Complex sidfGeneral(const ResetElement& r, double omega, int order) {
+  if (order % 2 == 0) return 0.0;
+  const Eigen::Index n = r.order();
+  const MatrixXcd theta = thetaD(r, omega).cast<Complex>();
+  MatrixXcd resolvent = -r.A_R.cast<Complex>();
+  resolvent.diagonal().array() += Complex(0.0, order * omega);
+  const MatrixXcd j = Complex(0.0, 1.0) * theta;
+  const MatrixXcd factor = order == 1 ? MatrixXcd(MatrixXcd::Identity(n, n) + j) : j;
+  const Eigen::VectorXcd x = resolvent.partialPivLu().solve(factor * r.B_R.cast<Complex>());
+  Complex h = (r.C_R.cast<Complex>() * x)(0);
+  if (order == 1) h += r.D_R(0, 0);
+  return h;
+}
+
+// One reset state: closed forms, no matrices.
+struct Scalar {
+  double a, b, c, d, gamma;
+};
+
+inline Complex sidfScalar(const Scalar& s, double omega, int order) {
+  if (order % 2 == 0) return 0.0;
+  const double e = std::exp(kPi * s.a / omega);
+  const double w2 = omega * omega;
+  const double th = (2.0 * w2 / kPi) * (1.0 - s.gamma) * (1.0 + e) / ((1.0 + s.gamma * e) * (w2 + s.a * s.a));
+  const double nw = order * omega;
+  // cb/(j nω − a) = cb(−a − j nω)/(a² + n²ω²)
+  const double k = s.c * s.b / (s.a * s.a + nw * nw);
+  const Complex g(-s.a * k, -nw * k);
+  if (order == 1) return g * Complex(1.0, th) + s.d;
+  return g * Complex(0.0, th);
+}
+
+}  // namespace
+
+Complex describingFunction(const ResetElement& element, double omega) { return sidf(element, omega, 1); }
+
+Complex sidf(const ResetElement& r, double omega, int order) {
+  requireFrequencyAndOrder(omega, order);
+  if (r.order() == 1) return sidfScalar({r.A_R(0, 0), r.B_R(0, 0), r.C_R(0, 0), r.D_R(0, 0), r.aRho(0, 0)}, omega, order);
+  return sidfGeneral(r, omega, order);
+}
+
+void sidf(const ResetElement& r, std::span<const double> omega, int order, std::span<Complex> out) {
+  if (out.size() != omega.size()) throw InputError("sidf: output and frequency spans differ in length");
+  if (order < 1) throw InputError("SIDF order must be >= 1, got " + std::to_string(order));
+  for (double w : omega) requireFrequencyAndOrder(w, order);
+  if (r.order() == 1) {
+    const Scalar s{r.A_R(0, 0), r.B_R(0, 0), r.C_R(0, 0), r.D_R(0, 0), r.aRho(0, 0)};
+    for (std::size_t i = 0; i < omega.size(); ++i) out[i] = sidfScalar(s, omega[i], order);
+    return;
+  }
+  for (std::size_t i = 0; i < omega.size(); ++i) out[i] = sidfGeneral(r, omega[i], order);
+}
+
+std::vector<Complex> sidf(const ResetElement& r, std::span<const double> omega, int order) {
+  std::vector<Complex> out(omega.size());
+  sidf(r, omega, order, out);
+  return out;
+}
+
+}  // namespace resetlab

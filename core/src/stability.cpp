@@ -1,0 +1,223 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "resetlab/stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "resetlab/errors.hpp"
+#include "resetlab/loop_metrics.hpp"
+
+namespace resetlab {
+
+using Eigen::MatrixXd;
+
+const char* toString(HBetaVerdict v) {
+  switch (v) {
+    case HBetaVerdict::Certified: return "certified";
+    case HBetaVerdict::NotCertified: return "not certified";
+    case HBetaVerdict::NotChecked: return "not checked";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string describePoles(const std::vector<std::complex<double>>& poles) {
+  std::ostringstream s;
+  s << std::setprecision(4);
+  for (std::size_t i = 0; i < poles.size(); ++i) {
+    if (i) s << ", ";
+    const auto& p = poles[i];
+    s << p.real();
+    if (p.imag() != 0.0) s << (p.imag() > 0 ? " + " : " − ") << std::abs(p.imag()) << "j";
+  }
+  return s.str() + " rad/s";
+}
+
+// The rightmost pole and its conjugate (if complex): what decides stability.
+std::vector<std::complex<double>> rightmost(const Eigen::VectorXcd& ev) {
+  std::vector<std::complex<double>> out;
+  if (ev.size() == 0) return out;
+  out.push_back(ev(0));
+  if (ev.size() > 1 && ev(0).imag() != 0.0) out.push_back(ev(1));
+  return out;
+}
+
+Complex resolvent(const MatrixXd& a, const MatrixXd& b, const MatrixXd& c, double omega) {
+  Eigen::MatrixXcd m = -a.cast<Complex>();
+  m.diagonal().array() += Complex(0.0, omega);
+  return (c.cast<Complex>() * m.partialPivLu().solve(b.cast<Complex>()))(0, 0);
+}
+
+std::string hz(double omega) {
+  std::ostringstream s;
+  s << std::setprecision(4) << radPerSecToHz(omega) << " Hz";
+  return s.str();
+}
+
+}  // namespace
+
+HBetaSystem hBetaSystem(const ResetElement& reset, const StateSpace& lp) {
+  if (lp.D.size() && lp.D(0, 0) != 0.0)
+    throw InputError("H_beta test needs Σ_nr·P strictly proper (no direct feed-through)");
+  const Eigen::Index nr = reset.order(), nn = lp.order();
+  HBetaSystem s;
+  s.aCl = MatrixXd::Zero(nr + nn, nr + nn);
+  // x_r' = A_R x_r + B_R e, e = −C_n x_n; x_n' = A_n x_n + B_n (C_R x_r + D_R e).
+  s.aCl.topLeftCorner(nr, nr) = reset.A_R;
+  s.aCl.topRightCorner(nr, nn) = -reset.B_R * lp.C;
+  s.aCl.bottomLeftCorner(nn, nr) = lp.B * reset.C_R;
+  s.aCl.bottomRightCorner(nn, nn) = lp.A - lp.B * reset.D_R * lp.C;
+  s.b0 = MatrixXd::Zero(nr + nn, nr);
+  s.b0.topRows(nr) = MatrixXd::Identity(nr, nr);
+  s.c0 = MatrixXd::Zero(nr, nr + nn);
+  s.c0.leftCols(nr) = MatrixXd::Identity(nr, nr);  // P_ρ normalised to 1
+  s.c1 = MatrixXd::Zero(1, nr + nn);
+  s.c1.rightCols(nn) = lp.C;
+  return s;
+}
+
+StabilityReport hBetaTest(const HBetaSystem& sys) {
+  StabilityReport r;
+  const Eigen::VectorXcd ev = sortedEigenvalues(sys.aCl);
+  r.rightmostPoles = rightmost(ev);
+  r.baseLinearStable = ev.size() == 0 || ev(0).real() < 0.0;
+  if (sys.b0.cols() != 1) {
+    r.hBeta = HBetaVerdict::NotChecked;
+    r.reason = "more than one reset state: the H_β test covers one reset state";
+    return r;
+  }
+  if (!r.baseLinearStable) {
+    r.hBeta = HBetaVerdict::NotCertified;
+    r.reason = "the base linear closed loop (γ = 1) is unstable, rightmost poles " + describePoles(r.rightmostPoles) +
+               "; H_β needs it Hurwitz, so stability rests on the time-domain simulation";
+    return r;
+  }
+  // Half-lines f₀(ω) + β f₁(ω) > 0 on a grid spanning the closed-loop dynamics, plus ω = 0 and the
+  // ω → ∞ limit −C A B₀ of ω² Re H(jω).
+  double lo = -std::numeric_limits<double>::infinity(), hi = std::numeric_limits<double>::infinity();
+  double loAt = 0.0, hiAt = 0.0;
+  bool infeasible = false;
+  double infeasibleAt = 0.0;
+  auto constrain = [&](double f0, double f1, double at) {
+    const double scale = std::max(std::abs(f0), std::abs(f1));
+    if (std::abs(f1) <= 1e-14 * scale) {
+      if (f0 <= 0.0 && !infeasible) {
+        infeasible = true;
+        infeasibleAt = at;
+      }
+      return;
+    }
+    const double bound = -f0 / f1;
+    if (f1 > 0.0 && bound > lo) {
+      lo = bound;
+      loAt = at;
+    } else if (f1 < 0.0 && bound < hi) {
+      hi = bound;
+      hiAt = at;
+    }
+  };
+  double wmin = std::numeric_limits<double>::infinity(), wmax = 0.0;
+  for (Eigen::Index i = 0; i < ev.size(); ++i) {
+    const double mag = std::abs(ev(i));
+    if (mag > 0.0) {
+      wmin = std::min(wmin, mag);
+      wmax = std::max(wmax, mag);
+    }
+  }
+  if (!(wmax > 0.0)) wmin = wmax = 1.0;
+  const auto f = [&](double omega) {
+    return std::pair{resolvent(sys.aCl, sys.b0, sys.c0, omega).real(), resolvent(sys.aCl, sys.b0, sys.c1, omega).real()};
+  };
+  {
+    const auto [f0, f1] = f(0.0);
+    constrain(f0, f1, 0.0);
+  }
+  const std::vector<double> grid = logspace(wmin * 1e-4, wmax * 1e4, 6000);
+  std::vector<std::pair<double, double>> values(grid.size());
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    values[i] = f(grid[i]);
+    constrain(values[i].first, values[i].second, grid[i]);
+  }
+  // Refine the binding constraints between grid points (the grid only brackets them).
+  auto refine = [&](bool lower) {
+    const double at = lower ? loAt : hiAt;
+    const auto it = std::find(grid.begin(), grid.end(), at);
+    if (it == grid.end() || it == grid.begin() || it + 1 == grid.end()) return;
+    const double a = *(it - 1), b = *(it + 1);
+    const auto bound = [&](double omega) {
+      const auto [f0, f1] = f(omega);
+      if (lower ? f1 <= 0.0 : f1 >= 0.0) return -std::numeric_limits<double>::infinity();
+      return lower ? -f0 / f1 : f0 / f1;  // maximise lo, or maximise −hi
+    };
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double la = std::log(a), lb = std::log(b);
+    for (int i = 0; i < 100 && lb - la > 1e-12; ++i) {
+      const double l1 = lb - g * (lb - la), l2 = la + g * (lb - la);
+      if (bound(std::exp(l1)) < bound(std::exp(l2))) la = l1; else lb = l2;
+    }
+    const double best = std::exp(0.5 * (la + lb));
+    const double v = bound(best);
+    if (lower && v > lo) { lo = v; loAt = best; }
+    if (!lower && -v < hi) { hi = -v; hiAt = best; }
+  };
+  if (std::isfinite(lo)) refine(true);
+  if (std::isfinite(hi)) refine(false);
+  {
+    const double g0 = -(sys.c0 * sys.aCl * sys.b0)(0, 0), g1 = -(sys.c1 * sys.aCl * sys.b0)(0, 0);
+    constrain(g0, g1, std::numeric_limits<double>::infinity());
+  }
+  auto where = [](double at) {
+    if (at == 0.0) return std::string("ω = 0");
+    if (std::isinf(at)) return std::string("ω → ∞");
+    return hz(at);
+  };
+  if (infeasible) {
+    r.hBeta = HBetaVerdict::NotCertified;
+    r.reason = "Re H_β(jω) ≤ 0 at " + where(infeasibleAt) + " for every β";
+  } else if (!(lo < hi)) {
+    r.hBeta = HBetaVerdict::NotCertified;
+    std::ostringstream s;
+    s << std::setprecision(4) << "no β makes H_β strictly positive real: positivity at " << where(loAt)
+      << " needs β > " << lo << " but at " << where(hiAt) << " needs β < " << hi;
+    r.reason = s.str();
+  } else {
+    r.hBeta = HBetaVerdict::Certified;
+    r.betaInterval = std::pair{lo, hi};
+    std::ostringstream s;
+    s << std::setprecision(4) << "H_β is strictly positive real for β in (" << lo << ", " << hi << ") with P_ρ = 1";
+    r.reason = s.str();
+  }
+  return r;
+}
+
+StabilityReport analyseStability(const Controller& controller, const TransferFunction& plant) {
+  if (!controller.resetElement) {
+    StabilityReport r;
+    const StateSpace cl = feedback(ss(controller.linearPart * plant));
+    const Eigen::VectorXcd ev = poles(cl);
+    r.rightmostPoles = rightmost(ev);
+    r.baseLinearStable = ev.size() == 0 || ev(0).real() < 0.0;
+    r.hBeta = HBetaVerdict::NotChecked;
+    r.reason = r.baseLinearStable ? "linear controller: the closed loop is stable (no reset to certify)"
+                                  : "linear controller: the closed loop is unstable, rightmost poles " +
+                                        describePoles(r.rightmostPoles);
+    return r;
+  }
+  if (controller.resetElement->resetStateCount() != 1 || controller.resetElement->order() != 1) {
+    StabilityReport r;
+    const StateSpace cl = feedback(ss(baseLinearTransferFunction(controller) * plant));
+    const Eigen::VectorXcd ev = poles(cl);
+    r.rightmostPoles = rightmost(ev);
+    r.baseLinearStable = ev.size() == 0 || ev(0).real() < 0.0;
+    r.hBeta = HBetaVerdict::NotChecked;
+    r.reason = "more than one reset state: the H_β test covers one reset state";
+    return r;
+  }
+  return hBetaTest(hBetaSystem(*controller.resetElement, ss(controller.linearPart * plant)));
+}
+
+}  // namespace resetlab

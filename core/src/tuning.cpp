@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "resetlab/tuning.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "resetlab/errors.hpp"
+#include "resetlab/loop_metrics.hpp"
+
+namespace resetlab {
+
+namespace {
+
+constexpr double kGammaLow = -1.0 + 1e-9;
+constexpr double kGammaHigh = 1.0 - 1e-9;
+
+void requirePositive(double value, const char* what) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    std::ostringstream msg;
+    msg << what << " must be > 0, got " << value;
+    throw InputError(msg.str());
+  }
+}
+
+void validateRatios(const TuningRatios& r) {
+  requirePositive(r.integrator, "integrator_ratio (ω_c/ω_i)");
+  requirePositive(r.derivative, "derivative_ratio (ω_c/ω_d)");
+  requirePositive(r.lowPass, "lowpass_ratio (ω_l/ω_c)");
+}
+
+// Phase of the plant at ω in degrees, continuous from low frequency (unwrapped along a log grid).
+double plantPhaseDeg(const TransferFunction& plant, double omega) {
+  const std::vector<double> grid = logspace(omega * 1e-4, omega, 400);
+  const std::vector<Complex> g = frequencyResponse(plant, grid);
+  return radToDeg(unwrappedPhase(g).back());
+}
+
+double argDeg(Complex z) { return radToDeg(std::arg(z)); }
+
+// ∠L_DF(jω_c) of a Reset PID with Kp = 1, as a sum of continuous factor phases.
+double resetPidPhaseDeg(double plantPhase, double crossover, const ResetPidParameters& p) {
+  const Complex h1 = describingFunction(gfore(p.alpha * p.derivativeCorner, p.gamma), crossover);
+  return argDeg(h1) - radToDeg(std::atan(p.integratorCorner / crossover)) +
+         radToDeg(std::atan(crossover / p.derivativeCorner)) - radToDeg(std::atan(crossover / p.lowPassCorner)) +
+         plantPhase;
+}
+
+ResetPidParameters resetPidShape(double crossover, double alpha, double gamma, const TuningRatios& ratios) {
+  ResetPidParameters p;
+  p.kp = 1.0;
+  p.integratorCorner = crossover / ratios.integrator;
+  p.derivativeCorner = crossover / ratios.derivative;
+  p.lowPassCorner = crossover * ratios.lowPass;
+  p.alpha = alpha;
+  p.gamma = gamma;
+  return p;
+}
+
+std::string fmt(double v, int precision = 2) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(precision) << v;
+  return s.str();
+}
+
+}  // namespace
+
+PidTuning tunePid(const TransferFunction& plant, double crossover, double phaseMarginDeg, const TuningRatios& ratios) {
+  requirePositive(crossover, "crossover frequency");
+  validateRatios(ratios);
+  if (!std::isfinite(phaseMarginDeg)) throw InputError("phase margin must be finite");
+  PidTuning t;
+  PidParameters& p = t.parameters;
+  p.integratorCorner = crossover / ratios.integrator;
+  p.lowPassCorner = crossover * ratios.lowPass;
+  const double lagDeg = -radToDeg(std::atan(p.integratorCorner / crossover));
+  const double lowPassDeg = -radToDeg(std::atan(crossover / p.lowPassCorner));
+  const double plantDeg = plantPhaseDeg(plant, crossover);
+  t.leadPhaseDeg = -180.0 + phaseMarginDeg - (plantDeg + lagDeg + lowPassDeg);
+  if (!(t.leadPhaseDeg > 0.0 && t.leadPhaseDeg < 90.0)) {
+    throw DesignError("PID: a phase margin of " + fmt(phaseMarginDeg) + "° at " + fmt(radPerSecToHz(crossover)) +
+                      " Hz needs a lead of " + fmt(t.leadPhaseDeg) +
+                      "°, but one lead filter gives between 0° and 90° (exclusive)");
+  }
+  const double sinPhi = std::sin(degToRad(t.leadPhaseDeg));
+  t.leadRatio = std::sqrt((1.0 + sinPhi) / (1.0 - sinPhi));
+  p.derivativeCorner = crossover / t.leadRatio;
+  p.tamingCorner = crossover * t.leadRatio;
+  p.kp = 1.0;
+  const Complex loop = makePid(p).linearPart.at(crossover) * plant.at(crossover);
+  p.kp = 1.0 / std::abs(loop);
+  return t;
+}
+
+PhaseRange resetPidPhaseRange(const TransferFunction& plant, double crossover, double alpha,
+                              const TuningRatios& ratios) {
+  const double plantDeg = plantPhaseDeg(plant, crossover);
+  // More reset (smaller γ) gives more phase lead: the minimum is at γ → 1, the maximum at γ → −1.
+  return {resetPidPhaseDeg(plantDeg, crossover, resetPidShape(crossover, alpha, kGammaHigh, ratios)),
+          resetPidPhaseDeg(plantDeg, crossover, resetPidShape(crossover, alpha, kGammaLow, ratios))};
+}
+
+ResetPidTuning tuneResetPid(const TransferFunction& plant, double crossover, double phaseMarginDeg,
+                            std::optional<double> gamma, double alpha, const TuningRatios& ratios) {
+  requirePositive(crossover, "crossover frequency");
+  requirePositive(alpha, "alpha");
+  validateRatios(ratios);
+  if (gamma && !(*gamma > -1.0 && *gamma <= 1.0))
+    throw InputError("gamma must be in (-1, 1], got " + fmt(*gamma, 4));
+  const double plantDeg = plantPhaseDeg(plant, crossover);
+  ResetPidTuning t;
+  if (gamma) {
+    t.parameters = resetPidShape(crossover, alpha, *gamma, ratios);
+  } else {
+    if (!std::isfinite(phaseMarginDeg)) throw InputError("phase margin must be finite");
+    const double target = -180.0 + phaseMarginDeg;
+    double lo = kGammaLow, hi = kGammaHigh;  // phase(lo) is the largest, phase(hi) the smallest
+    const double phaseLo = resetPidPhaseDeg(plantDeg, crossover, resetPidShape(crossover, alpha, lo, ratios));
+    const double phaseHi = resetPidPhaseDeg(plantDeg, crossover, resetPidShape(crossover, alpha, hi, ratios));
+    if (!(target >= phaseHi && target <= phaseLo)) {
+      throw DesignError("Reset PID: a phase margin of " + fmt(phaseMarginDeg) + "° at " +
+                        fmt(radPerSecToHz(crossover)) + " Hz is unreachable; γ in (−1, 1) gives phase margins from " +
+                        fmt(180.0 + phaseHi) + "° to " + fmt(180.0 + phaseLo) + "° with α = " + fmt(alpha, 3));
+    }
+    for (int i = 0; i < 200 && hi - lo > 1e-14; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      const double phase = resetPidPhaseDeg(plantDeg, crossover, resetPidShape(crossover, alpha, mid, ratios));
+      (phase > target ? lo : hi) = mid;
+    }
+    t.parameters = resetPidShape(crossover, alpha, 0.5 * (lo + hi), ratios);
+  }
+  t.phaseAtCrossoverDeg = resetPidPhaseDeg(plantDeg, crossover, t.parameters);
+  const Complex loop = controllerResponse(makeResetPid(t.parameters), crossover) * plant.at(crossover);
+  t.parameters.kp = 1.0 / std::abs(loop);
+  return t;
+}
+
+ResetPidParameters matchHighFrequencyGain(const ResetPidParameters& reset, const Controller& reference,
+                                          double highFrequencyProbe) {
+  requirePositive(highFrequencyProbe, "high-frequency probe");
+  ResetPidParameters p = reset;
+  const double own = std::abs(controllerResponse(makeResetPid(reset), highFrequencyProbe));
+  const double target = std::abs(controllerResponse(reference, highFrequencyProbe));
+  p.kp = reset.kp * target / own;
+  return p;
+}
+
+}  // namespace resetlab

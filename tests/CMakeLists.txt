@@ -1,0 +1,22 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+include(GoogleTest)
+
+# Core: one *_test.cpp per core header, all linked into one GoogleTest binary against ResetLab::core.
+file(GLOB RESETLAB_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+add_executable(core_tests ${RESETLAB_CORE_TESTS})
+target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
+target_link_libraries(core_tests PRIVATE ResetLab::core GTest::gtest GTest::gtest_main resetlab_warnings)
+target_compile_definitions(core_tests PRIVATE
+  RESETLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  RESETLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+if(RESETLAB_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(ui)
+endif()
+
+add_subdirectory(cli)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
+  add_subdirectory(e2e)
+endif()

@@ -1,0 +1,188 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// End-to-end: the resetlab binary as a script would use it. Expected values are the paper's
+// (Kp = 9.24e5 for A, 1.74e6 for B, PM = 45°) and the tuning rule itself (|L(jω_c)| = 1).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace {
+
+struct CommandRun {
+  int exitCode = -1;
+  std::string out;
+};
+
+// Runs resetlab with arguments (shell-quoted by the caller); stderr goes to `err` if given.
+CommandRun resetlab(const std::string& args, const std::string& stderrFile = "/dev/null") {
+  const std::string cmd = std::string(RESETLAB_BINARY) + " " + args + " 2>" + stderrFile;
+  CommandRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string tempFile(const std::string& name, const std::string& contents) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << contents;
+  return path.string();
+}
+
+std::vector<std::vector<double>> parseCsv(const std::string& text, std::string* header) {
+  std::vector<std::vector<double>> rows;
+  std::stringstream s(text);
+  std::string line;
+  std::getline(s, *header);
+  while (std::getline(s, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(Cli, AnalyzeJsonHasEveryContractKey) {
+  const CommandRun r = resetlab("analyze --json");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "resetlab.analysis/1");
+  for (const char* name : {"pid", "reset_a", "reset_b"}) {
+    const auto& c = j["controllers"][name];
+    for (const char* key : {"kp", "gamma", "crossover_hz", "phase_margin_deg", "gain_margin_db", "bandwidth_hz",
+                            "peak_sensitivity_db", "lf_gain_db", "hf_gain_db", "stability", "tracking", "noise"})
+      EXPECT_TRUE(c.contains(key)) << name << "." << key;
+    EXPECT_TRUE(c["stability"].contains("base_linear"));
+    EXPECT_TRUE(c["stability"].contains("h_beta"));
+    EXPECT_TRUE(c["stability"].contains("beta_interval"));
+    EXPECT_NEAR(c["phase_margin_deg"].get<double>(), 45.0, 0.1) << name;
+    EXPECT_TRUE(c["tracking"]["rms_nm"].is_number()) << name;
+    EXPECT_TRUE(c["noise"]["max_nm"].is_number()) << name;
+  }
+  EXPECT_TRUE(j["controllers"]["pid"]["gamma"].is_null());
+  EXPECT_NEAR(j["controllers"]["reset_a"]["kp"].get<double>(), 9.24e5, 0.01 * 9.24e5);
+  EXPECT_NEAR(j["controllers"]["reset_b"]["kp"].get<double>(), 1.74e6, 0.01 * 1.74e6);
+  EXPECT_NEAR(j["controllers"]["reset_a"]["crossover_hz"].get<double>(), 150.0, 1e-6);
+  EXPECT_NEAR(j["controllers"]["reset_b"]["crossover_hz"].get<double>(), 200.0, 1e-6);
+  // DESIGN §3.7: the base linear loops of A and B on the default stage are unstable.
+  EXPECT_FALSE(j["controllers"]["reset_a"]["stability"]["base_linear"].get<bool>());
+  EXPECT_EQ(j["controllers"]["reset_a"]["stability"]["h_beta"], "not certified");
+}
+
+TEST(Cli, AnalyzeTableIsReadable) {
+  const CommandRun r = resetlab("analyze");
+  ASSERT_EQ(r.exitCode, 0);
+  for (const char* s : {"Reset PID A", "Phase margin", "9.24e+05", "H_β", "not certified"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
+
+TEST(Cli, FrfRangePrintsCsv) {
+  const CommandRun r = resetlab("frf --controller reset_a --response loop --range 1:10000:200");
+  ASSERT_EQ(r.exitCode, 0);
+  std::string header;
+  const auto rows = parseCsv(r.out, &header);
+  EXPECT_EQ(header, "hz,re,im,mag_db,phase_deg");
+  ASSERT_EQ(rows.size(), 200u);
+  EXPECT_DOUBLE_EQ(rows.front()[0], 1.0);
+  EXPECT_DOUBLE_EQ(rows.back()[0], 10000.0);
+  for (const auto& row : rows) ASSERT_EQ(row.size(), 5u);
+}
+
+TEST(Cli, FrfAtTheCrossoverIsUnitGainAndPhaseMargin) {
+  // The tuning rule: |L_DF(jω_c)| = 1 and ∠L_DF = −180° + 45°.
+  const CommandRun r = resetlab("frf --controller reset_a --response loop --hz 150");
+  ASSERT_EQ(r.exitCode, 0);
+  std::string header;
+  const auto rows = parseCsv(r.out, &header);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_NEAR(rows[0][3], 0.0, 1e-6);
+  EXPECT_NEAR(rows[0][4], -135.0, 1e-4);
+  // S + T = 1 at any frequency.
+  const CommandRun s = resetlab("frf --controller pid --response sensitivity --hz 80,400");
+  const CommandRun t = resetlab("frf --controller pid --response complementary --hz 80,400");
+  const auto sr = parseCsv(s.out, &header), tr = parseCsv(t.out, &header);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_NEAR(sr[i][1] + tr[i][1], 1.0, 1e-9);
+    EXPECT_NEAR(sr[i][2] + tr[i][2], 0.0, 1e-9);
+  }
+}
+
+TEST(Cli, FrfEvenHarmonicsAreZero) {
+  const CommandRun r = resetlab("frf --controller reset_a --response controller --hz 100 --order 2");
+  ASSERT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.out.find("100,0,0,,"), std::string::npos) << r.out;
+}
+
+TEST(Cli, SimulatePrintsTheRun) {
+  const CommandRun r = resetlab("simulate --controller reset_a --case tracking");
+  ASSERT_EQ(r.exitCode, 0);
+  EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "t,r,y,e,u,reset");
+  EXPECT_GT(std::count(r.out.begin(), r.out.end(), '\n'), 5000);
+}
+
+TEST(Cli, MalformedDesignExitsTwoNamingTheKey) {
+  const std::string err = std::filesystem::temp_directory_path() / "resetlab_cli_err.txt";
+  const std::string bad = tempFile("resetlab_bad.json", R"({"schema": "resetlab.design/1", "plant": {"mass_kg": -1}})");
+  EXPECT_EQ(resetlab("analyze " + bad, err).exitCode, 2);
+  EXPECT_NE(readFile(err).find("plant.mass_kg must be > 0"), std::string::npos) << readFile(err);
+  const std::string unknown = tempFile("resetlab_unknown.json", R"({"schema": "resetlab.design/1", "colour": 1})");
+  EXPECT_EQ(resetlab("analyze " + unknown, err).exitCode, 2);
+  EXPECT_NE(readFile(err).find("unknown key colour"), std::string::npos) << readFile(err);
+  const std::string notJson = tempFile("resetlab_notjson.json", "{ nope");
+  EXPECT_EQ(resetlab("analyze " + notJson, err).exitCode, 2);
+  EXPECT_EQ(resetlab("analyze /nonexistent/file.json", err).exitCode, 2);
+  EXPECT_EQ(resetlab("frf --controller reset_a --response loop", err).exitCode, 2);  // no frequencies
+  EXPECT_EQ(resetlab("frf --controller reset_a --response bogus --hz 1", err).exitCode, 2);
+  EXPECT_EQ(resetlab("frf --controller reset_a --response sensitivity --hz 1 --order 3", err).exitCode, 2);
+  EXPECT_EQ(resetlab("frobnicate", err).exitCode, 2);
+}
+
+TEST(Cli, UncomputableDesignExitsThree) {
+  auto j = nlohmann::json::parse(readFile(std::string(RESETLAB_RESOURCES_DIR) + "/paper_design.json"));
+  j["controllers"][1]["phase_margin_deg"] = 89.0;  // beyond what γ ∈ (−1, 1) can give
+  const std::string err = std::filesystem::temp_directory_path() / "resetlab_cli_err3.txt";
+  const std::string path = tempFile("resetlab_unreachable.json", j.dump());
+  const CommandRun r = resetlab("analyze --json " + path, err);
+  EXPECT_EQ(r.exitCode, 3);
+  const auto out = nlohmann::json::parse(r.out);  // the others are still reported
+  EXPECT_TRUE(out["controllers"]["reset_a"]["kp"].is_null());
+  EXPECT_NE(out["controllers"]["reset_a"]["error"].get<std::string>().find("unreachable"), std::string::npos);
+  EXPECT_TRUE(out["controllers"]["pid"]["kp"].is_number());
+  EXPECT_EQ(resetlab("frf " + path + " --controller reset_a --response loop --hz 1", err).exitCode, 3);
+  j["controllers"][1]["phase_margin_deg"] = 45.0;
+  j["controllers"][1]["crossover_hz"] = 3000.0;  // above f_s/10
+  const std::string fast = tempFile("resetlab_fast.json", j.dump());
+  const CommandRun f = resetlab("analyze --json " + fast, err);
+  EXPECT_EQ(f.exitCode, 3);
+  EXPECT_NE(nlohmann::json::parse(f.out)["controllers"]["reset_a"]["error"].get<std::string>().find("f_s/10"),
+            std::string::npos);
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+  for (const char* cmd : {"", "analyze ", "frf ", "simulate ", "report ", "bench "}) {
+    const CommandRun r = resetlab(std::string(cmd) + "--help");
+    EXPECT_EQ(r.exitCode, 0) << cmd;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
+  }
+}
+
+}  // namespace

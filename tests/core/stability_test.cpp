@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "resetlab/stability.hpp"
+
+#include <gtest/gtest.h>
+
+#include "resetlab/plant.hpp"
+#include "resetlab/tuning.hpp"
+
+namespace resetlab {
+namespace {
+
+TEST(HBeta, FirstOrderResetOnFirstOrderPlantHasTheHandDerivedInterval) {
+  // FORE 1/(s+1) (reset with γ = 0), Σ_nr = 1, P = 1/(s+1). State [x_r; y]:
+  //   A_cl = [−1 −1; 1 −1], B₀ = [1; 0].
+  //   H₀ = (s+1)/((s+1)² + 1), H₁ = 1/((s+1)² + 1)  (with C₀ = [1, β]).
+  //   Re H_β(jω)·|(jω+1)² + 1|² = (2 + 2β) + ω²(1 − β), and lim ω² Re H_β = 1 − β.
+  // Positive for all ω ⟺ β ∈ (−1, 1).
+  Controller c;
+  c.kind = ControllerKind::ResetPid;
+  c.resetElement = gfore(1.0, 0.0);
+  c.linearPart = tf({1.0}, {1.0});
+  const StabilityReport r = analyseStability(c, tf({1.0}, {1.0, 1.0}));
+  EXPECT_TRUE(r.baseLinearStable);
+  EXPECT_EQ(r.hBeta, HBetaVerdict::Certified) << r.reason;
+  ASSERT_TRUE(r.betaInterval);
+  EXPECT_NEAR(r.betaInterval->first, -1.0, 1e-9);
+  EXPECT_NEAR(r.betaInterval->second, 1.0, 1e-9);
+}
+
+TEST(HBeta, ClosedLoopMatricesFromTheInterconnection) {
+  // Same loop: the derived A_cl (not the paper's typo-laden "C₀") is [−1 −1; 1 −1].
+  const HBetaSystem s = hBetaSystem(gfore(1.0, 0.0), ss(tf({1.0}, {1.0, 1.0})));
+  Eigen::MatrixXd expected(2, 2);
+  expected << -1.0, -1.0, 1.0, -1.0;
+  EXPECT_TRUE(s.aCl.isApprox(expected, 1e-14));
+}
+
+TEST(HBeta, ControllerAOnTheDefaultStageIsNotCertified) {
+  // DESIGN §3.7: with α < 1 the base linear Reset PID is a lag network; its base linear loop on
+  // the default stage is unstable with poles near 75 ± 700j rad/s.
+  const TransferFunction stage = defaultStage().transferFunction();
+  const ResetPidTuning a = tuneResetPid(stage, hzToRadPerSec(150.0), 45.0, std::nullopt, 0.7);
+  const StabilityReport r = analyseStability(makeResetPid(a.parameters), stage);
+  EXPECT_FALSE(r.baseLinearStable);
+  EXPECT_EQ(r.hBeta, HBetaVerdict::NotCertified);
+  ASSERT_FALSE(r.rightmostPoles.empty());
+  EXPECT_NEAR(r.rightmostPoles[0].real(), 75.0, 5.0);
+  EXPECT_NEAR(std::abs(r.rightmostPoles[0].imag()), 700.0, 20.0);
+  EXPECT_NE(r.reason.find("unstable"), std::string::npos);
+}
+
+TEST(HBeta, StableBaseButNoBetaIsNotCertified) {
+  // Clegg integrator, Σ_nr = 0.5, P = 1/(s+1)². Base loop s(s+1)² + 0.5 = s³ + 2s² + s + 0.5 is
+  // Hurwitz (Routh: 2·1 > 0.5). H₀ = (s+1)²/(s(s+1)² + 0.5), H₁ = 0.5/(s(s+1)² + 0.5), and
+  // Re H_β(jω)·|D|² = 0.5[(1 + 0.5β) − ω²(1 + 2β)], positive on (−2, −0.5) — but H_β has relative
+  // degree 1 only through H₀ and lim ω² Re H_β(jω) = −C₀A_clB₀ = −(A_R + β C_nrp B_nrp C_R) = 0
+  // for every β (A_R = 0, relative degree 2 plant): the strict limit condition fails.
+  Controller c;
+  c.kind = ControllerKind::ResetPid;
+  c.resetElement = cleggIntegrator(0.0);
+  c.linearPart = tf({0.5}, {1.0});
+  const StabilityReport r = analyseStability(c, tf({1.0}, {1.0, 2.0, 1.0}));
+  EXPECT_TRUE(r.baseLinearStable);
+  EXPECT_EQ(r.hBeta, HBetaVerdict::NotCertified) << r.reason;
+  EXPECT_NE(r.reason.find("ω → ∞"), std::string::npos) << r.reason;
+}
+
+TEST(HBeta, LinearControllerIsNotChecked) {
+  Controller c;
+  c.linearPart = tf({2.0}, {1.0});
+  const StabilityReport r = analyseStability(c, tf({1.0}, {1.0, 1.0}));
+  EXPECT_TRUE(r.baseLinearStable);  // closed loop 2/(s+3)
+  EXPECT_EQ(r.hBeta, HBetaVerdict::NotChecked);
+}
+
+}  // namespace
+}  // namespace resetlab
