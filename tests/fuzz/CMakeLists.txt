@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# libFuzzer targets (configure with clang: cmake --preset fuzz). Each target links the core with
+# -fsanitize=fuzzer,address,undefined.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "RESETLAB_FUZZ needs clang (cmake --preset fuzz)")
+endif()
+target_compile_options(resetlab_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+target_link_options(resetlab_core INTERFACE -fsanitize=address,undefined)
+foreach(target fuzz_design_file)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE ResetLab::core resetlab_warnings)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()
