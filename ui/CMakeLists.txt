@@ -1,0 +1,16 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The Qt layer: figure builders (shared by the window and the report), the window, the headless
+# report and the OpenGL design landscape. Sources are picked up by glob.
+file(GLOB_RECURSE RESETLAB_UI_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+set(CMAKE_AUTOMOC ON)
+set(CMAKE_AUTORCC ON)
+add_library(resetlab_ui STATIC ${RESETLAB_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/resetlab.qrc)
+add_library(ResetLab::ui ALIAS resetlab_ui)
+target_include_directories(resetlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(resetlab_ui
+  PUBLIC ResetLab::core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::PrintSupport Qt6::OpenGL Qt6::OpenGLWidgets
+         Qt6::Svg QCustomPlotQt6::QCustomPlotQt6 PkgConfig::OSMesa
+  PRIVATE resetlab_warnings)
+target_compile_definitions(resetlab_ui PUBLIC QT_NO_CAST_FROM_ASCII QT_NO_FOREACH QT_NO_KEYWORDS
+  QT_NO_URL_CAST_FROM_STRING QT_NO_CAST_TO_ASCII)
