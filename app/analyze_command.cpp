@@ -71,7 +71,7 @@ void printHuman(const StudyResult& study, std::ostream& out) {
       continue;
     }
     out << "  " << c.spec.name << ": " << c.stability.reason << "\n";
-    if (c.timeDomainError) out << "  " << c.spec.name << ": " << *c.timeDomainError << "\n";
+    if (c.timeDomainError) out << "  " << *c.timeDomainError << "\n";
   }
   out << "\nThe stage is a fitted stand-in for the paper's (unpublished) model; see the report.\n";
 }
@@ -94,8 +94,9 @@ void addAnalyzeCommand(CLI::App& app, Action& action) {
       addTimeDomain(study);
       if (o->json) std::cout << analysisJson(study);
       else printHuman(study, std::cout);
+      // Exit 3 when any controller cannot be computed or its simulation diverged (all are still printed).
       bool anyFailed = false;
-      for (const ControllerResult& c : study.controllers) anyFailed = anyFailed || !c.ok();
+      for (const ControllerResult& c : study.controllers) anyFailed = anyFailed || !c.ok() || c.timeDomainError;
       return anyFailed ? kExitCannotCompute : kExitOk;
     };
   });

@@ -194,26 +194,38 @@ StabilityReport hBetaTest(const HBetaSystem& sys) {
   return r;
 }
 
+namespace {
+
+// The base linear closed loop of `loop` (unity negative feedback): stable or not, rightmost poles.
+StabilityReport baseLinearReport(const StateSpace& loop) {
+  StabilityReport r;
+  const Eigen::VectorXcd ev = poles(feedback(loop));
+  r.rightmostPoles = rightmost(ev);
+  r.baseLinearStable = ev.size() == 0 || ev(0).real() < 0.0;
+  r.hBeta = HBetaVerdict::NotChecked;
+  return r;
+}
+
+}  // namespace
+
 StabilityReport analyseStability(const Controller& controller, const TransferFunction& plant) {
   if (!controller.resetElement) {
-    StabilityReport r;
-    const StateSpace cl = feedback(ss(controller.linearPart * plant));
-    const Eigen::VectorXcd ev = poles(cl);
-    r.rightmostPoles = rightmost(ev);
-    r.baseLinearStable = ev.size() == 0 || ev(0).real() < 0.0;
-    r.hBeta = HBetaVerdict::NotChecked;
+    StabilityReport r = baseLinearReport(ss(controller.linearPart * plant));
     r.reason = r.baseLinearStable ? "linear controller: the closed loop is stable (no reset to certify)"
                                   : "linear controller: the closed loop is unstable, rightmost poles " +
                                         describePoles(r.rightmostPoles);
     return r;
   }
+  if (controller.resetElement->resetStateCount() == 0) {
+    StabilityReport r =
+        baseLinearReport(series(controller.resetElement->baseLinear(), ss(controller.linearPart * plant)));
+    r.reason = std::string("γ = 1: the element never resets, so the loop is its base linear loop, which is ") +
+               (r.baseLinearStable ? "stable" : "unstable (rightmost poles " + describePoles(r.rightmostPoles) + ")");
+    return r;
+  }
   if (controller.resetElement->resetStateCount() != 1 || controller.resetElement->order() != 1) {
-    StabilityReport r;
-    const StateSpace cl = feedback(ss(baseLinearTransferFunction(controller) * plant));
-    const Eigen::VectorXcd ev = poles(cl);
-    r.rightmostPoles = rightmost(ev);
-    r.baseLinearStable = ev.size() == 0 || ev(0).real() < 0.0;
-    r.hBeta = HBetaVerdict::NotChecked;
+    StabilityReport r =
+        baseLinearReport(series(controller.resetElement->baseLinear(), ss(controller.linearPart * plant)));
     r.reason = "more than one reset state: the H_β test covers one reset state";
     return r;
   }

@@ -75,3 +75,50 @@ TEST(HBeta, LinearControllerIsNotChecked) {
 
 }  // namespace
 }  // namespace resetlab
+
+namespace resetlab {
+namespace {
+
+TEST(HBeta, TwoResetStatesAreNotChecked) {
+  // Two GFOREs in parallel, both reset: H_β here covers one reset state, so "not checked";
+  // the base linear loop is still analysed: (1/(s+1) + 1/(s+2))·1/(s+1) in unity feedback.
+  Eigen::MatrixXd a(2, 2), b(2, 1), c(1, 2), d(1, 1), rho(2, 2);
+  a << -1.0, 0.0, 0.0, -2.0;
+  b << 1.0, 1.0;
+  c << 1.0, 1.0;
+  d << 0.0;
+  rho << 0.0, 0.0, 0.0, 0.0;
+  Controller ctl;
+  ctl.kind = ControllerKind::ResetPid;
+  ctl.resetElement = resetElement(a, b, c, d, rho);
+  ctl.linearPart = tf({1.0}, {1.0});
+  const StabilityReport r = analyseStability(ctl, tf({1.0}, {1.0, 1.0}));
+  EXPECT_EQ(r.hBeta, HBetaVerdict::NotChecked);
+  // Closed loop: (s+2)(s+1)² + (2s+3) = s³ + 4s² + 7s + 5 — Hurwitz (Routh: 4·7 > 5).
+  EXPECT_TRUE(r.baseLinearStable);
+}
+
+}  // namespace
+}  // namespace resetlab
+
+namespace resetlab {
+namespace {
+
+TEST(HBeta, GammaOneIsTheBaseLinearLoop) {
+  // γ = 1 never resets: no H_β question, the verdict is the base linear loop's. FORE 1/(s+1)
+  // with P = 1/(s+1): closed loop (s+1)² + 1, poles −1 ± j.
+  Controller c;
+  c.kind = ControllerKind::ResetPid;
+  c.resetElement = gfore(1.0, 1.0);
+  c.linearPart = tf({1.0}, {1.0});
+  const StabilityReport r = analyseStability(c, tf({1.0}, {1.0, 1.0}));
+  EXPECT_EQ(r.hBeta, HBetaVerdict::NotChecked);
+  EXPECT_TRUE(r.baseLinearStable);
+  ASSERT_EQ(r.rightmostPoles.size(), 2u);
+  EXPECT_NEAR(r.rightmostPoles[0].real(), -1.0, 1e-12);
+  EXPECT_NEAR(std::abs(r.rightmostPoles[0].imag()), 1.0, 1e-12);
+  EXPECT_NE(r.reason.find("γ = 1"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace resetlab
