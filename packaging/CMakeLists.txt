@@ -128,7 +128,8 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION TRUE)
 # Loaded at run time, so dpkg-shlibdeps cannot see them: the Qt window system plugins (xcb,
 # wayland), the Mesa drivers for on-screen OpenGL, and the fonts the reports are set in.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins")
+# libosmesa6 is opened at run time (dlopen), so dpkg-shlibdeps cannot see it.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libosmesa6")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, fonts-dejavu-core")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
 "ResetLab designs and tunes reset controllers for precision motion. It places

@@ -10,7 +10,12 @@ add_library(ResetLab::ui ALIAS resetlab_ui)
 target_include_directories(resetlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(resetlab_ui
   PUBLIC ResetLab::core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::PrintSupport Qt6::OpenGL Qt6::OpenGLWidgets
-         Qt6::Svg QCustomPlotQt6::QCustomPlotQt6 PkgConfig::OSMesa
-  PRIVATE resetlab_warnings)
+         Qt6::Svg QCustomPlotQt6::QCustomPlotQt6
+  PRIVATE resetlab_warnings ${CMAKE_DL_LIBS})
+# OSMesa is loaded at run time (dlopen) by the off-screen landscape renderer: only its headers
+# are needed here.
+target_include_directories(resetlab_ui PRIVATE ${OSMesa_INCLUDE_DIRS})
+string(REGEX MATCH "^[0-9]+" RESETLAB_OSMESA_MAJOR "${OSMesa_VERSION}")
+target_compile_definitions(resetlab_ui PRIVATE RESETLAB_OSMESA_SONAME="libOSMesa.so.${RESETLAB_OSMESA_MAJOR}")
 target_compile_definitions(resetlab_ui PUBLIC QT_NO_CAST_FROM_ASCII QT_NO_FOREACH QT_NO_KEYWORDS
   QT_NO_URL_CAST_FROM_STRING QT_NO_CAST_TO_ASCII)

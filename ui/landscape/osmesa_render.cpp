@@ -14,6 +14,8 @@
 // After the Qt headers: osmesa.h pulls in the system GL headers.
 #include <GL/osmesa.h>
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstring>
 #include <exception>
@@ -31,7 +33,48 @@ std::mutex& osmesaMutex() {
   return mutex;
 }
 
-gl::Proc osmesaLoader(const char* name) { return OSMesaGetProcAddress(name); }
+// libOSMesa is opened on first use rather than linked: it pulls in LLVM, whose start-up cost
+// (tens of milliseconds) every run of the program would otherwise pay, report or not.
+struct OsmesaLibrary {
+  decltype(&::OSMesaCreateContextExt) createContextExt = nullptr;
+  decltype(&::OSMesaMakeCurrent) makeCurrent = nullptr;
+  decltype(&::OSMesaDestroyContext) destroyContext = nullptr;
+  decltype(&::OSMesaGetProcAddress) getProcAddress = nullptr;
+  std::string error;
+
+  bool ok() const { return error.empty(); }
+};
+
+template <typename F>
+F symbol(void* handle, const char* name, std::string& error) {
+  void* address = dlsym(handle, name);
+  if (address == nullptr && error.empty()) error = std::string("libOSMesa has no symbol ") + name;
+  F f = nullptr;
+  static_assert(sizeof f == sizeof address);
+  std::memcpy(&f, &address, sizeof f);  // POSIX guarantees object and function pointers convert
+  return f;
+}
+
+const OsmesaLibrary& osmesa() {
+  static const OsmesaLibrary library = [] {
+    OsmesaLibrary lib;
+    void* handle = dlopen(RESETLAB_OSMESA_SONAME, RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) handle = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
+    if (handle == nullptr) {
+      const char* why = dlerror();
+      lib.error = std::string("cannot load " RESETLAB_OSMESA_SONAME " (install libosmesa6): ") + (why ? why : "");
+      return lib;
+    }
+    lib.createContextExt = symbol<decltype(lib.createContextExt)>(handle, "OSMesaCreateContextExt", lib.error);
+    lib.makeCurrent = symbol<decltype(lib.makeCurrent)>(handle, "OSMesaMakeCurrent", lib.error);
+    lib.destroyContext = symbol<decltype(lib.destroyContext)>(handle, "OSMesaDestroyContext", lib.error);
+    lib.getProcAddress = symbol<decltype(lib.getProcAddress)>(handle, "OSMesaGetProcAddress", lib.error);
+    return lib;  // the handle stays open for the life of the process
+  }();
+  return library;
+}
+
+gl::Proc osmesaLoader(const char* name) { return osmesa().getProcAddress(name); }
 
 // Releases the Qt context current on this thread, if any, and makes it current again on exit.
 class QtContextPause {
@@ -60,12 +103,16 @@ class OsmesaSession {
 public:
   OsmesaSession(int width, int height)
       : buffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4U) {
-    context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+    if (!osmesa().ok()) {
+      error_ = osmesa().error;
+      return;
+    }
+    context_ = osmesa().createContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     if (context_ == nullptr) {
       error_ = "OSMesa could not create an RGBA context with a 24-bit depth buffer";
       return;
     }
-    if (OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height) == 0) {
+    if (osmesa().makeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height) == 0) {
       error_ = "OSMesa could not make its context current";
       return;
     }
@@ -73,10 +120,10 @@ public:
   }
   ~OsmesaSession() {
     if (current_) {
-      OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+      osmesa().makeCurrent(nullptr, nullptr, 0, 0, 0);
     }
     if (context_ != nullptr) {
-      OSMesaDestroyContext(context_);
+      osmesa().destroyContext(context_);
     }
   }
   OsmesaSession(const OsmesaSession&) = delete;
