@@ -1,0 +1,312 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The figure builders on the offscreen platform: every window figure and every paper figure
+// builds, draws only finite data, uses log frequency axes and the controllers' colours, and the
+// plotted values agree with hand-written closed forms of the paper's equations.
+#include <QRegularExpression>
+#include <QtTest>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <set>
+
+#include "figures/figures.hpp"
+#include "figures/paper_figures.hpp"
+#include "figures/plot_style.hpp"
+#include "resetlab/time_domain.hpp"
+
+using namespace resetlab;
+using namespace resetlab::ui;
+
+namespace {
+
+using cd = std::complex<double>;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kPiValue = std::numbers::pi;
+
+// Every point of every graph is finite.
+bool allFinite(const QCustomPlot& plot) {
+  for (int i = 0; i < plot.graphCount(); ++i)
+    for (auto it = plot.graph(i)->data()->constBegin(); it != plot.graph(i)->data()->constEnd(); ++it)
+      if (!std::isfinite(it->key) || !std::isfinite(it->value)) return false;
+  return true;
+}
+
+int pointCount(const QCustomPlot& plot) {
+  int n = 0;
+  for (int i = 0; i < plot.graphCount(); ++i) n += plot.graph(i)->data()->size();
+  return n;
+}
+
+const QCPGraph* graphNamed(const QCustomPlot& plot, const QString& prefix) {
+  for (int i = 0; i < plot.graphCount(); ++i)
+    if (plot.graph(i)->name().startsWith(prefix)) return plot.graph(i);
+  return nullptr;
+}
+
+bool hasText(const QCustomPlot& plot, const QString& needle) {
+  for (int i = 0; i < plot.itemCount(); ++i)
+    if (auto* t = qobject_cast<QCPItemText*>(plot.item(i)); t && t->text().contains(needle)) return true;
+  return false;
+}
+
+// Paper eq. pid1 and the mass-spring-damper written out by hand: L(jω) = C(jω)·P(jω).
+cd pidLoop(const PidParameters& p, const MassSpringDamper& m, double w) {
+  const cd s(0.0, w);
+  const cd c = p.kp * (1.0 + p.integratorCorner / s) * (s / p.derivativeCorner + 1.0) / (s / p.tamingCorner + 1.0) /
+               (s / p.lowPassCorner + 1.0);
+  return c / (m.mass * s * s + m.damping * s + m.stiffness);
+}
+
+}  // namespace
+
+class FiguresTest : public QObject {
+  Q_OBJECT
+
+private Q_SLOTS:
+  void initTestCase();
+  void everyWindowFigureBuildsWithFiniteData();
+  void identifiedPointsAreMarkers();
+  void frequencyAxesAreLogarithmicInHz();
+  void controllersKeepTheirColours();
+  void openLoopMagnitudeMatchesTheHandWrittenLoop();
+  void shownFilterDrawsOnlyTheChosenControllers();
+  void failedControllerIsExplainedInThePlot();
+  void noStudyGivesAMessage();
+  void paperFiguresAreTheListedOnes();
+  void paperFigureTwoFollowsTheClosedForm();
+  void paperCaptionsNameThePaperAndResetLab();
+  void hoverTextDescribesTheNearestPoint();
+  void numberFormatting();
+
+private:
+  StudyResult study_;
+  FigureData data_;
+};
+
+void FiguresTest::initTestCase() {
+  study_ = tuneAndAnalyse(paperDesign());
+  data_.study = &study_;
+  const std::size_t firstMoveEnd = trackingReference(study_.design).firstMoveEnd;
+  for (ControllerResult& c : study_.controllers) {
+    QVERIFY(c.ok());
+    data_.tracking[c.spec.name] = simulateTracking(study_, c);
+    data_.noise[c.spec.name] = simulateNoise(study_, c);
+    // The summaries the captions quote, as the report and the window fill them.
+    c.tracking = trackingError(data_.tracking[c.spec.name], firstMoveEnd);
+    c.noise = settledError(data_.noise[c.spec.name], study_.design.scenario.noise.window);
+    const IdentificationResult id = identify(study_, c);
+    IdentifiedPoints& p = data_.identified[c.spec.name];
+    for (std::size_t k = 0; k < id.omega.size(); ++k) {
+      p.hz.push_back(id.omega[k] / kTwoPi);
+      p.sensitivity.push_back(id.sensitivity[k]);
+      p.complementary.push_back(id.complementary[k]);
+    }
+  }
+}
+
+void FiguresTest::everyWindowFigureBuildsWithFiniteData() {
+  QCustomPlot plot;
+  for (FigureKind kind : kAllFigures) {
+    buildFigure(kind, plot, data_);
+    QVERIFY2(plot.graphCount() > 0, qPrintable(figureTitle(kind)));
+    QVERIFY2(pointCount(plot) > 100, qPrintable(figureTitle(kind)));
+    QVERIFY2(allFinite(plot), qPrintable(figureTitle(kind)));
+    QVERIFY(!figureFileStem(kind).isEmpty());
+    // Every figure says what its axes are.
+    for (QCPAxisRect* r : plot.axisRects()) QVERIFY(!r->axis(QCPAxis::atLeft)->label().isEmpty());
+    // Rebuilding into the same plot replaces, it does not accumulate.
+    const int graphs = plot.graphCount();
+    buildFigure(kind, plot, data_);
+    QCOMPARE(plot.graphCount(), graphs);
+  }
+}
+
+void FiguresTest::identifiedPointsAreMarkers() {
+  QCustomPlot plot;
+  buildSensitivity(plot, data_);
+  int markerGraphs = 0;
+  for (int i = 0; i < plot.graphCount(); ++i) {
+    const QCPGraph* g = plot.graph(i);
+    if (!g->name().endsWith(QStringLiteral(" identified"))) continue;
+    QCOMPARE(g->lineStyle(), QCPGraph::lsNone);
+    QCOMPARE(g->data()->size(), 40);  // the design's 40 points, none diverged
+    ++markerGraphs;
+  }
+  QCOMPARE(markerGraphs, 6);  // S and T of three controllers
+}
+
+void FiguresTest::frequencyAxesAreLogarithmicInHz() {
+  QCustomPlot plot;
+  for (FigureKind kind : {FigureKind::OpenLoopBode, FigureKind::Sensitivity, FigureKind::ResetElementDf}) {
+    buildFigure(kind, plot, data_);
+    for (QCPAxisRect* r : plot.axisRects()) {
+      QCPAxis* x = r->axis(QCPAxis::atBottom);
+      QCOMPARE(x->scaleType(), QCPAxis::stLogarithmic);
+      QVERIFY(std::abs(x->range().lower / 1.0 - 1.0) < 1e-6);
+      QVERIFY(std::abs(x->range().upper / 1.0e4 - 1.0) < 1e-6);  // f_s/2 of the 20 kHz design
+    }
+    QCOMPARE(plot.axisRects().back()->axis(QCPAxis::atBottom)->label(), QStringLiteral("Frequency [Hz]"));
+  }
+}
+
+void FiguresTest::controllersKeepTheirColours() {
+  const QColor pid = controllerColor("pid", 5), a = controllerColor("reset_a", 0), b = controllerColor("reset_b", 0);
+  QVERIFY(pid != a && a != b && pid != b);
+  QVERIFY(a.blue() > a.red());    // Reset PID A is blue
+  QVERIFY(b.red() > b.blue());    // Reset PID B is red-orange
+  QVERIFY(pid.saturation() < 30);  // the PID is grey
+  QCustomPlot plot;
+  for (FigureKind kind : {FigureKind::OpenLoopBode, FigureKind::Sensitivity, FigureKind::Tracking}) {
+    buildFigure(kind, plot, data_);
+    QCOMPARE(graphNamed(plot, QStringLiteral("PID"))->pen().color(), pid);
+    QCOMPARE(graphNamed(plot, QStringLiteral("Reset PID A"))->pen().color(), a);
+    QCOMPARE(graphNamed(plot, QStringLiteral("Reset PID B"))->pen().color(), b);
+  }
+}
+
+void FiguresTest::openLoopMagnitudeMatchesTheHandWrittenLoop() {
+  QCustomPlot plot;
+  buildOpenLoopBode(plot, data_);
+  const ControllerResult* pid = study_.find("pid");
+  const QCPGraph* g = graphNamed(plot, QStringLiteral("PID"));
+  QVERIFY(g && pid && pid->pid);
+  int checked = 0;
+  for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
+    const double expected = 20.0 * std::log10(std::abs(pidLoop(*pid->pid, study_.design.plant, kTwoPi * it->key)));
+    QVERIFY2(std::abs(it->value - expected) < 1e-9, qPrintable(QString::number(it->key)));
+    ++checked;
+  }
+  QVERIFY(checked > 100);
+  // At the design crossover the loop gain is 0 dB (the tuning rule |L(jω_c)| = 1).
+  QVERIFY(std::abs(20.0 * std::log10(std::abs(pidLoop(*pid->pid, study_.design.plant, kTwoPi * 150.0)))) < 1e-9);
+}
+
+void FiguresTest::shownFilterDrawsOnlyTheChosenControllers() {
+  FigureData only = data_;
+  only.shown = {"pid"};
+  QCustomPlot plot;
+  buildTracking(plot, only);
+  QVERIFY(graphNamed(plot, QStringLiteral("PID")));
+  QVERIFY(!graphNamed(plot, QStringLiteral("Reset PID A")));
+  QVERIFY(!graphNamed(plot, QStringLiteral("Reset PID B")));
+}
+
+void FiguresTest::failedControllerIsExplainedInThePlot() {
+  Design d = paperDesign();
+  for (ControllerSpec& c : d.controllers)
+    if (c.name == "reset_b") c.phaseMarginDeg = 89.0;  // beyond what γ ∈ (−1, 1) can reach
+  StudyResult s = tuneAndAnalyse(d);
+  QVERIFY(!s.find("reset_b")->ok());
+  FigureData fd;
+  fd.study = &s;
+  QCustomPlot plot;
+  for (FigureKind kind : kAllFigures) {
+    buildFigure(kind, plot, fd);
+    QVERIFY2(hasText(plot, QStringLiteral("could not be computed")), qPrintable(figureTitle(kind)));
+    QVERIFY(allFinite(plot));
+  }
+}
+
+void FiguresTest::noStudyGivesAMessage() {
+  QCustomPlot plot;
+  FigureData empty;
+  for (FigureKind kind : kAllFigures) {
+    buildFigure(kind, plot, empty);
+    QCOMPARE(plot.graphCount(), 0);
+    QVERIFY(hasText(plot, QStringLiteral("No design")));
+  }
+}
+
+void FiguresTest::paperFiguresAreTheListedOnes() {
+  const std::vector<PaperFigure> figures = paperFigures(data_);
+  const QStringList expected = {QStringLiteral("Fig. 2"),  QStringLiteral("Fig. 3"),   QStringLiteral("Fig. 4"),
+                                QStringLiteral("Fig. 5a"), QStringLiteral("Fig. 5b"),  QStringLiteral("Fig. 6a"),
+                                QStringLiteral("Fig. 6b"), QStringLiteral("Fig. 7a"),  QStringLiteral("Fig. 7b"),
+                                QStringLiteral("Fig. 8b"), QStringLiteral("Fig. 9a"),  QStringLiteral("Fig. 9b"),
+                                QStringLiteral("Fig. 10a"), QStringLiteral("Fig. 10b"), QStringLiteral("Fig. 12a"),
+                                QStringLiteral("Fig. 12b"), QStringLiteral("Fig. 13a"), QStringLiteral("Fig. 13b")};
+  QCOMPARE(static_cast<qsizetype>(figures.size()), expected.size());
+  std::set<QString> stems;
+  QCustomPlot plot;
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    QCOMPARE(figures[i].id, expected[static_cast<qsizetype>(i)]);
+    QVERIFY(stems.insert(figures[i].fileStem).second);
+    QVERIFY(figures[i].build);
+    figures[i].build(plot);
+    QVERIFY2(plot.graphCount() > 0, qPrintable(figures[i].id));
+    QVERIFY2(allFinite(plot), qPrintable(figures[i].id));
+    QVERIFY2(!figures[i].claims.empty(), qPrintable(figures[i].id));
+  }
+  // Without the identification, Figs. 12 and 13 still draw the DF and say what is missing.
+  FigureData noId = data_;
+  noId.identified.clear();
+  for (const PaperFigure& f : paperFigures(noId)) {
+    if (!f.id.startsWith(QStringLiteral("Fig. 12")) && !f.id.startsWith(QStringLiteral("Fig. 13"))) continue;
+    f.build(plot);
+    QVERIFY(plot.graphCount() > 0);
+    QVERIFY(f.claims.front().verdict == ClaimVerdict::NotAvailable);
+  }
+}
+
+void FiguresTest::paperFigureTwoFollowsTheClosedForm() {
+  const std::vector<PaperFigure> figures = paperFigures(data_);
+  QCustomPlot plot;
+  figures.front().build(plot);
+  const QCPGraph* line = graphNamed(plot, QStringLiteral("closed form"));
+  const QCPGraph* df = graphNamed(plot, QStringLiteral("DF of the GFORE"));
+  QVERIFY(line && df);
+  auto closedForm = [](double g) { return -90.0 + std::atan(4.0 * (1.0 - g) / (kPiValue * (1.0 + g))) * 180.0 / kPiValue; };
+  for (auto it = df->data()->constBegin(); it != df->data()->constEnd(); ++it)
+    QVERIFY2(std::abs(it->value - closedForm(it->key)) < 1e-3, qPrintable(QString::number(it->key)));
+  // DESIGN §3.4 table: γ = 0.5 → −67.00°, γ = −0.5 → −14.67°.
+  for (auto it = df->data()->constBegin(); it != df->data()->constEnd(); ++it) {
+    if (std::abs(it->key - 0.5) < 1e-12) QVERIFY(std::abs(it->value + 67.00) < 0.01);
+    if (std::abs(it->key + 0.5) < 1e-12) QVERIFY(std::abs(it->value + 14.67) < 0.01);
+  }
+}
+
+void FiguresTest::paperCaptionsNameThePaperAndResetLab() {
+  for (const PaperFigure& f : paperFigures(data_)) {
+    QVERIFY2(f.caption.contains(QStringLiteral("Paper:")) || f.caption.contains(QStringLiteral("cannot be regenerated")),
+             qPrintable(f.id));
+    QVERIFY2(f.caption.contains(QStringLiteral("ResetLab:")) || f.caption.contains(QStringLiteral("cannot be regenerated")),
+             qPrintable(f.id));
+    QVERIFY2(!f.caption.contains(QRegularExpression(QStringLiteral("\\b(nan|inf)\\b"), QRegularExpression::CaseInsensitiveOption)),
+             qPrintable(f.caption));
+  }
+  // The cutoff ratio is not called β (DESIGN §5).
+  for (const PaperFigure& f : paperFigures(data_))
+    if (f.id == QStringLiteral("Fig. 4")) QVERIFY(f.caption.contains(QStringLiteral("cutoff ratio")));
+  // The erratum of the text (34 %) against Table 1 (44 %) is stated where the paper makes the claim.
+  bool erratum = false;
+  for (const PaperClaim& c : paperTableClaims(data_)) erratum = erratum || c.computed.contains(QStringLiteral("44.3"));
+  QVERIFY(erratum);
+}
+
+void FiguresTest::hoverTextDescribesTheNearestPoint() {
+  QCustomPlot plot;
+  plot.resize(800, 600);
+  buildOpenLoopBode(plot, data_);
+  plot.replot();
+  const QCPGraph* g = graphNamed(plot, QStringLiteral("PID"));
+  const auto it = g->data()->constBegin() + g->data()->size() / 2;
+  const QPointF pixel(g->keyAxis()->coordToPixel(it->key), g->valueAxis()->coordToPixel(it->value));
+  const QString text = nearestPointText(plot, pixel);
+  QVERIFY2(text.contains(QStringLiteral("Hz")) && text.contains(QStringLiteral("dB")), qPrintable(text));
+  QVERIFY(nearestPointText(plot, QPointF(-100, -100)).isEmpty());
+}
+
+void FiguresTest::numberFormatting() {
+  QCOMPARE(formatNumber(-1.5, 1), QStringLiteral("−1.5"));
+  QCOMPARE(formatNumber(-0.001, 1), QStringLiteral("0.0"));
+  QCOMPARE(formatNumber(std::nan(""), 1), QStringLiteral("n/a"));
+  QCOMPARE(formatScientific(9.24e5, 3), QStringLiteral("9.24·10⁵"));
+  QCOMPARE(formatScientific(150.0, 3), QStringLiteral("150"));
+  const std::vector<double> g = hzGrid(1.0, 1e4, 5);
+  QCOMPARE(g.front(), 1.0);
+  QVERIFY(std::abs(g.back() - 1e4) < 1e-9);
+  QVERIFY(std::abs(g[1] - 10.0) < 1e-12);
+}
+
+QTEST_MAIN(FiguresTest)
+#include "figures_test.moc"

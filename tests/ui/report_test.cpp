@@ -1,0 +1,421 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The headless report on the offscreen platform: PDF, PNG and folder outputs, atomic writes, the
+// paper reproduction, the golden metrics of the paper design, and the design landscape sweep
+// checked against a hand-written describing-function loop.
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <set>
+
+#include "report/report.hpp"
+#include "resetlab/design_io.hpp"
+#include "resetlab/design_landscape.hpp"
+#include "resetlab/errors.hpp"
+#include "resetlab/study.hpp"
+
+using namespace resetlab;
+using namespace resetlab::ui;
+
+namespace {
+
+using cd = std::complex<double>;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kPiValue = std::numbers::pi;
+
+QString goldenDir() {
+  const QByteArray root = qgetenv("RESETLAB_SOURCE_DIR");
+  if (root.isEmpty()) return QStringLiteral(QT_TESTCASE_SOURCEDIR "/../data/golden");
+  return QString::fromLocal8Bit(root) + QStringLiteral("/tests/data/golden");
+}
+
+std::filesystem::path fsPath(const QString& s) { return std::filesystem::path(s.toStdString()); }
+
+QString tool(const char* name) { return QStandardPaths::findExecutable(QString::fromLatin1(name)); }
+
+// Text of a PDF (pdftotext), or a null string if the tool is missing.
+QString pdfText(const QString& pdf) {
+  const QString exe = tool("pdftotext");
+  if (exe.isEmpty()) return {};
+  QProcess p;
+  p.start(exe, {QStringLiteral("-enc"), QStringLiteral("UTF-8"), pdf, QStringLiteral("-")});
+  if (!p.waitForFinished(60000)) return {};
+  return QString::fromUtf8(p.readAllStandardOutput()).simplified();  // line breaks fall anywhere
+}
+
+// Page count from pdfinfo, or −1 if the tool is missing.
+int pdfPages(const QString& pdf) {
+  const QString exe = tool("pdfinfo");
+  if (exe.isEmpty()) return -1;
+  QProcess p;
+  p.start(exe, {pdf});
+  if (!p.waitForFinished(60000)) return -1;
+  for (const QString& line : QString::fromUtf8(p.readAllStandardOutput()).split(QLatin1Char('\n')))
+    if (line.startsWith(QStringLiteral("Pages:"))) return line.mid(6).trimmed().toInt();
+  return -1;
+}
+
+bool isPdf(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return false;
+  const QByteArray all = f.readAll();
+  return all.startsWith("%PDF-") && all.trimmed().endsWith("%%EOF");
+}
+
+// Share of pixels that are not (near) white.
+double inkFraction(const QImage& image) {
+  if (image.isNull()) return 0.0;
+  const QImage img = image.convertToFormat(QImage::Format_RGB32);
+  qint64 ink = 0;
+  for (int y = 0; y < img.height(); y += 2)
+    for (int x = 0; x < img.width(); x += 2) {
+      const QRgb c = img.pixel(x, y);
+      if (qRed(c) < 235 || qGreen(c) < 235 || qBlue(c) < 235) ++ink;
+    }
+  return static_cast<double>(ink) / (static_cast<double>(img.width() / 2) * (img.height() / 2));
+}
+
+// The loop of a Reset PID written out by hand (paper eq. rpid1 and DESIGN §3.2 closed form):
+// L = Kp·H₁(ω)·(1 + ω_i/s)(1 + s/ω_d)/(s/ω_l + 1)·P(s), H₁ = ω_r/(s + ω_r)·(1 + jΘ),
+// Θ = (2ω²/π)(1 − γ)(1 + e)/((1 + γe)(ω² + ω_r²)), e = exp(−πω_r/ω), ω_r = αω_d.
+cd resetLoopUnitGain(double w, double wc, double gamma, double alpha, const MassSpringDamper& m) {
+  const double wi = wc / 10.0, wd = wc / 5.0, wl = 7.0 * wc, wr = alpha * wd;
+  const double e = std::exp(-kPiValue * wr / w);
+  const double theta = (2.0 * w * w / kPiValue) * (1.0 - gamma) * (1.0 + e) / ((1.0 + gamma * e) * (w * w + wr * wr));
+  const cd s(0.0, w);
+  const cd h1 = wr / (s + wr) * cd(1.0, theta);
+  return h1 * (1.0 + wi / s) * (1.0 + s / wd) / (s / wl + 1.0) / (m.mass * s * s + m.damping * s + m.stiffness);
+}
+
+}  // namespace
+
+class ReportTest : public QObject {
+  Q_OBJECT
+
+private Q_SLOTS:
+  void initTestCase();
+  void sha256KnownVectors();
+  void goldenMetricsOfThePaperDesign();
+  void pdfReport();
+  void paperReportHasEveryFigure();
+  void pngReportIsTheSummaryPage();
+  void folderReportHasOnePngPerFigure();
+  void writesAtomically();
+  void badOutputIsAnInputError();
+  void controllerThatCannotBeComputedIsReported();
+  void landscapeMatchesTheHandWrittenLoop();
+  void landscapeTrackingAndCache();
+  void landscapeCancelProgressAndBadInput();
+
+private:
+  QTemporaryDir dir_;
+  ReportSource source_;
+  int plainPages_ = 0;
+};
+
+void ReportTest::initTestCase() {
+  QVERIFY(dir_.isValid());
+  source_ = reportSourceFromFile(fsPath(goldenDir() + QStringLiteral("/paper_design.json")));
+  ReportOptions o;
+  o.date = QDateTime(QDate(2024, 1, 2), QTime(3, 4, 5), Qt::UTC);
+  const ReportResult r = writeReport(source_, fsPath(dir_.filePath(QStringLiteral("plain.pdf"))), o);
+  plainPages_ = r.pages;
+}
+
+void ReportTest::sha256KnownVectors() {
+  // FIPS 180-2 examples.
+  QCOMPARE(QString::fromStdString(sha256Hex("")),
+           QStringLiteral("e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"));
+  QCOMPARE(QString::fromStdString(sha256Hex("abc")),
+           QStringLiteral("ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"));
+}
+
+void ReportTest::goldenMetricsOfThePaperDesign() {
+  QFile f(goldenDir() + QStringLiteral("/paper_design.expected.json"));
+  QVERIFY(f.open(QIODevice::ReadOnly));
+  const QJsonObject golden = QJsonDocument::fromJson(f.readAll()).object();
+  const QJsonObject tol = golden[QStringLiteral("tolerances")].toObject();
+  const StudyResult study = tuneAndAnalyse(source_.design);
+
+  const QJsonObject plant = golden[QStringLiteral("plant")].toObject();
+  const double fn = study.design.plant.naturalFrequency() / (kTwoPi);
+  QVERIFY(std::abs(fn / plant[QStringLiteral("resonance_hz")].toDouble() - 1.0) <
+          plant[QStringLiteral("resonance_rel_tol")].toDouble());
+  QVERIFY(std::abs(study.design.plant.dampingRatio() - plant[QStringLiteral("damping_ratio")].toDouble()) <
+          plant[QStringLiteral("damping_ratio_abs_tol")].toDouble());
+
+  const QJsonObject controllers = golden[QStringLiteral("controllers")].toObject();
+  QCOMPARE(static_cast<std::size_t>(controllers.size()), study.controllers.size());
+  for (auto it = controllers.begin(); it != controllers.end(); ++it) {
+    const QJsonObject e = it.value().toObject();
+    const ControllerResult* c = study.find(it.key().toStdString());
+    QVERIFY2(c && c->ok(), qPrintable(it.key()));
+    QVERIFY(c->metrics.crossover && c->metrics.phaseMarginDeg);
+    const double fc = *c->metrics.crossover / (kTwoPi);
+    QVERIFY2(std::abs(fc / e[QStringLiteral("crossover_hz")].toDouble() - 1.0) < tol[QStringLiteral("crossover_rel")].toDouble(),
+             qPrintable(it.key()));
+    QVERIFY2(std::abs(*c->metrics.phaseMarginDeg - e[QStringLiteral("phase_margin_deg")].toDouble()) <
+                 tol[QStringLiteral("phase_margin_deg")].toDouble(),
+             qPrintable(it.key()));
+    if (e.contains(QStringLiteral("kp")))
+      QVERIFY2(std::abs(c->kp / e[QStringLiteral("kp")].toDouble() - 1.0) < tol[QStringLiteral("kp_rel")].toDouble(),
+               qPrintable(QStringLiteral("%1: Kp %2").arg(it.key()).arg(c->kp)));
+    QCOMPARE(c->stability.baseLinearStable, e[QStringLiteral("base_linear_stable")].toBool());
+    QCOMPARE(QString::fromLatin1(toString(c->stability.hBeta)), e[QStringLiteral("h_beta")].toString());
+    if (e.contains(QStringLiteral("rightmost_pole"))) {
+      const QJsonArray p = e[QStringLiteral("rightmost_pole")].toArray();
+      const cd expected(p[0].toDouble(), p[1].toDouble());
+      QVERIFY(!c->stability.rightmostPoles.empty());
+      const cd got(c->stability.rightmostPoles.front().real(), std::abs(c->stability.rightmostPoles.front().imag()));
+      QVERIFY2(std::abs(got - expected) / std::abs(expected) < tol[QStringLiteral("pole_rel")].toDouble(),
+               qPrintable(QStringLiteral("%1 %2j").arg(got.real()).arg(got.imag())));
+    }
+  }
+}
+
+void ReportTest::pdfReport() {
+  const QString path = dir_.filePath(QStringLiteral("plain.pdf"));
+  QVERIFY(isPdf(path));
+  QVERIFY(plainPages_ >= 4);  // summary, five figures, the landscape
+  const int pages = pdfPages(path);
+  if (pages < 0) QSKIP("pdfinfo is not installed");
+  QCOMPARE(pages, plainPages_);
+  const QString text = pdfText(path);
+  QVERIFY(text.contains(QStringLiteral("fitted stand-in")));
+  QVERIFY(text.contains(QStringLiteral("cannot certify")));
+  QVERIFY(text.contains(QStringLiteral("ResetLab " RESETLAB_VERSION)));
+  QVERIFY(text.contains(QString::fromStdString(sha256Hex(source_.text))));
+  QVERIFY(text.contains(QStringLiteral("2024-01-02T03:04:05")));
+  QVERIFY(text.contains(QStringLiteral("page 1 of %1").arg(pages)));
+  QVERIFY(text.contains(QStringLiteral("page %1 of %1").arg(pages)));
+  for (int i = 1; i <= 7; ++i) QVERIFY2(text.contains(QStringLiteral("Figure %1.").arg(i)), qPrintable(QString::number(i)));
+  QVERIFY(!text.contains(QStringLiteral("Paper Fig.")));
+}
+
+void ReportTest::paperReportHasEveryFigure() {
+  const QString path = dir_.filePath(QStringLiteral("paper.pdf"));
+  ReportOptions o;
+  o.paper = true;
+  const ReportResult r = writeReport(source_, fsPath(path), o);
+  QVERIFY(isPdf(path));
+  // 18 more figures, at most two to a page.
+  QVERIFY2(r.pages >= plainPages_ + 9, qPrintable(QStringLiteral("%1 vs %2").arg(r.pages).arg(plainPages_)));
+  const int pages = pdfPages(path);
+  if (pages < 0) QSKIP("pdfinfo is not installed");
+  QCOMPARE(pages, r.pages);
+  const QString text = pdfText(path);
+  for (const char* id : {"2", "3", "4", "5a", "5b", "6a", "6b", "7a", "7b", "8b", "9a", "9b", "10a", "10b", "12a", "12b",
+                         "13a", "13b"})
+    QVERIFY2(text.contains(QStringLiteral("Paper Fig. %1.").arg(QLatin1String(id))), id);
+  QVERIFY(text.contains(QStringLiteral("Table 1 of the paper")));
+  QVERIFY(text.contains(QStringLiteral("41.48")));  // the paper's PID RMS error next to ResetLab's
+  QVERIFY(text.contains(QStringLiteral("not available")));  // the measured FRF of Fig. 8b
+}
+
+void ReportTest::pngReportIsTheSummaryPage() {
+  const QString path = dir_.filePath(QStringLiteral("summary.png"));
+  const ReportResult r = writeReport(source_, fsPath(path), {});
+  QCOMPARE(r.files.size(), std::size_t{1});
+  QImage img(path);
+  QVERIFY(!img.isNull());
+  // A4 (210 × 297 mm) at 96 dpi, twice.
+  QCOMPARE(img.width(), static_cast<int>(std::lround(210.0 / 25.4 * 96.0 * 2.0)));
+  QCOMPARE(img.height(), static_cast<int>(std::lround(297.0 / 25.4 * 96.0 * 2.0)));
+  QVERIFY(inkFraction(img) > 0.02);
+}
+
+void ReportTest::folderReportHasOnePngPerFigure() {
+  const QString folder = dir_.filePath(QStringLiteral("out/nested"));
+  const ReportResult r = writeReport(source_, fsPath(folder), {});
+  const std::set<QString> expected = {QStringLiteral("open_loop_bode.png"),
+                                      QStringLiteral("sensitivity.png"),
+                                      QStringLiteral("tracking.png"),
+                                      QStringLiteral("noise.png"),
+                                      QStringLiteral("reset_element_df.png"),
+                                      QStringLiteral("landscape_reset_a_phase_margin.png"),
+                                      QStringLiteral("landscape_reset_a_tracking_rms.png"),
+                                      QStringLiteral("report.pdf")};
+  const QStringList entries = QDir(folder).entryList(QDir::Files | QDir::Hidden);
+  QCOMPARE(std::set<QString>(entries.begin(), entries.end()), expected);  // no temporary files left
+  QCOMPARE(r.files.size(), expected.size());
+  for (const QString& name : entries) {
+    if (!name.endsWith(QStringLiteral(".png"))) continue;
+    const QImage img(QDir(folder).filePath(name));
+    QVERIFY2(!img.isNull() && img.width() > 600, qPrintable(name));
+    QVERIFY2(inkFraction(img) > 0.02, qPrintable(name));
+  }
+  QVERIFY(isPdf(QDir(folder).filePath(QStringLiteral("report.pdf"))));
+}
+
+void ReportTest::writesAtomically() {
+  const QString path = dir_.filePath(QStringLiteral("atomic/report.pdf"));
+  QVERIFY(QDir().mkpath(QFileInfo(path).path()));
+  {
+    QFile old(path);
+    QVERIFY(old.open(QIODevice::WriteOnly));
+    old.write("previous report");
+  }
+  ReportOptions o;
+  o.landscape = false;
+  writeReport(source_, fsPath(path), o);
+  QVERIFY(isPdf(path));
+  QCOMPARE(QDir(QFileInfo(path).path()).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("report.pdf")});
+}
+
+void ReportTest::badOutputIsAnInputError() {
+  const QString missing = dir_.filePath(QStringLiteral("no/such/folder/r.pdf"));
+  QVERIFY_THROWS_EXCEPTION(InputError, writeReport(source_, fsPath(missing), {}));
+  QVERIFY(!QFileInfo::exists(dir_.filePath(QStringLiteral("no"))));
+  const QString file = dir_.filePath(QStringLiteral("a_file"));
+  {
+    QFile f(file);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+  }
+  QVERIFY_THROWS_EXCEPTION(InputError, writeReport(source_, fsPath(file), {}));  // a file is not a folder
+  QVERIFY_THROWS_EXCEPTION(InputError, reportSourceFromFile(fsPath(dir_.filePath(QStringLiteral("missing.json")))));
+}
+
+void ReportTest::controllerThatCannotBeComputedIsReported() {
+  const ReportSource bad = reportSourceFromFile(fsPath(goldenDir() + QStringLiteral("/unreachable_design.json")));
+  const QString path = dir_.filePath(QStringLiteral("bad.pdf"));
+  ReportOptions o;
+  o.paper = true;
+  const ReportResult r = writeReport(bad, fsPath(path), o);
+  QVERIFY(!r.allControllersComputed);
+  QVERIFY(isPdf(path));
+  const QString text = pdfText(path);
+  if (text.isNull()) QSKIP("pdftotext is not installed");
+  QVERIFY(text.contains(QStringLiteral("could not be computed")));
+  QVERIFY(text.contains(QStringLiteral("unreachable")));
+  QVERIFY(!text.contains(QRegularExpression(QStringLiteral("\\b(nan|inf)\\b"), QRegularExpression::CaseInsensitiveOption)));
+}
+
+void ReportTest::landscapeMatchesTheHandWrittenLoop() {
+  const StudyResult study = tuneAndAnalyse(source_.design);
+  LandscapeGridSpec grid;
+  grid.gammaMin = -0.5;
+  grid.gammaMax = 0.0;
+  grid.gammaPoints = 3;
+  grid.alphaMin = 0.5;
+  grid.alphaMax = 1.1;
+  grid.alphaPoints = 4;
+  LandscapeOptions o;
+  o.tracking = false;
+  const DesignLandscape l = computeDesignLandscape(study, "reset_a", grid, o);
+  QCOMPARE(l.gamma.size(), std::size_t{3});
+  QCOMPARE(l.alpha.size(), std::size_t{4});
+  QCOMPARE(l.phaseMarginDeg.size(), std::size_t{12});
+  QVERIFY(l.trackingRms.empty());
+  QCOMPARE(l.gamma[1], -0.25);
+  QVERIFY(std::abs(l.alpha[1] - 0.7) < 1e-12);
+  const double wc = kTwoPi * 150.0;
+  const MassSpringDamper& m = study.design.plant;
+  int checked = 0;
+  for (std::size_t ia = 0; ia < l.alpha.size(); ++ia)
+    for (std::size_t ig = 0; ig < l.gamma.size(); ++ig) {
+      const double g = l.gamma[ig], a = l.alpha[ia];
+      const double kp = 1.0 / std::abs(resetLoopUnitGain(wc, wc, g, a, m));
+      // Only where ω_c is the first crossing from above: |L| > 1 everywhere below it.
+      bool first = true;
+      for (double f = 0.1; f < 149.0; f *= 1.02) first = first && kp * std::abs(resetLoopUnitGain(kTwoPi * f, wc, g, a, m)) > 1.0;
+      if (!first) continue;
+      const double pm = 180.0 + std::arg(resetLoopUnitGain(wc, wc, g, a, m)) * 180.0 / kPiValue;
+      QVERIFY2(std::abs(l.at(l.phaseMarginDeg, ig, ia) - pm) < 1e-3,
+               qPrintable(QStringLiteral("γ %1 α %2: %3 vs %4").arg(g).arg(a).arg(l.at(l.phaseMarginDeg, ig, ia)).arg(pm)));
+      ++checked;
+    }
+  QVERIFY(checked >= 6);
+  // More reset (smaller γ) gives more phase margin, as the GFORE phase says.
+  for (std::size_t ia = 0; ia < l.alpha.size(); ++ia)
+    QVERIFY(l.at(l.phaseMarginDeg, 0, ia) > l.at(l.phaseMarginDeg, 2, ia));
+}
+
+void ReportTest::landscapeTrackingAndCache() {
+  clearDesignLandscapeCache();
+  const StudyResult study = tuneAndAnalyse(source_.design);
+  LandscapeGridSpec grid;
+  grid.gammaMin = -0.6;
+  grid.gammaMax = 0.9;
+  grid.gammaPoints = 6;
+  grid.alphaPoints = 3;
+  const auto first = cachedDesignLandscape(study, "reset_a", grid);
+  QCOMPARE(designLandscapeCacheSize(), std::size_t{1});
+  QVERIFY(cachedDesignLandscape(study, "reset_a", grid) == first);  // served from the cache
+  QCOMPARE(first->trackingRms.size(), first->phaseMarginDeg.size());
+  std::size_t finite = 0;
+  for (double v : first->trackingRms) {
+    QVERIFY(std::isnan(v) || (v > 0.0 && std::isfinite(v)));
+    finite += std::isfinite(v) ? 1 : 0;
+  }
+  QVERIFY(finite > 0);
+  // At γ = 0.9 the phase margin is negative: the loop is unstable and its tracking run diverges
+  // or grows far beyond the errors of the stable points.
+  for (std::size_t ia = 0; ia < first->alpha.size(); ++ia) QVERIFY(first->at(first->phaseMarginDeg, 5, ia) < 0.0);
+  QVERIFY(std::abs(first->designGamma - *study.find("reset_a")->gamma) < 1e-15);
+  // A different grid or design is a different entry; the cache stays bounded.
+  grid.alphaPoints = 2;
+  QVERIFY(cachedDesignLandscape(study, "reset_a", grid) != first);
+  QCOMPARE(designLandscapeCacheSize(), std::size_t{2});
+  QVERIFY(landscapeCacheKey(study.design, "reset_a", grid, true) != landscapeCacheKey(study.design, "reset_b", grid, true));
+  QVERIFY(landscapeCacheKey(study.design, "reset_a", grid, true) != landscapeCacheKey(study.design, "reset_a", grid, false));
+  for (int i = 3; i < 12; ++i) {
+    grid.alphaPoints = i;
+    LandscapeOptions o;
+    o.tracking = false;
+    cachedDesignLandscape(study, "reset_a", grid, o);
+  }
+  QCOMPARE(designLandscapeCacheSize(), kLandscapeCacheCapacity);
+}
+
+void ReportTest::landscapeCancelProgressAndBadInput() {
+  clearDesignLandscapeCache();
+  const StudyResult study = tuneAndAnalyse(source_.design);
+  LandscapeGridSpec grid;
+  grid.gammaPoints = 4;
+  grid.alphaPoints = 3;
+  LandscapeOptions o;
+  o.tracking = false;
+  std::size_t calls = 0, last = 0;
+  o.progress = [&](std::size_t finished, std::size_t total) {
+    ++calls;
+    last = finished;
+    QCOMPARE(total, std::size_t{12});
+  };
+  computeDesignLandscape(study, "reset_a", grid, o);
+  QCOMPARE(calls, std::size_t{12});
+  QCOMPARE(last, std::size_t{12});
+
+  std::atomic<bool> cancel{true};
+  LandscapeOptions c;
+  c.cancel = &cancel;
+  const auto cancelled = cachedDesignLandscape(study, "reset_a", grid, c);
+  QVERIFY(cancelled->cancelled);
+  for (double v : cancelled->phaseMarginDeg) QVERIFY(std::isnan(v));
+  QCOMPARE(designLandscapeCacheSize(), std::size_t{0});  // a cancelled sweep is not cached
+
+  QVERIFY_THROWS_EXCEPTION(InputError, computeDesignLandscape(study, "pid", grid));
+  QVERIFY_THROWS_EXCEPTION(InputError, computeDesignLandscape(study, "nope", grid));
+  LandscapeGridSpec bad = grid;
+  bad.gammaMin = -1.0;
+  QVERIFY_THROWS_EXCEPTION(InputError, computeDesignLandscape(study, "reset_a", bad));
+  bad = grid;
+  bad.alphaPoints = 1;
+  QVERIFY_THROWS_EXCEPTION(InputError, computeDesignLandscape(study, "reset_a", bad));
+  bad = grid;
+  bad.alphaMin = 0.0;
+  QVERIFY_THROWS_EXCEPTION(InputError, computeDesignLandscape(study, "reset_a", bad));
+}
+
+QTEST_MAIN(ReportTest)
+#include "report_test.moc"

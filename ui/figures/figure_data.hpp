@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file figure_data.hpp
+/// What the figure builders draw from: the results of a study, as plain values. The window and
+/// the report fill one of these and call the same builders (figures.hpp).
+#include <map>
+#include <string>
+#include <vector>
+
+#include "resetlab/simulation.hpp"
+#include "resetlab/study.hpp"
+
+namespace resetlab::ui {
+
+/// Closed-loop identification results of one controller (sine injected at the sensor).
+struct IdentifiedPoints {
+  std::vector<double> hz;                   ///< frequencies of the points, Hz
+  std::vector<Complex> sensitivity;         ///< identified S(jf)
+  std::vector<Complex> complementary;       ///< identified T(jf)
+};
+
+struct FigureData {
+  const StudyResult* study = nullptr;                   ///< tuned and analysed design (required)
+  std::map<std::string, SimulationResult> tracking;     ///< by controller name
+  std::map<std::string, SimulationResult> noise;        ///< by controller name
+  std::map<std::string, IdentifiedPoints> identified;   ///< by controller name; may be partial (streaming)
+  std::vector<std::string> shown;                       ///< controller names to draw; empty = all
+
+  bool isShown(const std::string& name) const;
+};
+
+}  // namespace resetlab::ui

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "figures/figure_helpers.hpp"
+
+#include <algorithm>
+
+#include "figures/figures.hpp"
+#include "resetlab/loop_metrics.hpp"
+
+namespace resetlab::ui {
+
+bool FigureData::isShown(const std::string& name) const {
+  return shown.empty() || std::find(shown.begin(), shown.end(), name) != shown.end();
+}
+
+QString controllerLabel(const ControllerResult& c) {
+  return QString::fromStdString(c.spec.label.empty() ? c.spec.name : c.spec.label);
+}
+
+std::vector<ShownController> shownControllers(const FigureData& data) {
+  std::vector<ShownController> out;
+  if (!data.study) return out;
+  const auto& all = data.study->controllers;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (!data.isShown(all[i].spec.name)) continue;
+    out.push_back({&all[i], controllerColor(all[i].spec.name, static_cast<int>(i)), controllerLabel(all[i])});
+  }
+  return out;
+}
+
+BodeData bodeData(const std::function<Complex(double omega)>& response, const std::vector<double>& hz) {
+  BodeData b;
+  b.hz = hz;
+  std::vector<Complex> values(hz.size());
+  for (std::size_t i = 0; i < hz.size(); ++i) values[i] = response(hzToRadPerSec(hz[i]));
+  const std::vector<double> phase = unwrappedPhase(values);
+  b.magnitudeDb.resize(hz.size());
+  b.phaseDeg.resize(hz.size());
+  for (std::size_t i = 0; i < hz.size(); ++i) {
+    b.magnitudeDb[i] = toDb(std::abs(values[i]));
+    b.phaseDeg[i] = radToDeg(phase[i]);
+  }
+  return b;
+}
+
+double figureStartHz() { return 1.0; }
+double figureStopHz(const Design& design) { return std::min(1.0e4, 0.5 * design.samplingHz); }
+
+void noteFailures(QCPAxisRect* rect, const std::vector<ShownController>& shown) {
+  QStringList lines;
+  for (const ShownController& s : shown) {
+    if (s.result->ok()) continue;
+    lines << QStringLiteral("%1 could not be computed: %2").arg(s.label, QString::fromStdString(*s.result->error));
+  }
+  if (lines.isEmpty()) return;
+  QCPItemText* note = addNote(rect, 0.01, 0.98, lines.join(QLatin1Char('\n')), Qt::AlignLeft | Qt::AlignBottom,
+                              QColor(150, 30, 30));
+  note->setPen(QPen(QColor(150, 30, 30), 1));
+}
+
+void drawBode(const std::vector<QCPAxisRect*>& rects, const std::vector<BodeCurve>& curves, double fromHz,
+              double toHz, double phaseStepDeg) {
+  QCPAxisRect* mag = rects.at(0);
+  QCPAxisRect* phase = rects.at(1);
+  setupFrequencyAxis(mag->axis(QCPAxis::atBottom), fromHz, toHz, false);
+  setupFrequencyAxis(phase->axis(QCPAxis::atBottom), fromHz, toHz, true);
+  setupLinearAxis(mag->axis(QCPAxis::atLeft), QStringLiteral("Magnitude [dB]"));
+  setupPhaseAxis(phase->axis(QCPAxis::atLeft), QStringLiteral("Phase [°]"), phaseStepDeg);
+  for (const BodeCurve& c : curves) {
+    addCurve(mag, c.data.hz, c.data.magnitudeDb, c.pen, c.name, c.legend);
+    addCurve(phase, c.data.hz, c.data.phaseDeg, c.pen, c.name, false);
+  }
+  fitValueAxis(mag, 20.0, 40.0, -200.0);
+  fitValueAxis(phase, phaseStepDeg, 2.0 * phaseStepDeg);
+}
+
+}  // namespace resetlab::ui

@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file figure_helpers.hpp
+/// What the figure builders share beyond the look: the controllers to draw with their colours
+/// and labels, Bode data of a frequency function, and the note that lists controllers that could
+/// not be computed.
+#include <functional>
+#include <vector>
+
+#include <QColor>
+#include <QString>
+
+#include "figures/figure_data.hpp"
+#include "figures/plot_style.hpp"
+
+namespace resetlab::ui {
+
+/// A controller of the study that the figure draws.
+struct ShownController {
+  const ControllerResult* result = nullptr;
+  QColor color;
+  QString label;  ///< spec.label, or the name when the label is empty
+};
+
+/// The study's controllers that data.isShown() accepts, in design order (failed ones included).
+std::vector<ShownController> shownControllers(const FigureData& data);
+/// The label of a controller for legends and captions.
+QString controllerLabel(const ControllerResult& c);
+
+/// Magnitude (dB) and continuous phase (degrees) of a response on a grid in Hz.
+struct BodeData {
+  std::vector<double> hz;
+  std::vector<double> magnitudeDb;
+  std::vector<double> phaseDeg;
+};
+BodeData bodeData(const std::function<Complex(double omega)>& response, const std::vector<double>& hz);
+
+/// The frequency range of the frequency-domain figures: 1 Hz to min(10 kHz, f_s/2).
+double figureStartHz();
+double figureStopHz(const Design& design);
+
+/// A note in the bottom-left corner of `rect` naming every shown controller that could not be
+/// computed (with its message); nothing if all are fine.
+void noteFailures(QCPAxisRect* rect, const std::vector<ShownController>& shown);
+
+/// Draws the two Bode panels (magnitude, phase) of several responses into a plot laid out with
+/// resetPlot(plot, 2).
+struct BodeCurve {
+  BodeData data;
+  QPen pen;
+  QString name;
+  bool legend = true;
+};
+void drawBode(const std::vector<QCPAxisRect*>& rects, const std::vector<BodeCurve>& curves, double fromHz,
+              double toHz, double phaseStepDeg = 45.0);
+
+}  // namespace resetlab::ui
+
+namespace resetlab::ui {
+
+enum class ClosedLoopPanel { Sensitivity, Complementary };
+
+/// Draws |S| or |T| (dB) of every shown controller into `rect`: the DF as lines, the
+/// identification (data.identified) as markers, the peak |S| or the −3 dB bandwidth as a dot.
+/// Sets up both axes. `legend` adds one legend entry per controller (with its peak |S| and
+/// bandwidth). Returns the number of controllers drawn; `identified` tells whether any markers were.
+int drawClosedLoopPanel(QCPAxisRect* rect, const FigureData& data, ClosedLoopPanel which, bool legend,
+                        bool& identified, bool frequencyTitle = true);
+
+/// The legend entries that explain lines and markers of the closed-loop panels.
+void addClosedLoopLegendKey(QCustomPlot& plot, bool identified);
+
+}  // namespace resetlab::ui

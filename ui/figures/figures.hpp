@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file figures.hpp
+/// One function per figure: (results) → a filled QCustomPlot. The window and the headless report
+/// both call these; nothing is drawn twice. Each builder clears the plot first, uses log frequency
+/// axes in Hz, a legend, and the same colour per controller everywhere (controllerColor). A
+/// controller that could not be computed gets a clear message in the plot instead of curves.
+#include <QColor>
+#include <QString>
+
+#include "figures/figure_data.hpp"
+
+class QCustomPlot;
+
+namespace resetlab::ui {
+
+enum class FigureKind {
+  OpenLoopBode,    ///< DF open loop L(jω): magnitude and phase
+  Sensitivity,     ///< S and T from the DF, with identified points
+  Tracking,        ///< tracking error vs time, reference on a second axis
+  Noise,           ///< steady-state error under measurement noise
+  ResetElementDf,  ///< the reset element's DF vs its linear counterpart (paper Fig. 6)
+};
+
+/// All figure kinds in display order.
+inline constexpr FigureKind kAllFigures[] = {FigureKind::OpenLoopBode, FigureKind::Sensitivity, FigureKind::Tracking,
+                                            FigureKind::Noise, FigureKind::ResetElementDf};
+
+QString figureTitle(FigureKind kind);  ///< e.g. "Open-loop describing function"
+QString figureFileStem(FigureKind kind);  ///< e.g. "open_loop_bode" (for exported file names)
+
+/// The colour of a controller in every plot: PID, Reset PID A, Reset PID B, then a palette.
+QColor controllerColor(const std::string& name, int index);
+
+/// Fills `plot` with the figure. Never draws NaN as data: non-finite points are dropped.
+void buildFigure(FigureKind kind, QCustomPlot& plot, const FigureData& data);
+
+void buildOpenLoopBode(QCustomPlot& plot, const FigureData& data);
+void buildSensitivity(QCustomPlot& plot, const FigureData& data);
+void buildTracking(QCustomPlot& plot, const FigureData& data);
+void buildNoise(QCustomPlot& plot, const FigureData& data);
+void buildResetElementDf(QCustomPlot& plot, const FigureData& data);
+
+}  // namespace resetlab::ui

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Time-domain figures: the tracking error on the paper's triangular reference (Fig. 9) and the
+// steady-state error under measurement noise (Fig. 10), errors r − y in nm.
+#include <algorithm>
+#include <cmath>
+
+#include "figures/figure_helpers.hpp"
+#include "figures/figures.hpp"
+#include "resetlab/time_domain.hpp"
+
+namespace resetlab::ui {
+
+namespace {
+
+std::vector<double> nanometres(const std::vector<double>& metres) {
+  std::vector<double> v(metres.size());
+  std::transform(metres.begin(), metres.end(), v.begin(), [](double m) { return m * 1e9; });
+  return v;
+}
+
+const SimulationResult* runOf(const std::map<std::string, SimulationResult>& runs, const std::string& name) {
+  const auto it = runs.find(name);
+  return it == runs.end() || it->second.t.empty() ? nullptr : &it->second;
+}
+
+QString divergedNote(const ShownController& s, const SimulationResult& r) {
+  return QStringLiteral("%1: the simulation diverged at t = %2 s (shown up to there)")
+      .arg(s.label, formatNumber(r.divergenceTime.value_or(r.t.empty() ? 0.0 : r.t.back()), 4));
+}
+
+}  // namespace
+
+void buildTracking(QCustomPlot& plot, const FigureData& data) {
+  if (!data.study) return buildFigure(FigureKind::Tracking, plot, data);
+  const StudyResult& study = *data.study;
+  QCPAxisRect* rect = resetPlot(plot, 1).front();
+  const std::vector<ShownController> shown = shownControllers(data);
+  setupLinearAxis(rect->axis(QCPAxis::atBottom), QStringLiteral("Time [s]"));
+  setupLinearAxis(rect->axis(QCPAxis::atLeft), QStringLiteral("Tracking error r − y [nm]"));
+  QCPAxis* refAxis = rect->axis(QCPAxis::atRight);
+  setupLinearAxis(refAxis, QStringLiteral("Reference r [nm]"));
+  refAxis->setVisible(true);
+  refAxis->grid()->setVisible(false);
+  refAxis->setLabelColor(referenceSignalColor());
+  refAxis->setTickLabelColor(referenceSignalColor());
+
+  QStringList notes;
+  const SimulationResult* first = nullptr;
+  double tEnd = 0.0;
+  for (const ShownController& s : shown) {
+    const SimulationResult* r = s.result->ok() ? runOf(data.tracking, s.result->spec.name) : nullptr;
+    if (!r) {
+      if (s.result->ok() && s.result->timeDomainError)
+        notes << QString::fromStdString(*s.result->timeDomainError);
+      continue;
+    }
+    if (!first) {
+      first = r;
+      // The reference, behind the errors, on the right axis.
+      QCPGraph* g = plot.addGraph(rect->axis(QCPAxis::atBottom), refAxis);
+      const std::vector<double> rn = nanometres(r->r);
+      g->setData(QVector<double>(r->t.begin(), r->t.end()), QVector<double>(rn.begin(), rn.end()), true);
+      g->setPen(curvePen(referenceSignalColor(), 1.0, Qt::DashLine));
+      g->setName(QStringLiteral("reference r (right axis)"));
+    }
+    tEnd = std::max(tEnd, r->t.back());
+    QString name = s.label;
+    if (s.result->tracking)
+      name += QStringLiteral(": RMS %1 nm, max %2 nm")
+                  .arg(formatNumber(s.result->tracking->rms * 1e9, 1), formatNumber(s.result->tracking->max * 1e9, 1));
+    addCurve(rect, r->t, nanometres(r->e), curvePen(s.color, 1.3), name);
+    if (r->diverged) notes << divergedNote(s, *r);
+  }
+  if (!first) {
+    showPlotMessage(plot, QStringLiteral("No tracking simulation to show"));
+    noteFailures(rect, shown);
+    return;
+  }
+  rect->axis(QCPAxis::atBottom)->setRange(0.0, tEnd);
+  const double amp = study.design.scenario.trajectory.amplitude * 1e9;
+  refAxis->setRange(-1.15 * amp, 1.15 * amp);
+  fitValueAxis(rect, 10.0, 40.0);
+  const QCPRange yr = rect->axis(QCPAxis::atLeft)->range();
+  const double span = std::max(std::abs(yr.lower), std::abs(yr.upper));
+  rect->axis(QCPAxis::atLeft)->setRange(-span, span);
+  addHorizontalLine(rect, 0.0, referenceLineColor());
+  try {
+    const SampledTrajectory ref = trackingReference(study.design);
+    const double tMove = static_cast<double>(ref.firstMoveEnd) * ref.sampleTime;
+    addVerticalMarker(rect, tMove, referenceLineColor(), QStringLiteral("RMS window →"), Qt::DotLine);
+  } catch (const std::exception&) {
+  }
+  if (!notes.isEmpty())
+    addNote(rect, 0.01, 0.98, notes.join(QLatin1Char('\n')), Qt::AlignLeft | Qt::AlignBottom, QColor(150, 30, 30));
+  placeLegendBelow(plot, 2);
+  noteFailures(rect, shown);
+}
+
+void buildNoise(QCustomPlot& plot, const FigureData& data) {
+  if (!data.study) return buildFigure(FigureKind::Noise, plot, data);
+  const StudyResult& study = *data.study;
+  const std::vector<ShownController> all = shownControllers(data);
+  std::vector<std::pair<ShownController, const SimulationResult*>> runs;
+  QStringList notes;
+  for (const ShownController& s : all) {
+    const SimulationResult* r = s.result->ok() ? runOf(data.noise, s.result->spec.name) : nullptr;
+    if (r) runs.emplace_back(s, r);
+    else if (s.result->ok() && s.result->timeDomainError) notes << QString::fromStdString(*s.result->timeDomainError);
+  }
+  const std::vector<QCPAxisRect*> rects = resetPlot(plot, std::max<int>(1, static_cast<int>(runs.size())));
+  plot.legend->setVisible(false);
+  if (runs.empty()) {
+    setupLinearAxis(rects[0]->axis(QCPAxis::atBottom), QStringLiteral("Time [s]"));
+    setupLinearAxis(rects[0]->axis(QCPAxis::atLeft), QStringLiteral("Error r − y [nm]"));
+    showPlotMessage(plot, QStringLiteral("No noise simulation to show"));
+    noteFailures(rects[0], all);
+    return;
+  }
+  double peak = 0.0;
+  double tEnd = 0.0;
+  for (const auto& [s, r] : runs) {
+    for (double e : r->e) peak = std::max(peak, std::abs(e) * 1e9);
+    tEnd = std::max(tEnd, r->t.back());
+  }
+  const double step = peak > 40.0 ? 20.0 : (peak > 10.0 ? 5.0 : 2.0);
+  const double lim = std::max(step, std::ceil(1.1 * peak / step) * step);
+  const double window = study.design.scenario.noise.window;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const auto& [s, r] = runs[i];
+    QCPAxisRect* rect = rects[i];
+    const bool last = i + 1 == runs.size();
+    setupLinearAxis(rect->axis(QCPAxis::atBottom), last ? QStringLiteral("Time [s]") : QString());
+    setupLinearAxis(rect->axis(QCPAxis::atLeft), QStringLiteral("r − y [nm]"));
+    rect->axis(QCPAxis::atBottom)->setRange(0.0, tEnd);
+    rect->axis(QCPAxis::atLeft)->setRange(-lim, lim);
+    addBand(rect, std::max(0.0, r->t.back() - window), r->t.back(), QColor(235, 235, 235));
+    addCurve(rect, r->t, nanometres(r->e), curvePen(s.color, 0.9), s.label);
+    addHorizontalLine(rect, 0.0, referenceLineColor());
+    QString text = s.label;
+    if (s.result->noise)
+      text += QStringLiteral(": max %1 nm, RMS %2 nm over the last %3 s (shaded)")
+                  .arg(formatNumber(s.result->noise->max * 1e9, 1), formatNumber(s.result->noise->rms * 1e9, 2),
+                       formatNumber(window, 2));
+    if (r->diverged) text += QStringLiteral(" — diverged");
+    addNote(rect, 0.01, 0.04, text, Qt::AlignLeft | Qt::AlignTop, s.color);
+  }
+  const double amp = study.design.scenario.noise.amplitude * 1e9;
+  addNote(rects.back(), 0.99, 0.96,
+          QStringLiteral("measurement noise: uniform in ±%1 nm, seed %2")
+              .arg(formatNumber(amp, 0), QString::number(study.design.scenario.noise.seed)),
+          Qt::AlignRight | Qt::AlignBottom, QColor(90, 90, 90));
+  if (!notes.isEmpty())
+    addNote(rects[0], 0.99, 0.04, notes.join(QLatin1Char('\n')), Qt::AlignRight | Qt::AlignTop, QColor(150, 30, 30));
+  noteFailures(rects.back(), all);
+}
+
+}  // namespace resetlab::ui

@@ -1,0 +1,235 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "report/report.hpp"
+
+#include <atomic>
+#include <cctype>
+#include <exception>
+#include <mutex>
+#include <thread>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <QApplication>
+#include <QBuffer>
+#include <QCryptographicHash>
+#include <QDir>
+#include <QPageSize>
+#include <QPdfWriter>
+#include <QSaveFile>
+
+#include "figures/paper_figures.hpp"
+#include "report/report_content.hpp"
+#include "report/report_data.hpp"
+#include "report/report_pages.hpp"
+#include "resetlab/design_io.hpp"
+#include "resetlab/errors.hpp"
+
+namespace resetlab::ui {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+QString qpath(const fs::path& p) { return QString::fromStdString(p.string()); }
+
+void saveImage(const QImage& image, const fs::path& path) {
+  QSaveFile file(qpath(path));
+  if (!file.open(QIODevice::WriteOnly))
+    throw InputError("cannot write " + path.string() + ": " + file.errorString().toStdString());
+  // Quality 60: zlib level 3, several times faster than the default for a few percent more bytes.
+  if (!image.save(&file, "PNG", 60)) {
+    file.cancelWriting();
+    throw InputError("cannot write " + path.string() + ": PNG encoding failed");
+  }
+  if (!file.commit()) throw InputError("cannot write " + path.string() + ": " + file.errorString().toStdString());
+}
+
+void saveImagesInParallel(const std::vector<std::pair<QImage, fs::path>>& images) {
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < images.size(); i = next++) {
+      try {
+        saveImage(images[i].first, images[i].second);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  const unsigned n = std::max(1u, std::min<unsigned>(std::thread::hardware_concurrency(), static_cast<unsigned>(images.size())));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+QString footerText(const ReportData& data) {
+  return QStringLiteral("ResetLab %1 · %2 · design SHA-256 %3…")
+      .arg(QStringLiteral(RESETLAB_VERSION), QString::fromStdString(data.study.design.name).left(60),
+           QString::fromStdString(data.digest.substr(0, 12)));
+}
+
+// The PDF of the blocks, written through QSaveFile; `painted` sees every figure and image.
+int writePdf(const std::vector<ReportBlock>& blocks, const ReportData& data, const fs::path& path, QCustomPlot& plot,
+             const BlockPainted& painted) {
+  QSaveFile file(qpath(path));
+  if (!file.open(QIODevice::WriteOnly))
+    throw InputError("cannot write " + path.string() + ": " + file.errorString().toStdString());
+  const PageGeometry g;
+  int pageCount = 0;
+  {
+    QPdfWriter writer(&file);
+    writer.setPageSize(QPageSize(QPageSize::A4));
+    writer.setPageMargins(QMarginsF(0, 0, 0, 0));
+    writer.setResolution(96);
+    writer.setTitle(QStringLiteral("ResetLab report: %1").arg(QString::fromStdString(data.study.design.name)));
+    writer.setCreator(QStringLiteral("ResetLab " RESETLAB_VERSION));
+    std::vector<BlockLayout> layout = layoutBlocks(blocks, g, &writer);
+    const std::vector<Page> pages = paginate(blocks, layout, g);
+    pageCount = static_cast<int>(pages.size());
+    QCPPainter painter;
+    if (!painter.begin(&writer)) {
+      file.cancelWriting();
+      throw InputError("cannot write " + path.string() + ": the PDF could not be started");
+    }
+    painter.setMode(QCPPainter::pmVectorized);
+    painter.setMode(QCPPainter::pmNoCaching);
+    const QString footer = footerText(data);
+    for (std::size_t i = 0; i < pages.size(); ++i) {
+      if (i > 0) writer.newPage();
+      paintPage(painter, blocks, layout, pages[i], g, static_cast<int>(i) + 1, pageCount, footer, plot, painted);
+    }
+    painter.end();
+  }
+  if (!file.commit()) throw InputError("cannot write " + path.string() + ": " + file.errorString().toStdString());
+  return pageCount;
+}
+
+QImage renderFirstPage(const std::vector<ReportBlock>& blocks, const ReportData& data, QCustomPlot& plot, double scale) {
+  const PageGeometry g;
+  QImage image(static_cast<int>(std::lround(g.width * scale)), static_cast<int>(std::lround(g.height * scale)),
+               QImage::Format_ARGB32_Premultiplied);
+  image.setDotsPerMeterX(3780);
+  image.setDotsPerMeterY(3780);
+  image.fill(Qt::white);
+  std::vector<BlockLayout> layout = layoutBlocks(blocks, g, &image);
+  const std::vector<Page> pages = paginate(blocks, layout, g);
+  QCPPainter painter(&image);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setRenderHint(QPainter::TextAntialiasing);
+  painter.setRenderHint(QPainter::SmoothPixmapTransform);
+  painter.scale(scale, scale);
+  paintPage(painter, blocks, layout, pages.front(), g, 1, static_cast<int>(pages.size()), footerText(data), plot);
+  painter.end();
+  return image;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace
+
+std::string sha256Hex(const std::string& text) {
+  const QByteArray digest = QCryptographicHash::hash(QByteArray::fromStdString(text), QCryptographicHash::Sha256);
+  return digest.toHex().toStdString();
+}
+
+ReportSource builtInReportSource() { return {paperDesign(), paperDesignJson(), "built-in paper design"}; }
+
+ReportSource reportSourceFromFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("cannot read design file " + path.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  ReportSource s;
+  s.text = text.str();
+  s.design = parseDesign(s.text, path.string());
+  s.origin = path.string();
+  return s;
+}
+
+ReportFormat reportFormatFor(const fs::path& out) {
+  const std::string ext = lower(out.extension().string());
+  if (ext == ".pdf") return ReportFormat::Pdf;
+  if (ext == ".png") return ReportFormat::Png;
+  return ReportFormat::Directory;
+}
+
+ReportResult writeReport(const ReportSource& source, const fs::path& out, const ReportOptions& options) {
+  if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
+    throw std::logic_error("writeReport needs a QApplication (QCustomPlot is a widget)");
+  if (out.empty()) throw InputError("the report output path is empty");
+  const ReportFormat format = reportFormatFor(out);
+  std::error_code ec;
+  if (format == ReportFormat::Directory) {
+    if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+      throw InputError("cannot write the report to " + out.string() + ": it exists and is not a folder (use .pdf or .png "
+                       "for a single file)");
+  } else {
+    const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
+    if (!fs::is_directory(parent, ec))
+      throw InputError("cannot write " + out.string() + ": the folder " + parent.string() + " does not exist");
+  }
+
+  ReportOptions opts = options;
+  if (format == ReportFormat::Png) opts.landscape = false;  // the summary page does not show it
+  std::unique_ptr<ReportData> data = computeReportData(source, opts);
+  std::vector<PaperFigure> paper;
+  if (opts.paper && format != ReportFormat::Png) paper = paperFigures(data->figures);
+  const std::vector<ReportBlock> blocks = reportBlocks(*data, paper.empty() ? nullptr : &paper);
+
+  ReportResult result;
+  for (const ControllerResult& c : data->study.controllers) {
+    if (!c.ok()) {
+      result.allControllersComputed = false;
+      result.warnings.push_back(c.spec.name + ": " + *c.error);
+    } else if (c.timeDomainError) {
+      result.warnings.push_back(*c.timeDomainError);
+    }
+  }
+  for (const LandscapeImage& img : data->landscapeImages)
+    if (img.image.isNull()) result.warnings.push_back(img.title.toStdString() + ": " + img.error.toStdString());
+  for (const ReportBlock& b : blocks)
+    if (b.kind == ReportBlock::Kind::Figure || b.kind == ReportBlock::Kind::Image) ++result.figures;
+
+  QCustomPlot plot;
+  plot.setAntialiasedElements(QCP::aeAll);
+  plot.resize(800, 600);
+  switch (format) {
+    case ReportFormat::Pdf:
+      result.pages = writePdf(blocks, *data, out, plot, {});
+      result.files.push_back(out);
+      break;
+    case ReportFormat::Png:
+      saveImage(renderFirstPage(blocks, *data, plot, opts.pngScale), out);
+      result.files.push_back(out);
+      break;
+    case ReportFormat::Directory: {
+      if (!fs::create_directories(out, ec) && ec)
+        throw InputError("cannot create the folder " + out.string() + ": " + ec.message());
+      // Plots are rendered as they are painted (the plot is reused); encoding runs afterwards in parallel.
+      std::vector<std::pair<QImage, fs::path>> images;
+      auto painted = [&](const ReportBlock& b, const BlockLayout& l, QCustomPlot* p) {
+        if (b.fileStem.isEmpty()) return;
+        const fs::path file = out / (b.fileStem.toStdString() + ".png");
+        images.emplace_back(p ? renderPlotImage(*p, static_cast<int>(l.boxWidth), static_cast<int>(l.boxHeight), opts.pngScale)
+                              : b.image,
+                            file);
+      };
+      result.pages = writePdf(blocks, *data, out / "report.pdf", plot, painted);
+      saveImagesInParallel(images);
+      for (const auto& image : images) result.files.push_back(image.second);
+      result.files.push_back(out / "report.pdf");
+      break;
+    }
+  }
+  return result;
+}
+
+}  // namespace resetlab::ui

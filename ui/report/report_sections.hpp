@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file report_sections.hpp
+/// The sections of the report, each appending its blocks (report_content.cpp puts them in order).
+#include <vector>
+
+#include "report/report_content.hpp"
+
+namespace resetlab::ui::sections {
+
+/// Title, provenance, the plant, the parameter and metrics tables, the stability verdicts.
+void summary(std::vector<ReportBlock>& out, const ReportData& data);
+/// Every window figure (FigureKind) with a caption of computed numbers.
+void figures(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
+/// The design-landscape images.
+void landscapes(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
+/// The reproduction of the paper: its figures, Table 1 and the list of claims.
+void paper(std::vector<ReportBlock>& out, const ReportData& data, const std::vector<PaperFigure>& figures);
+
+/// True if the plant is the default stage of DESIGN §4 (the fitted stand-in).
+bool isDefaultStage(const MassSpringDamper& plant);
+
+}  // namespace resetlab::ui::sections

@@ -1,0 +1,262 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The report's first page: what was computed, from which design, with which result.
+#include <cmath>
+
+#include "figures/figure_helpers.hpp"
+#include "report/report_html.hpp"
+#include "report/report_sections.hpp"
+
+namespace resetlab::ui::sections {
+
+using html::esc;
+
+namespace {
+
+const QString kGood = QStringLiteral("#1b7a2f");
+const QString kBad = QStringLiteral("#b3261e");
+const QString kNeutral = QStringLiteral("#6b6b6b");
+
+QString hz(double omega) { return formatNumber(radPerSecToHz(omega), 2); }
+QString hzOpt(const std::optional<double>& omega, int decimals = 1) {
+  return omega ? formatNumber(radPerSecToHz(*omega), decimals) : QStringLiteral("none");
+}
+QString opt(const std::optional<double>& v, int decimals) {
+  return v ? formatNumber(*v, decimals) : QStringLiteral("none");
+}
+QString nm(const std::optional<ErrorSummary>& e, bool rms) {
+  return e ? formatNumber((rms ? e->rms : e->max) * 1e9, 2) : QStringLiteral("—");
+}
+
+QString poles(const std::vector<std::complex<double>>& p) {
+  QStringList parts;
+  for (std::size_t i = 0; i < p.size() && i < 2; ++i) {
+    if (i == 1 && std::abs(p[1] - std::conj(p[0])) < 1e-9 * std::abs(p[0])) break;
+    const std::complex<double> z = p[i];
+    if (std::abs(z.imag()) < 1e-9 * std::max(1.0, std::abs(z)))
+      parts << formatNumber(z.real(), 2);
+    else
+      parts << QStringLiteral("%1 ± %2j").arg(formatNumber(z.real(), 2), formatNumber(std::abs(z.imag()), 1));
+  }
+  return parts.join(QStringLiteral(", ")) + QStringLiteral(" rad/s");
+}
+
+QString provenance(const ReportData& data) {
+  const Design& d = data.study.design;
+  const MassSpringDamper& m = d.plant;
+  QString plant = QStringLiteral("mass-spring-damper 1/(m s² + c s + k): m = %1 kg, c = %2 N·s/m, k = %3 N/m (resonance %4 Hz, "
+                                 "ζ = %5)")
+                      .arg(formatNumber(m.mass, 3), formatNumber(m.damping, 2), formatScientific(m.stiffness, 4),
+                           formatNumber(radPerSecToHz(m.naturalFrequency()), 1), formatNumber(m.dampingRatio(), 3));
+  if (isDefaultStage(m))
+    plant += QStringLiteral("<br/><b>A fitted stand-in:</b> the paper names a second-order mass-spring-damper but gives no "
+                            "numbers; these were chosen so that the paper's tuning rules return its gains. Results about the "
+                            "stage are about this model, not the paper's hardware.");
+  else
+    plant += QStringLiteral("<br/>A user-supplied model (not the default stand-in of the paper's stage).");
+  const ScenarioSpec& s = d.scenario;
+  const QString scenario =
+      QStringLiteral("triangular reference ±%1 nm, %2 moves, v ≤ %3 µm/s, a ≤ %4 mm/s², j ≤ %5 m/s³, snap ≤ %6 m/s⁴; "
+                     "%7 feedforward (model mismatch ×%8); noise uniform in ±%9 nm")
+          .arg(formatNumber(s.trajectory.amplitude * 1e9, 0), QString::number(s.trajectory.moves),
+               formatNumber(s.trajectory.maxVelocity * 1e6, 1), formatNumber(s.trajectory.maxAcceleration * 1e3, 2),
+               formatNumber(s.trajectory.maxJerk, 3), formatNumber(s.trajectory.maxSnap, 0),
+               QString::fromLatin1(toString(s.feedforward.kind)), formatNumber(s.feedforward.mismatch, 2),
+               formatNumber(s.noise.amplitude * 1e9, 0)) +
+      QStringLiteral(" (seed %1, %2 s, metrics over the last %3 s); identification %4 points %5–%6 Hz, %7 nm sine")
+          .arg(QString::number(s.noise.seed), formatNumber(s.noise.duration, 2), formatNumber(s.noise.window, 2),
+               QString::number(s.identification.points), formatNumber(s.identification.startHz, 0),
+               formatNumber(s.identification.stopHz, 0), formatNumber(s.identification.amplitude * 1e9, 0));
+  std::vector<QStringList> rows{
+      {QStringLiteral("Item"), QStringLiteral("Value")},
+      {QStringLiteral("Design"), esc(d.name)},
+      {QStringLiteral("Design file"), esc(data.source.origin)},
+      {QStringLiteral("SHA-256 of the design text"), QStringLiteral("<span style=\"font-family:'DejaVu Sans Mono'; font-size:7pt\">%1</span>")
+                                                          .arg(esc(data.digest))},
+      {QStringLiteral("ResetLab version"), QStringLiteral(RESETLAB_VERSION)},
+      {QStringLiteral("Generated"), esc(data.date.toString(Qt::ISODate))},
+      {QStringLiteral("Sampling rate"), QStringLiteral("%1 kHz (simulations: ZOH plant, Tustin controller)").arg(formatNumber(d.samplingHz / 1e3, 1))},
+      {QStringLiteral("Plant"), plant},
+      {QStringLiteral("Scenario"), esc(scenario)},
+      {QStringLiteral("Gain probes"), QStringLiteral("low frequency %1 Hz (tracking index), high frequency %2 Hz (precision index)")
+                                          .arg(formatNumber(d.probes.lowHz, 1), formatNumber(d.probes.highHz, 0))},
+  };
+  QString t = html::table(rows, 24);
+  // Left-align the value column of this two-column table.
+  t.replace(QStringLiteral("align=\"right\""), QStringLiteral("align=\"left\""));
+  return t;
+}
+
+QString parameters(const StudyResult& study) {
+  std::vector<QStringList> rows;
+  QStringList header{QStringLiteral("Parameter")};
+  for (const ControllerResult& c : study.controllers) header << esc(controllerLabel(c));
+  rows.push_back(header);
+  auto row = [&](const QString& name, const std::function<QString(const ControllerResult&)>& cell) {
+    QStringList r{name};
+    for (const ControllerResult& c : study.controllers) r << (c.ok() ? cell(c) : html::colored(QStringLiteral("not computed"), kBad));
+    rows.push_back(r);
+  };
+  auto rowAll = [&](const QString& name, const std::function<QString(const ControllerResult&)>& cell) {
+    QStringList r{name};
+    for (const ControllerResult& c : study.controllers) r << cell(c);
+    rows.push_back(r);
+  };
+  rowAll(QStringLiteral("Name in the design"), [](const ControllerResult& c) { return esc(c.spec.name); });
+  rowAll(QStringLiteral("Structure"), [](const ControllerResult& c) {
+    return c.spec.kind == ControllerKind::Pid ? QStringLiteral("PID (eq. pid1)") : QStringLiteral("Reset PID (eq. rpid1)");
+  });
+  rowAll(QStringLiteral("Target crossover f_c [Hz]"), [](const ControllerResult& c) { return formatNumber(c.spec.crossoverHz, 1); });
+  rowAll(QStringLiteral("Target phase margin [°]"), [](const ControllerResult& c) { return formatNumber(c.spec.phaseMarginDeg, 1); });
+  rowAll(QStringLiteral("Gain rule"), [](const ControllerResult& c) {
+    if (c.spec.kind == ControllerKind::Pid) return QStringLiteral("|L(jω_c)| = 1");
+    return c.spec.gainRule == GainRule::MatchHighFrequencyGain
+               ? QStringLiteral("HF gain of %1").arg(esc(c.spec.reference))
+               : QStringLiteral("|L_DF(jω_c)| = 1");
+  });
+  rowAll(QStringLiteral("ω_c/ω_i, ω_c/ω_d, ω_l/ω_c"), [](const ControllerResult& c) {
+    return QStringLiteral("%1, %2, %3")
+        .arg(formatNumber(c.spec.ratios.integrator, 1),
+             c.spec.kind == ControllerKind::Pid ? QStringLiteral("lead") : formatNumber(c.spec.ratios.derivative, 1),
+             formatNumber(c.spec.ratios.lowPass, 1));
+  });
+  row(QStringLiteral("γ (reset factor)"), [](const ControllerResult& c) {
+    if (!c.gamma) return QStringLiteral("—");
+    return formatNumber(*c.gamma, 4) + (c.spec.gamma ? QStringLiteral(" (fixed)") : QStringLiteral(" (solved for PM)"));
+  });
+  row(QStringLiteral("α (corner correction)"),
+      [](const ControllerResult& c) { return c.resetPid ? formatNumber(c.resetPid->alpha, 3) : QStringLiteral("—"); });
+  row(QStringLiteral("Kp"), [](const ControllerResult& c) { return formatScientific(c.kp, 4); });
+  row(QStringLiteral("f_i = ω_i/2π [Hz]"), [](const ControllerResult& c) {
+    return hz(c.pid ? c.pid->integratorCorner : c.resetPid->integratorCorner);
+  });
+  row(QStringLiteral("f_d = ω_d/2π [Hz]"), [](const ControllerResult& c) {
+    return hz(c.pid ? c.pid->derivativeCorner : c.resetPid->derivativeCorner);
+  });
+  row(QStringLiteral("f_t [Hz] (PID) / αf_d [Hz] (reset)"), [](const ControllerResult& c) {
+    return c.pid ? hz(c.pid->tamingCorner) : hz(c.resetPid->alpha * c.resetPid->derivativeCorner);
+  });
+  row(QStringLiteral("f_l = ω_l/2π [Hz]"), [](const ControllerResult& c) {
+    return hz(c.pid ? c.pid->lowPassCorner : c.resetPid->lowPassCorner);
+  });
+  return html::table(rows, 30);
+}
+
+QString metrics(const StudyResult& study) {
+  const Design& d = study.design;
+  std::vector<QStringList> rows;
+  QStringList header{QStringLiteral("Metric")};
+  for (const ControllerResult& c : study.controllers) header << esc(controllerLabel(c));
+  rows.push_back(header);
+  auto row = [&](const QString& name, const std::function<QString(const ControllerResult&)>& cell) {
+    QStringList r{name};
+    for (const ControllerResult& c : study.controllers) r << (c.ok() ? cell(c) : html::colored(QStringLiteral("not computed"), kBad));
+    rows.push_back(r);
+  };
+  row(QStringLiteral("Gain crossover [Hz]"), [](const ControllerResult& c) { return hzOpt(c.metrics.crossover); });
+  row(QStringLiteral("Phase margin [°]"), [](const ControllerResult& c) { return opt(c.metrics.phaseMarginDeg, 2); });
+  row(QStringLiteral("Gain margin [dB]"), [](const ControllerResult& c) { return opt(c.metrics.gainMarginDb, 2); });
+  row(QStringLiteral("Bandwidth, |T| = −3 dB [Hz]"), [](const ControllerResult& c) { return hzOpt(c.metrics.bandwidth); });
+  row(QStringLiteral("Peak |S| [dB]"), [](const ControllerResult& c) { return formatNumber(c.metrics.peakSensitivityDb, 2); });
+  row(QStringLiteral("|C| at %1 Hz (tracking) [dB]").arg(formatNumber(d.probes.lowHz, 1)),
+      [](const ControllerResult& c) { return formatNumber(c.metrics.lowFrequencyGainDb, 2); });
+  row(QStringLiteral("|C| at %1 Hz (precision) [dB]").arg(formatNumber(d.probes.highHz, 0)),
+      [](const ControllerResult& c) { return formatNumber(c.metrics.highFrequencyGainDb, 2); });
+  row(QStringLiteral("<b>RMS tracking error [nm]</b>"), [](const ControllerResult& c) { return QStringLiteral("<b>%1</b>").arg(nm(c.tracking, true)); });
+  row(QStringLiteral("Max tracking error [nm]"), [](const ControllerResult& c) { return nm(c.tracking, false); });
+  row(QStringLiteral("<b>Max. steady-state error, noise [nm]</b>"),
+      [](const ControllerResult& c) { return QStringLiteral("<b>%1</b>").arg(nm(c.noise, false)); });
+  row(QStringLiteral("RMS steady-state error, noise [nm]"), [](const ControllerResult& c) { return nm(c.noise, true); });
+  row(QStringLiteral("Base linear loop (γ = 1)"), [](const ControllerResult& c) {
+    return c.stability.baseLinearStable ? html::colored(QStringLiteral("stable"), kGood) : html::colored(QStringLiteral("unstable"), kBad);
+  });
+  row(QStringLiteral("H_β condition"), [](const ControllerResult& c) {
+    const QString v = QString::fromLatin1(toString(c.stability.hBeta));
+    if (c.stability.hBeta == HBetaVerdict::Certified) return html::colored(v, kGood);
+    if (c.stability.hBeta == HBetaVerdict::NotCertified) return html::colored(v, kBad);
+    return html::colored(v, kNeutral);
+  });
+  row(QStringLiteral("Simulations"), [](const ControllerResult& c) {
+    return c.timeDomainError ? html::colored(QStringLiteral("diverged / failed"), kBad) : html::colored(QStringLiteral("bounded"), kGood);
+  });
+  return html::table(rows, 34);
+}
+
+}  // namespace
+
+bool isDefaultStage(const MassSpringDamper& plant) {
+  const MassSpringDamper d = defaultStage();
+  return plant.mass == d.mass && plant.damping == d.damping && plant.stiffness == d.stiffness;
+}
+
+void summary(std::vector<ReportBlock>& out, const ReportData& data) {
+  const StudyResult& study = data.study;
+  out.push_back(html::heading(QStringLiteral("ResetLab report"), 0));
+  out.push_back(html::paragraph(
+      QStringLiteral("<p style=\"font-size:11pt; color:#333\">%1</p><p>PID versus Reset PID controllers: describing-function "
+                     "analysis, stability checks and simulated experiments of the sampled loop, as in “No More Differentiator "
+                     "in PID” (Palanikumar, Saikumar, HosseinNia).</p>")
+          .arg(esc(study.design.name))));
+  out.push_back(html::paragraph(provenance(data)));
+  out.push_back(html::heading(QStringLiteral("Metrics (in the style of the paper's Table 1)"), 1));
+  out.push_back(html::paragraph(
+      metrics(study) +
+      QStringLiteral("<p style=\"font-size:7.5pt; color:#555\">Frequency-domain metrics from the continuous-time describing "
+                     "function loop, as in the paper; time-domain errors from the sampled %1 kHz simulation (true error r − y). "
+                     "RMS tracking error over everything after the first move.</p>")
+          .arg(formatNumber(study.design.samplingHz / 1e3, 0))));
+
+  // Stability: the verdicts with their reasons, and what stands in for H_β where it cannot certify.
+  QString text;
+  QStringList uncertified;
+  for (const ControllerResult& c : study.controllers) {
+    const QString label = esc(controllerLabel(c));
+    if (!c.ok()) {
+      text += QStringLiteral("<p><b>%1</b>: %2</p>").arg(label, html::colored(QStringLiteral("could not be computed — ") + esc(*c.error), kBad));
+      continue;
+    }
+    const StabilityReport& s = c.stability;
+    QString line = QStringLiteral("<p><b>%1</b>: base linear loop (γ = 1) %2 (rightmost poles %3); H_β <b>%4</b>")
+                       .arg(label, s.baseLinearStable ? QStringLiteral("stable") : QStringLiteral("<b>unstable</b>"),
+                            poles(s.rightmostPoles), esc(QString::fromLatin1(toString(s.hBeta))));
+    if (s.betaInterval)
+      line += QStringLiteral(" for β ∈ (%1, %2)").arg(formatNumber(s.betaInterval->first, 4), formatNumber(s.betaInterval->second, 4));
+    line += QStringLiteral(" — %1.</p>").arg(esc(s.reason));
+    text += line;
+    if (c.controller.resetElement.has_value() && s.hBeta != HBetaVerdict::Certified) uncertified << label;
+  }
+  if (!uncertified.isEmpty()) {
+    QStringList evidence;
+    for (const ControllerResult& c : study.controllers) {
+      if (!c.ok() || !c.controller.resetElement.has_value() || c.stability.hBeta == HBetaVerdict::Certified) continue;
+      const auto t = data.figures.tracking.find(c.spec.name);
+      const auto n = data.figures.noise.find(c.spec.name);
+      const auto id = data.identificationDiverged.find(c.spec.name);
+      const auto idPoints = data.figures.identified.find(c.spec.name);
+      QString e = QStringLiteral("%1: ").arg(esc(controllerLabel(c)));
+      if (t != data.figures.tracking.end() && !t->second.t.empty())
+        e += QStringLiteral("tracking run %1 over %2 s (%3 resets)")
+                 .arg(t->second.diverged ? QStringLiteral("diverged") : QStringLiteral("bounded"),
+                      formatNumber(t->second.t.back(), 3), QString::number(t->second.resetCount));
+      if (n != data.figures.noise.end() && !n->second.t.empty())
+        e += QStringLiteral(", noise run %1 over %2 s")
+                 .arg(n->second.diverged ? QStringLiteral("diverged") : QStringLiteral("bounded"), formatNumber(n->second.t.back(), 3));
+      if (id != data.identificationDiverged.end() && idPoints != data.figures.identified.end())
+        e += QStringLiteral(", %1 of %2 identification runs diverged")
+                 .arg(QString::number(id->second), QString::number(idPoints->second.hz.size()));
+      evidence << e;
+    }
+    text += QStringLiteral(
+                "<p style=\"background-color:#fff4e5\"><b>H_β cannot certify %1 on this stage.</b> Their base linear loops "
+                "(γ = 1) are unstable: with α &lt; 1 the base linear Reset PID is a lag network. The H_β condition requires a "
+                "Hurwitz base loop, so it cannot succeed here, although the paper states that it was used for all controllers. "
+                "The evidence of stability is the time-domain simulation of the sampled loop — %2. A bounded simulation is "
+                "evidence for these inputs, not a proof of stability.</p>")
+                .arg(uncertified.join(QStringLiteral(" and ")), evidence.join(QStringLiteral("; ")));
+  }
+  out.push_back(html::heading(QStringLiteral("Stability"), 1));
+  out.push_back(html::paragraph(text));
+  out.push_back(html::heading(QStringLiteral("Controllers and tuned parameters"), 1));
+  out.push_back(html::paragraph(parameters(study)));
+}
+
+}  // namespace resetlab::ui::sections
