@@ -1,0 +1,444 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The design window on the offscreen platform: edits reach the plots and the metrics, undo
+// restores them exactly, files round-trip, a malformed file is reported and changes nothing, and a
+// burst of edits ends with the plots of the last edit (no stale result wins).
+#include <QCheckBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSettings>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QUndoStack>
+#include <QtTest>
+#include <cmath>
+#include <exception>
+#include <utility>
+#include <vector>
+
+#include "figures/figures.hpp"
+#include "figures/qcustomplot_include.hpp"
+#include "resetlab/design_io.hpp"
+#include "resetlab/time_domain.hpp"
+#include "window/autosave.hpp"
+#include "window/document.hpp"
+#include "window/live_result.hpp"
+#include "window/main_window.hpp"
+#include "window/metrics_model.hpp"
+#include "window/parameter_panel.hpp"
+#include "window/plot_pane.hpp"
+#include "window/plot_view.hpp"
+#include "window/recompute_engine.hpp"
+#include "window/slider_spin.hpp"
+
+using namespace resetlab;
+using namespace resetlab::ui;
+
+namespace {
+
+constexpr int kTimeoutMs = 120000;
+
+// Name and (key, value) points of every graph of a plot, in plot order.
+using Curves = std::vector<std::pair<QString, std::vector<std::pair<double, double>>>>;
+
+Curves curvesOf(const QCustomPlot& plot, const QString& prefix = {}) {
+  Curves out;
+  for (int i = 0; i < plot.graphCount(); ++i) {
+    const QCPGraph* g = plot.graph(i);
+    if (!prefix.isEmpty() && !g->name().startsWith(prefix)) continue;
+    std::vector<std::pair<double, double>> points;
+    for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) points.emplace_back(it->key, it->value);
+    out.emplace_back(g->name(), std::move(points));
+  }
+  return out;
+}
+
+std::size_t pointCount(const Curves& curves) {
+  std::size_t n = 0;
+  for (const auto& c : curves) n += c.second.size();
+  return n;
+}
+
+QCustomPlot& plotOf(const MainWindow& w, FigureKind kind) { return *w.plotPane()->view(kind)->plot(); }
+
+bool waitUpToDate(MainWindow& w) {
+  QElapsedTimer t;
+  t.start();
+  while (!w.isUpToDate() && t.elapsed() < kTimeoutMs) QTest::qWait(5);
+  return w.isUpToDate();
+}
+
+bool waitIdle(MainWindow& w) {
+  QElapsedTimer t;
+  t.start();
+  while ((!w.isUpToDate() || w.engine()->busy()) && t.elapsed() < kTimeoutMs) QTest::qWait(10);
+  QTest::qWait(PlotPane::kStreamIntervalMs * 3);  // the last streamed S/T refresh
+  return w.isUpToDate() && !w.engine()->busy();
+}
+
+// A window with message boxes replaced by records, and optionally no streamed parts.
+struct Fixture {
+  explicit Fixture(bool streaming) {
+    window.autosave()->setEnabled(false);
+    window.setErrorReporter([this](const QString& title, const QString& text) { errors.push_back(title + QStringLiteral(": ") + text); });
+    window.setSavePrompt([] { return QMessageBox::Discard; });
+    if (!streaming) window.setIdentificationEnabled(false);
+    window.show();
+  }
+  MainWindow window;
+  QStringList errors;
+};
+
+}  // namespace
+
+class WindowTest : public QObject {
+  Q_OBJECT
+
+private Q_SLOTS:
+  void initTestCase();
+  void metricsAgreeWithTheCore();
+  void gammaSliderChangesControllerAAndUndoRestoresIt();
+  void sliderDragIsOneUndoStep();
+  void saveOpenRoundTrip();
+  void malformedFileIsReportedAndChangesNothing();
+  void unreachablePhaseMarginShowsAMessage();
+  void burstOfEditsEndsWithTheLastEdit();
+  void exportWritesEachFormatAndReportsFailure();
+  void autosaveIsOfferedUntilACleanExit();
+};
+
+void WindowTest::initTestCase() {
+  QStandardPaths::setTestModeEnabled(true);
+  QCoreApplication::setOrganizationName(QStringLiteral("ResetLabTest"));
+  QCoreApplication::setApplicationName(QStringLiteral("window_test"));
+  QSettings().clear();
+  Autosave::discard();
+}
+
+void WindowTest::metricsAgreeWithTheCore() {
+  Fixture f(false);
+  MainWindow& w = f.window;
+  QVERIFY(waitUpToDate(w));
+  StudyResult study = tuneAndAnalyse(paperDesign());
+  addTimeDomain(study);
+  const MetricsModel& m = *w.metricsModel();
+  for (const ControllerResult& c : study.controllers) {
+    const std::string& n = c.spec.name;
+    QVERIFY(c.ok() && c.tracking && c.noise);
+    QCOMPARE(*m.value(MetricsModel::Kp, n), c.kp);
+    QCOMPARE(*m.value(MetricsModel::Crossover, n), radPerSecToHz(*c.metrics.crossover));
+    QCOMPARE(*m.value(MetricsModel::PhaseMargin, n), *c.metrics.phaseMarginDeg);
+    QCOMPARE(*m.value(MetricsModel::PeakSensitivity, n), c.metrics.peakSensitivityDb);
+    QCOMPARE(*m.value(MetricsModel::TrackingRms, n), c.tracking->rms * 1e9);
+    QCOMPARE(*m.value(MetricsModel::NoiseMax, n), c.noise->max * 1e9);
+    QCOMPARE(m.text(MetricsModel::HBeta, n), QString::fromUtf8(toString(c.stability.hBeta)));
+  }
+}
+
+void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {
+  Fixture f(false);
+  MainWindow& w = f.window;
+  QVERIFY(waitUpToDate(w));
+  // The paper's numbers for Controller A with the default stage (DESIGN §4, paper §V.A).
+  QVERIFY(w.metricsModel()->value(MetricsModel::Kp, "reset_a").has_value());
+  QVERIFY(std::abs(*w.metricsModel()->value(MetricsModel::Kp, "reset_a") / 9.24e5 - 1.0) < 0.01);
+  QVERIFY(std::abs(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a") - 45.0) < 0.1);
+
+  ParameterPanel* panel = w.parameterPanel();
+  panel->selectController("reset_a");
+  panel->gammaAutoBox()->setChecked(false);
+  QVERIFY(w.document()->design().find("reset_a")->gamma.has_value());
+  QVERIFY(waitUpToDate(w));
+
+  const QString a = QStringLiteral("Reset PID A");
+  const QString pid = QStringLiteral("PID");
+  const Curves bodeA = curvesOf(plotOf(w, FigureKind::OpenLoopBode), a);
+  const Curves bodePid = curvesOf(plotOf(w, FigureKind::OpenLoopBode), pid);
+  const Curves sensA = curvesOf(plotOf(w, FigureKind::Sensitivity), a);
+  const Curves trackA = curvesOf(plotOf(w, FigureKind::Tracking), a);
+  QVERIFY(pointCount(bodeA) > 100);
+  QVERIFY(pointCount(bodePid) > 100);
+  QVERIFY(pointCount(trackA) > 100);
+  const auto pm = w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a");
+  const auto rms = w.metricsModel()->value(MetricsModel::TrackingRms, "reset_a");
+  const auto gammaBefore = w.document()->design().find("reset_a")->gamma;
+  QVERIFY(pm && rms && gammaBefore);
+
+  QSlider* slider = panel->gammaControl()->slider();
+  slider->setValue(slider->value() - 100);  // γ − 0.199: more reset
+  const double gammaAfter = *w.document()->design().find("reset_a")->gamma;
+  QVERIFY(std::abs(gammaAfter - (*gammaBefore - 0.199)) < 2e-3);
+  QVERIFY(waitUpToDate(w));
+  QCOMPARE(*w.metricsModel()->value(MetricsModel::Gamma, "reset_a"), gammaAfter);
+  QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode), a) != bodeA);
+  QVERIFY(curvesOf(plotOf(w, FigureKind::Sensitivity), a) != sensA);
+  QVERIFY(curvesOf(plotOf(w, FigureKind::Tracking), a) != trackA);
+  QVERIFY(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a") != *pm);
+  QVERIFY(*w.metricsModel()->value(MetricsModel::TrackingRms, "reset_a") != *rms);
+  // γ of A does not touch the PID.
+  QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode), pid) == bodePid);
+
+  w.document()->undoStack()->undo();
+  QVERIFY(waitUpToDate(w));
+  QCOMPARE(*w.document()->design().find("reset_a")->gamma, *gammaBefore);
+  QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode), a) == bodeA);
+  QVERIFY(curvesOf(plotOf(w, FigureKind::Sensitivity), a) == sensA);
+  QVERIFY(curvesOf(plotOf(w, FigureKind::Tracking), a) == trackA);
+  QCOMPARE(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a"), *pm);
+  QCOMPARE(*w.metricsModel()->value(MetricsModel::TrackingRms, "reset_a"), *rms);
+  QVERIFY(std::abs(panel->gammaControl()->value() - *gammaBefore) < 1e-3);
+}
+
+void WindowTest::sliderDragIsOneUndoStep() {
+  Fixture f(false);
+  MainWindow& w = f.window;
+  QVERIFY(waitUpToDate(w));
+  w.parameterPanel()->selectController("reset_b");
+  const double alpha0 = w.document()->design().find("reset_b")->alpha;
+  QSlider* slider = w.parameterPanel()->alphaControl()->slider();
+  const int count0 = w.document()->undoStack()->count();
+  slider->setSliderDown(true);
+  for (int k = 1; k <= 5; ++k) slider->setValue(slider->value() + 10);
+  slider->setSliderDown(false);
+  QCOMPARE(w.document()->undoStack()->count(), count0 + 1);
+  QVERIFY(w.document()->design().find("reset_b")->alpha > alpha0 + 0.05);
+  // A second, separate move is a second step.
+  slider->setValue(slider->value() + 10);
+  QCOMPARE(w.document()->undoStack()->count(), count0 + 2);
+  w.document()->undoStack()->undo();
+  w.document()->undoStack()->undo();
+  QCOMPARE(w.document()->design().find("reset_b")->alpha, alpha0);
+  QVERIFY(!w.document()->isModified());
+}
+
+void WindowTest::saveOpenRoundTrip() {
+  QTemporaryDir dir;
+  QVERIFY(dir.isValid());
+  const QString path = dir.filePath(QStringLiteral("round_trip.json"));
+  Fixture f(false);
+  MainWindow& w = f.window;
+  QVERIFY(waitUpToDate(w));
+  w.parameterPanel()->selectController("reset_a");
+  w.parameterPanel()->alphaControl()->spinBox()->setValue(0.85);
+  w.parameterPanel()->stageControl(Parameter::Mass)->spinBox()->setValue(2.5);
+  QVERIFY(w.document()->isModified());
+  QVERIFY(w.isWindowModified());
+  const std::string saved = serializeDesign(w.document()->design());
+
+  QVERIFY(w.saveFile(path));
+  QVERIFY(f.errors.isEmpty());
+  QVERIFY(!w.document()->isModified());
+  QVERIFY(!w.isWindowModified());
+  QCOMPARE(w.document()->filePath(), path);
+  QVERIFY(w.windowTitle().startsWith(QStringLiteral("round_trip.json")));
+  QFile file(path);
+  QVERIFY(file.open(QIODevice::ReadOnly));
+  const QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
+  QCOMPARE(json.value(QStringLiteral("schema")).toString(), QStringLiteral("resetlab.design/1"));
+  QCOMPARE(json.value(QStringLiteral("plant")).toObject().value(QStringLiteral("mass_kg")).toDouble(), 2.5);
+
+  w.newDesign();
+  QCOMPARE(w.document()->design().find("reset_a")->alpha, 0.7);
+  QVERIFY(w.document()->filePath().isEmpty());
+
+  QVERIFY(w.openFile(path));
+  QCOMPARE(serializeDesign(w.document()->design()), saved);
+  QCOMPARE(w.document()->design().find("reset_a")->alpha, 0.85);
+  QCOMPARE(w.document()->design().plant.mass, 2.5);
+  QVERIFY(!w.document()->isModified());
+  QCOMPARE(w.document()->undoStack()->count(), 0);
+  QVERIFY(waitUpToDate(w));
+  QCOMPARE(w.parameterPanel()->alphaControl()->value(), 0.85);
+  QCOMPARE(w.currentResult()->study.design.plant.mass, 2.5);
+}
+
+void WindowTest::malformedFileIsReportedAndChangesNothing() {
+  QTemporaryDir dir;
+  Fixture f(false);
+  MainWindow& w = f.window;
+  QVERIFY(waitUpToDate(w));
+  w.parameterPanel()->selectController("reset_a");
+  w.parameterPanel()->alphaControl()->spinBox()->setValue(0.9);
+  QVERIFY(waitUpToDate(w));
+  const std::string before = serializeDesign(w.document()->design());
+  const int steps = w.document()->undoStack()->count();
+  const Curves bode = curvesOf(plotOf(w, FigureKind::OpenLoopBode));
+
+  const std::vector<QByteArray> bad = {
+      QByteArray("{ \"schema\": \"resetlab.design/1\", \"plant\": "),                            // not JSON
+      QByteArray("{ \"schema\": \"resetlab.design/1\", \"plant\": { \"mass_kg\": -1 } }"),       // bad value
+      QByteArray("{ \"schema\": \"resetlab.design/7\" }"),                                         // wrong schema
+  };
+  for (std::size_t i = 0; i < bad.size(); ++i) {
+    const QString path = dir.filePath(QStringLiteral("bad%1.json").arg(i));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(bad[i]);
+    file.close();
+    // The loader's own message is what the user must see.
+    QString expected;
+    try {
+      loadDesign(path.toStdString());
+      QFAIL("the loader accepted a malformed file");
+    } catch (const std::exception& e) {
+      expected = QString::fromStdString(e.what());
+    }
+    f.errors.clear();
+    QVERIFY(!w.openFile(path));
+    QCOMPARE(f.errors.size(), 1);
+    QVERIFY2(f.errors.front().contains(expected), qPrintable(f.errors.front()));
+    QVERIFY(w.statusText().contains(expected));
+    QCOMPARE(serializeDesign(w.document()->design()), before);
+    QCOMPARE(w.document()->undoStack()->count(), steps);
+    QVERIFY(w.document()->isModified());
+    QVERIFY(w.document()->filePath().isEmpty());
+  }
+  QTest::qWait(50);
+  QVERIFY(w.isUpToDate());
+  QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode)) == bode);
+}
+
+void WindowTest::unreachablePhaseMarginShowsAMessage() {
+  Fixture f(false);
+  MainWindow& w = f.window;
+  QVERIFY(waitUpToDate(w));
+  w.parameterPanel()->selectController("reset_a");
+  // With γ solved in (−1, 1) the reset lead cannot reach an 85° phase margin at 150 Hz.
+  w.parameterPanel()->phaseMarginControl()->spinBox()->setValue(85.0);
+  QVERIFY(waitUpToDate(w));
+  const ControllerResult* a = w.currentResult()->study.find("reset_a");
+  QVERIFY(a && !a->ok());
+  QCOMPARE(w.metricsModel()->text(MetricsModel::Kp, "reset_a"), QStringLiteral("cannot compute"));
+  QVERIFY(!w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a").has_value());
+  QVERIFY(w.problemsText().contains(QString::fromStdString(*a->error)));
+  // No curve of A anywhere, and no NaN in any curve.
+  for (FigureKind kind : kAllFigures) {
+    const Curves curves = curvesOf(plotOf(w, kind));
+    for (const auto& [name, points] : curves) {
+      QVERIFY2(!name.startsWith(QStringLiteral("Reset PID A")) || points.empty(), qPrintable(name));
+      for (const auto& [x, y] : points) QVERIFY(std::isfinite(x) && std::isfinite(y));
+    }
+  }
+  // The other controllers are still drawn.
+  QVERIFY(pointCount(curvesOf(plotOf(w, FigureKind::OpenLoopBode), QStringLiteral("Reset PID B"))) > 100);
+}
+
+void WindowTest::burstOfEditsEndsWithTheLastEdit() {
+  Fixture f(true);  // identification streaming on: it must be cancelled and restarted
+  MainWindow& w = f.window;
+  QVERIFY(waitUpToDate(w));
+  ParameterPanel* panel = w.parameterPanel();
+  panel->selectController("reset_a");
+  panel->gammaAutoBox()->setChecked(false);
+  QSlider* gamma = panel->gammaControl()->slider();
+  QSlider* crossover = panel->crossoverControl("reset_b")->slider();
+  for (int k = 0; k < 40; ++k) {
+    gamma->setValue(gamma->value() + ((k % 3) ? -7 : 5));
+    if (k % 4 == 0) crossover->setValue(crossover->value() + 3);
+    if (k == 2) panel->stageControl(Parameter::Mass)->spinBox()->setValue(1.9);
+    // Let some requests start so that later ones cancel work in progress, and a few finish.
+    if (k % 10 == 9) QTest::qWait(60);
+    else if (k % 5 == 0) QTest::qWait(3);
+  }
+  QVERIFY(waitIdle(w));
+  const Design last = w.document()->design();
+  QCOMPARE(serializeDesign(w.currentResult()->study.design), serializeDesign(last));
+  QCOMPARE(*w.metricsModel()->value(MetricsModel::Gamma, "reset_a"), *last.find("reset_a")->gamma);
+
+  // Once results stop, every figure is redrawn in full quality.
+  for (PlotView* v : w.plotPane()->views()) QTRY_VERIFY_WITH_TIMEOUT(!v->isDraft(), 5000);
+
+  // The plots equal the figures built directly from the last design.
+  std::shared_ptr<LiveResult> reference = computeFast(last);
+  QVERIFY(reference && !reference->error);
+  for (const ControllerResult& c : reference->study.controllers) {
+    if (!c.ok()) continue;
+    const IdentificationResult id = identify(reference->study, c);
+    IdentifiedPoints& points = reference->figures.identified[c.spec.name];
+    for (std::size_t i = 0; i < id.omega.size(); ++i) {
+      if (id.diverged[i]) continue;
+      points.hz.push_back(id.omega[i] / (2.0 * kPi));
+      points.sensitivity.push_back(id.sensitivity[i]);
+      points.complementary.push_back(id.complementary[i]);
+    }
+  }
+  for (FigureKind kind : kAllFigures) {
+    QCustomPlot expected;
+    expected.resize(plotOf(w, kind).size());
+    buildFigure(kind, expected, reference->figures);
+    QVERIFY2(curvesOf(plotOf(w, kind)) == curvesOf(expected), qPrintable(figureTitle(kind)));
+  }
+}
+
+void WindowTest::exportWritesEachFormatAndReportsFailure() {
+  QTemporaryDir dir;
+  Fixture f(false);
+  MainWindow& w = f.window;
+  QVERIFY(waitUpToDate(w));
+  PlotView* view = w.plotPane()->view(FigureKind::OpenLoopBode);
+  QStringList reported;
+  view->setErrorReporter([&reported](const QString& text) { reported << text; });
+  for (const char* suffix : {"png", "pdf", "svg"}) {
+    const QString path = dir.filePath(QStringLiteral("bode.") + QString::fromLatin1(suffix));
+    QVERIFY(view->exportTo(path));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QByteArray head = file.read(8);
+    if (QByteArray(suffix) == "png") QVERIFY(head.startsWith("\x89PNG"));
+    if (QByteArray(suffix) == "pdf") QVERIFY(head.startsWith("%PDF"));
+    if (QByteArray(suffix) == "svg") QVERIFY(head.startsWith("<?xml"));
+  }
+  QCOMPARE(QImage(dir.filePath(QStringLiteral("bode.png"))).width(), 2 * view->plot()->width());
+  QVERIFY(reported.isEmpty());
+  QVERIFY(!view->exportTo(dir.filePath(QStringLiteral("missing/folder/bode.png"))));
+  QVERIFY(!view->exportTo(dir.filePath(QStringLiteral("bode.bmp"))));
+  QCOMPARE(reported.size(), 2);
+  QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("bode.bmp"))));
+
+  // The report of the design on screen, through the report renderer.
+  const QString report = dir.filePath(QStringLiteral("report.pdf"));
+  QVERIFY(w.exportReportTo(report));
+  QFile pdf(report);
+  QVERIFY(pdf.open(QIODevice::ReadOnly));
+  QVERIFY(pdf.read(4) == "%PDF");
+  QVERIFY(f.errors.isEmpty());
+  QVERIFY(!w.exportReportTo(dir.filePath(QStringLiteral("missing/folder/report.pdf"))));
+  QCOMPARE(f.errors.size(), 1);
+}
+
+void WindowTest::autosaveIsOfferedUntilACleanExit() {
+  Autosave::discard();
+  QSettings().remove(QStringLiteral("autosave"));
+  std::string edited;
+  {
+    Fixture f(false);
+    MainWindow& w = f.window;
+    w.parameterPanel()->selectController("reset_b");
+    w.parameterPanel()->alphaControl()->spinBox()->setValue(1.1);
+    edited = serializeDesign(w.document()->design());
+    QVERIFY(w.autosave()->saveNow());
+    QVERIFY(QFile::exists(Autosave::path()));
+    QCOMPARE(Autosave::pendingRecovery(), QFileInfo(Autosave::path()).absoluteFilePath());
+    // The window is destroyed without a clean exit, as in a crash.
+  }
+  QVERIFY(!Autosave::pendingRecovery().isEmpty());
+  {
+    Fixture f(false);
+    MainWindow& w = f.window;
+    QVERIFY(w.restoreAutosave(Autosave::pendingRecovery(), Autosave::recoverySource()));
+    QCOMPARE(serializeDesign(w.document()->design()), edited);
+    QVERIFY(w.document()->isModified());
+    w.close();  // Discard at the prompt: a clean exit
+  }
+  QVERIFY(!QFile::exists(Autosave::path()));
+  QVERIFY(Autosave::pendingRecovery().isEmpty());
+}
+
+QTEST_MAIN(WindowTest)
+#include "window_test.moc"

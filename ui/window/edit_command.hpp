@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file edit_command.hpp
+/// The undo command of one design edit: it keeps the design before and after, so undo restores
+/// it exactly. Consecutive edits of the same control within one merge group merge (mergeWith).
+#include <QUndoCommand>
+
+#include "resetlab/design.hpp"
+
+namespace resetlab::ui {
+
+class Document;
+
+class DesignEditCommand : public QUndoCommand {
+public:
+  DesignEditCommand(Document* document, Design before, Design after, const QString& text, int mergeId,
+                    int mergeEpoch);
+
+  void undo() override;
+  void redo() override;
+  int id() const override { return mergeId_; }
+  bool mergeWith(const QUndoCommand* other) override;
+
+  int mergeEpoch() const { return mergeEpoch_; }
+
+private:
+  Document* document_;
+  Design before_;
+  Design after_;
+  int mergeId_;
+  int mergeEpoch_;
+};
+
+}  // namespace resetlab::ui

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file live_result.hpp
+/// What one recompute of the window produces from a snapshot of the design: the tuned and
+/// analysed study, the tracking and noise runs (the fast part, a few ms), and later the streamed
+/// identification points. Plain values, no Qt; computed on the worker thread.
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "figures/figure_data.hpp"
+#include "resetlab/study.hpp"
+
+namespace resetlab::ui {
+
+struct LiveResult {
+  LiveResult() { figures.study = &study; }
+  LiveResult(const LiveResult&) = delete;
+  LiveResult& operator=(const LiveResult&) = delete;
+
+  std::uint64_t generation = 0;        ///< the request this answers (latest wins)
+  std::uint64_t editSerial = 0;        ///< the document's edit step it was computed for
+  std::optional<std::string> error;    ///< the design as a whole cannot be computed (InputError)
+  StudyResult study;                   ///< every controller tuned and analysed, with its summaries
+  FigureData figures;                  ///< study, runs and identified points for the figure builders
+  double computeMs = 0.0;              ///< wall time of the fast part
+};
+
+/// The fast part: tuneAndAnalyse, then the tracking and noise runs of every controller that could
+/// be tuned (in parallel), summarised as resetlab::addTimeDomain does. A run that diverges sets the
+/// controller's timeDomainError and is not kept. Never throws: an invalid design sets `error`.
+/// Returns nullptr if `cancel` became true. A controller whose tuned parameters, stage and scenario
+/// equal those of `previous` reuses its runs instead of simulating again (the runs are a pure
+/// function of them), so an edit of one controller simulates only that one.
+std::shared_ptr<LiveResult> computeFast(const Design& design, const std::atomic<bool>* cancel = nullptr,
+                                        const LiveResult* previous = nullptr);
+
+}  // namespace resetlab::ui

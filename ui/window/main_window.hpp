@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file main_window.hpp
+/// The design window: parameter panel (left dock), figures with the metrics table next to them
+/// and the design landscape (centre tabs). Edits go through the Document's undo stack; every change schedules a recompute
+/// on the RecomputeEngine, whose results replace what is shown only if they answer the latest
+/// request. File handling (New, Open, Save, Save As, recent files, autosave, close prompt) is in
+/// main_window_file.cpp.
+#include <QMainWindow>
+#include <QMessageBox>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "resetlab/identification.hpp"
+#include "window/live_result.hpp"
+
+class QLabel;
+class QProgressBar;
+class QTabWidget;
+class QTableView;
+
+namespace resetlab::ui {
+
+class Autosave;
+class Document;
+class LandscapePane;
+class MetricsModel;
+class ParameterPanel;
+class PlotPane;
+class RecentFiles;
+class RecomputeEngine;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  Document* document() const { return document_; }
+  ParameterPanel* parameterPanel() const { return panel_; }
+  PlotPane* plotPane() const { return plots_; }
+  LandscapePane* landscapePane() const { return landscape_; }
+  MetricsModel* metricsModel() const { return metrics_; }
+  RecomputeEngine* engine() const { return engine_; }
+  Autosave* autosave() const { return autosave_; }
+
+  /// The result on screen (null before the first one arrives).
+  const LiveResult* currentResult() const { return current_.get(); }
+  /// True when the result on screen answers the latest edit.
+  bool isUpToDate() const;
+  /// The text of the status line and of the message under the metrics table.
+  QString statusText() const;
+  QString problemsText() const;
+
+  /// Whether every recompute is followed by the identification sweep of S and T (on by default).
+  void setIdentificationEnabled(bool enabled);
+  bool identificationEnabled() const { return identificationEnabled_; }
+
+  /// How errors reach the user (a message box by default); replaceable for tests.
+  using ErrorReporter = std::function<void(const QString& title, const QString& text)>;
+  void setErrorReporter(ErrorReporter reporter);
+  /// Asked on close with unsaved changes; returns Save, Discard or Cancel.
+  using SavePrompt = std::function<QMessageBox::StandardButton()>;
+  void setSavePrompt(SavePrompt prompt) { savePrompt_ = std::move(prompt); }
+
+  /// Opens a design file; on failure reports the loader's message and keeps the current design.
+  bool openFile(const QString& path);
+  /// Saves to `path`; reports a failure.
+  bool saveFile(const QString& path);
+  /// Writes the report of the current design (ui/report) to `path`; reports a failure.
+  bool exportReportTo(const QString& path);
+  /// Restores the window geometry and dock layout saved by the last clean exit.
+  void restoreLayout();
+  /// Restores an autosaved design (marked unsaved, belonging to `sourcePath`).
+  bool restoreAutosave(const QString& autosavePath, const QString& sourcePath);
+
+public Q_SLOTS:
+  void newDesign();
+  void open();
+  bool save();
+  bool saveAs();
+  void exportReport();
+
+Q_SIGNALS:
+  /// A fast result was put on screen.
+  void resultShown(quint64 generation);
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+
+private:
+  void buildMenus();
+  QWidget* buildMetricsPanel();
+  void onDocumentChanged();
+  void onFastResult(const std::shared_ptr<LiveResult>& result);
+  void onIdentificationPoint(quint64 generation, const QString& controller, const IdentificationPoint& point);
+  void onShownChanged();
+  void requestLandscapeIfVisible();
+  void updateTitle();
+  bool maybeSave();
+  void reportError(const QString& title, const QString& text);
+
+  Document* document_;
+  RecomputeEngine* engine_;
+  ParameterPanel* panel_;
+  PlotPane* plots_;
+  LandscapePane* landscape_;
+  QTabWidget* tabs_;
+  MetricsModel* metrics_;
+  QTableView* metricsView_ = nullptr;
+  QLabel* problems_ = nullptr;
+  std::vector<int> columnWidths_;
+  QLabel* status_;
+  QProgressBar* progress_;
+  Autosave* autosave_;
+  RecentFiles* recent_ = nullptr;
+  std::shared_ptr<LiveResult> current_;
+  quint64 shownSerial_ = ~quint64{0};
+  quint64 landscapeRequestedFor_ = 0;
+  int divergedPoints_ = 0;
+  bool identificationEnabled_ = true;
+  ErrorReporter reportError_;
+  SavePrompt savePrompt_;
+};
+
+}  // namespace resetlab::ui

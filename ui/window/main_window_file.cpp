@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// MainWindow: menus and file handling (New, Open, Save, Save As, recent files, autosave recovery,
+// the unsaved-changes prompt on close).
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenuBar>
+#include <QSettings>
+#include <QUndoStack>
+#include <exception>
+
+#include "report/report.hpp"
+#include "resetlab/design_io.hpp"
+#include "window/autosave.hpp"
+#include "window/document.hpp"
+#include "window/main_window.hpp"
+#include "window/plot_pane.hpp"
+#include "window/recent_files.hpp"
+
+namespace resetlab::ui {
+
+namespace {
+const QString kFileFilter = QStringLiteral("ResetLab designs (*.json);;All files (*)");
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newDesign)
+      ->setStatusTip(tr("Start from the paper's design (PID, Reset PID A and B on the fitted stage)."));
+  file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::open);
+  QMenu* recentMenu = file->addMenu(tr("Open &Recent"));
+  recent_ = new RecentFiles(recentMenu, this);
+  connect(recent_, &RecentFiles::openRequested, this, [this](const QString& path) {
+    if (maybeSave()) openFile(path);
+  });
+  file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+  file->addSeparator();
+  file->addAction(tr("Export &report…"), this, &MainWindow::exportReport)
+      ->setStatusTip(tr("Write the report of the current design (every figure, the metrics, stability and the "
+                        "design landscape) as a PDF, or its summary page as a PNG."));
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(QKeySequence::Redo)});
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(tr("Reset all plot views"), plots_, &PlotPane::resetViews);
+  QAction* identify = view->addAction(tr("Identify S and T after each edit"));
+  identify->setCheckable(true);
+  identify->setChecked(identificationEnabled_);
+  identify->setStatusTip(tr("Simulate the closed-loop identification (sine injected at the sensor) after each "
+                            "edit and show its points in the S/T plot."));
+  connect(identify, &QAction::toggled, this, &MainWindow::setIdentificationEnabled);
+  view->addSeparator();
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+}
+
+void MainWindow::updateTitle() {
+  const QString path = document_->filePath();
+  const QString name = path.isEmpty() ? tr("Untitled") : QFileInfo(path).fileName();
+  setWindowTitle(tr("%1[*] — ResetLab").arg(name));
+  setWindowModified(document_->isModified());
+}
+
+void MainWindow::newDesign() {
+  if (!maybeSave()) return;
+  document_->reset(paperDesign(), QString());
+  updateTitle();
+}
+
+void MainWindow::open() {
+  if (!maybeSave()) return;
+  const QString start = document_->filePath().isEmpty() ? QString() : QFileInfo(document_->filePath()).absolutePath();
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open design"), start, kFileFilter);
+  if (!path.isEmpty()) openFile(path);
+}
+
+bool MainWindow::openFile(const QString& path) {
+  QString error;
+  if (!document_->open(path, &error)) {
+    reportError(tr("Cannot open design"), tr("%1 was not opened; the current design is unchanged.\n\n%2")
+                                              .arg(QFileInfo(path).fileName(), error));
+    return false;
+  }
+  recent_->add(path);
+  updateTitle();
+  return true;
+}
+
+bool MainWindow::save() {
+  if (document_->filePath().isEmpty()) return saveAs();
+  return saveFile(document_->filePath());
+}
+
+bool MainWindow::saveAs() {
+  QString path = QFileDialog::getSaveFileName(this, tr("Save design"),
+                                              document_->filePath().isEmpty() ? tr("design.json") : document_->filePath(),
+                                              kFileFilter);
+  if (path.isEmpty()) return false;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
+  return saveFile(path);
+}
+
+bool MainWindow::saveFile(const QString& path) {
+  QString error;
+  if (!document_->save(path, &error)) {
+    reportError(tr("Cannot save design"), tr("The design was not saved; the previous file is untouched.\n\n%1").arg(error));
+    return false;
+  }
+  recent_->add(path);
+  autosave_->saveNow();  // nothing unsaved: removes the autosave
+  updateTitle();
+  return true;
+}
+
+void MainWindow::exportReport() {
+  const QString base = document_->filePath().isEmpty() ? tr("resetlab-report")
+                                                       : QFileInfo(document_->filePath()).completeBaseName() + tr("-report");
+  QString path = QFileDialog::getSaveFileName(this, tr("Export report"), base + QStringLiteral(".pdf"),
+                                              tr("PDF report (*.pdf);;PNG summary page (*.png)"));
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".pdf");
+  exportReportTo(path);
+}
+
+bool MainWindow::exportReportTo(const QString& path) {
+  ReportSource source;
+  source.design = document_->design();
+  source.text = serializeDesign(source.design);
+  source.origin = document_->filePath().isEmpty() ? std::string("unsaved design")
+                                                  : QFileInfo(document_->filePath()).fileName().toStdString();
+  status_->setText(tr("Writing the report…"));
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  ReportResult result;
+  QString error;
+  try {
+    result = writeReport(source, path.toStdString());
+  } catch (const std::exception& e) {
+    error = QString::fromStdString(e.what());
+  }
+  QApplication::restoreOverrideCursor();
+  if (!error.isEmpty()) {
+    reportError(tr("Report not written"), tr("The report could not be written to %1:\n\n%2").arg(path, error));
+    return false;
+  }
+  QString text = tr("Report written to %1 (%n page(s))", nullptr, result.pages).arg(path);
+  for (const std::string& w : result.warnings) text += QStringLiteral("; ") + QString::fromStdString(w);
+  status_->setText(text);
+  return true;
+}
+
+bool MainWindow::restoreAutosave(const QString& autosavePath, const QString& sourcePath) {
+  try {
+    document_->reset(loadDesign(autosavePath.toStdString()), sourcePath, true);
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot restore the autosave"), QString::fromStdString(e.what()));
+    return false;
+  }
+  updateTitle();
+  return true;
+}
+
+void MainWindow::restoreLayout() {
+  const QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+}
+
+bool MainWindow::maybeSave() {
+  if (!document_->isModified()) return true;
+  switch (savePrompt_ ? savePrompt_() : QMessageBox::Discard) {
+    case QMessageBox::Save: return save();
+    case QMessageBox::Discard: return true;
+    default: return false;
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeSave()) {
+    event->ignore();
+    return;
+  }
+  autosave_->markCleanExit();
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  event->accept();
+}
+
+}  // namespace resetlab::ui

@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "window/metrics_model.hpp"
+
+#include <QBrush>
+#include <QColor>
+#include <algorithm>
+#include <cmath>
+
+#include "resetlab/units.hpp"
+
+namespace resetlab::ui {
+
+namespace {
+
+QString metricName(int row) {
+  switch (row) {
+    case MetricsModel::Kp: return MetricsModel::tr("Kp");
+    case MetricsModel::Gamma: return MetricsModel::tr("γ");
+    case MetricsModel::Crossover: return MetricsModel::tr("Crossover [Hz]");
+    case MetricsModel::PhaseMargin: return MetricsModel::tr("Phase margin [°]");
+    case MetricsModel::GainMargin: return MetricsModel::tr("Gain margin [dB]");
+    case MetricsModel::Bandwidth: return MetricsModel::tr("Bandwidth [Hz]");
+    case MetricsModel::PeakSensitivity: return MetricsModel::tr("Peak |S| [dB]");
+    case MetricsModel::LowFrequencyGain: return MetricsModel::tr("LF gain [dB]");
+    case MetricsModel::HighFrequencyGain: return MetricsModel::tr("HF gain [dB]");
+    case MetricsModel::TrackingRms: return MetricsModel::tr("RMS tracking [nm]");
+    case MetricsModel::TrackingMax: return MetricsModel::tr("Max tracking [nm]");
+    case MetricsModel::NoiseRms: return MetricsModel::tr("RMS noise err. [nm]");
+    case MetricsModel::NoiseMax: return MetricsModel::tr("Max noise err. [nm]");
+    case MetricsModel::BaseLinear: return MetricsModel::tr("Base linear loop");
+    case MetricsModel::HBeta: return MetricsModel::tr("H_β condition");
+    default: return {};
+  }
+}
+
+QString metricHelp(int row) {
+  switch (row) {
+    case MetricsModel::Kp: return MetricsModel::tr("Proportional gain Kp from the tuning rule.");
+    case MetricsModel::Gamma: return MetricsModel::tr("Reset factor γ (A_ρ) of the reset element; solved for the phase margin when automatic.");
+    case MetricsModel::Crossover: return MetricsModel::tr("First frequency where |L_DF| falls through 1 (0 dB).");
+    case MetricsModel::PhaseMargin: return MetricsModel::tr("180° + ∠L_DF(jω_c) on a continuous phase.");
+    case MetricsModel::GainMargin: return MetricsModel::tr("−20 log|L_DF| where ∠L_DF crosses −180°; none if it never does.");
+    case MetricsModel::Bandwidth: return MetricsModel::tr("First frequency where |T_DF| < −3 dB.");
+    case MetricsModel::PeakSensitivity: return MetricsModel::tr("Maximum of |S_DF| = |1/(1 + L_DF)|.");
+    case MetricsModel::LowFrequencyGain: return MetricsModel::tr("Controller gain |C(jω)| at the low-frequency probe (tracking index).");
+    case MetricsModel::HighFrequencyGain: return MetricsModel::tr("Controller gain |C(jω)| at the high-frequency probe (precision index: noise amplification).");
+    case MetricsModel::TrackingRms: return MetricsModel::tr("RMS of r − y on the triangular reference, after the first move (sampled loop at f_s).");
+    case MetricsModel::TrackingMax: return MetricsModel::tr("Maximum |r − y| on the triangular reference, after the first move.");
+    case MetricsModel::NoiseRms: return MetricsModel::tr("RMS of r − y with r = 0 and uniform sensor noise, over the last window.");
+    case MetricsModel::NoiseMax: return MetricsModel::tr("Maximum |r − y| with r = 0 and uniform sensor noise, over the last window.");
+    case MetricsModel::BaseLinear: return MetricsModel::tr("Whether the base linear closed loop (γ = 1) is Hurwitz.");
+    case MetricsModel::HBeta: return MetricsModel::tr("H_β condition (Beker et al. 2004) for the reset loop; the tooltip of a value gives the reason.");
+    default: return {};
+  }
+}
+
+QString poleList(const std::vector<std::complex<double>>& poles) {
+  QStringList parts;
+  for (const auto& p : poles)
+    parts << QStringLiteral("%1 %2 %3j").arg(p.real(), 0, 'g', 4).arg(p.imag() < 0 ? QStringLiteral("−") : QStringLiteral("+")).arg(std::abs(p.imag()), 0, 'g', 4);
+  return parts.join(QStringLiteral(", "));
+}
+
+}  // namespace
+
+MetricsModel::MetricsModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+MetricsModel::Column MetricsModel::columnOf(const ControllerResult& c) {
+  Column col(RowCount);
+  const QString dash = QStringLiteral("—");
+  for (Cell& cell : col) cell.text = dash;
+  if (!c.ok()) {
+    col[Kp].text = tr("cannot compute");
+    for (Cell& cell : col) cell.tooltip = QString::fromStdString(*c.error);
+    return col;
+  }
+  const auto set = [&col](Row r, std::optional<double> v, char format, int precision, double scale = 1.0) {
+    if (!v || !std::isfinite(*v)) return;
+    col[r].value = *v * scale;
+    col[r].text = QString::number(*v * scale, format, precision);
+  };
+  set(Kp, c.kp, 'g', 4);
+  set(Gamma, c.gamma, 'f', 4);
+  const LoopMetrics& m = c.metrics;
+  set(Crossover, m.crossover ? std::optional<double>(radPerSecToHz(*m.crossover)) : std::nullopt, 'f', 1);
+  if (!m.crossover) col[Crossover].text = tr("none");
+  set(PhaseMargin, m.phaseMarginDeg, 'f', 1);
+  set(GainMargin, m.gainMarginDb, 'f', 1);
+  if (!m.gainMarginDb) col[GainMargin].text = tr("none");
+  set(Bandwidth, m.bandwidth ? std::optional<double>(radPerSecToHz(*m.bandwidth)) : std::nullopt, 'f', 1);
+  set(PeakSensitivity, m.peakSensitivityDb, 'f', 2);
+  set(LowFrequencyGain, m.lowFrequencyGainDb, 'f', 1);
+  set(HighFrequencyGain, m.highFrequencyGainDb, 'f', 1);
+  if (c.tracking) {
+    set(TrackingRms, c.tracking->rms, 'f', 2, 1e9);
+    set(TrackingMax, c.tracking->max, 'f', 2, 1e9);
+  }
+  if (c.noise) {
+    set(NoiseRms, c.noise->rms, 'f', 2, 1e9);
+    set(NoiseMax, c.noise->max, 'f', 2, 1e9);
+  }
+  if (c.timeDomainError) {
+    for (Row r : {TrackingRms, TrackingMax, NoiseRms, NoiseMax}) {
+      col[r].text = tr("diverged");
+      col[r].tooltip = QString::fromStdString(*c.timeDomainError);
+    }
+  }
+  const StabilityReport& s = c.stability;
+  col[BaseLinear].value = s.baseLinearStable ? 1.0 : 0.0;
+  col[BaseLinear].text = s.baseLinearStable ? tr("stable") : tr("unstable");
+  col[BaseLinear].tooltip = s.rightmostPoles.empty() ? QString()
+                                                     : tr("Rightmost closed-loop poles (rad/s): %1").arg(poleList(s.rightmostPoles));
+  col[HBeta].value = static_cast<double>(s.hBeta);
+  col[HBeta].text = QString::fromUtf8(toString(s.hBeta));
+  col[HBeta].tooltip = QString::fromStdString(s.reason);
+  if (s.betaInterval)
+    col[HBeta].tooltip += tr(" β ∈ (%1, %2).").arg(s.betaInterval->first, 0, 'g', 4).arg(s.betaInterval->second, 0, 'g', 4);
+  return col;
+}
+
+void MetricsModel::setStudy(const StudyResult& study, bool newStep) {
+  beginResetModel();
+  if (newStep) baseline_ = current_;
+  current_.clear();
+  order_.clear();
+  labels_.clear();
+  for (const ControllerResult& c : study.controllers) {
+    order_.push_back(c.spec.name);
+    labels_[c.spec.name] = QString::fromStdString(c.spec.label.empty() ? c.spec.name : c.spec.label);
+    current_[c.spec.name] = columnOf(c);
+  }
+  updateColumns();
+  endResetModel();
+}
+
+void MetricsModel::clear() {
+  beginResetModel();
+  baseline_ = current_;
+  for (auto& [name, col] : current_)
+    for (Cell& cell : col) cell = Cell{std::nullopt, QStringLiteral("—"), QString()};
+  endResetModel();
+}
+
+void MetricsModel::setShown(const std::vector<std::string>& names) {
+  beginResetModel();
+  shown_ = names;
+  updateColumns();
+  endResetModel();
+}
+
+void MetricsModel::updateColumns() {
+  columns_.clear();
+  for (const std::string& name : order_)
+    if (shown_.empty() || std::find(shown_.begin(), shown_.end(), name) != shown_.end()) columns_.push_back(name);
+}
+
+const MetricsModel::Cell* MetricsModel::cell(Row row, const std::string& controller, bool baseline) const {
+  const auto& table = baseline ? baseline_ : current_;
+  const auto it = table.find(controller);
+  if (it == table.end() || row < 0 || row >= RowCount) return nullptr;
+  return &it->second[static_cast<std::size_t>(row)];
+}
+
+std::optional<double> MetricsModel::value(Row row, const std::string& controller) const {
+  const Cell* c = cell(row, controller, false);
+  return c ? c->value : std::nullopt;
+}
+
+QString MetricsModel::text(Row row, const std::string& controller) const {
+  const Cell* c = cell(row, controller, false);
+  return c ? c->text : QString();
+}
+
+QString MetricsModel::deltaText(Row row, const std::string& controller, QString* tooltip) const {
+  const Cell* now = cell(row, controller, false);
+  const Cell* before = cell(row, controller, true);
+  if (!now || !before || now->text == before->text) return {};
+  *tooltip = tr("Before the last edit: %1").arg(before->text);
+  if (row == BaseLinear || row == HBeta || !now->value || !before->value) return tr("changed");
+  const double d = *now->value - *before->value;
+  *tooltip += tr("; change %1%2").arg(d > 0 ? QStringLiteral("+") : QStringLiteral("−")).arg(std::abs(d), 0, 'g', 6);
+  const QString arrow = d > 0 ? QStringLiteral("▲") : QStringLiteral("▼");
+  // Two significant digits, exponent without padding: "1.3e5", "0.031".
+  QString amount = QString::number(std::abs(d), 'g', 2);
+  amount.replace(QStringLiteral("e+0"), QStringLiteral("e")).replace(QStringLiteral("e+"), QStringLiteral("e"));
+  amount.replace(QStringLiteral("e-0"), QStringLiteral("e-"));
+  return arrow + amount;
+}
+
+int MetricsModel::rowCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : RowCount; }
+
+int MetricsModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : 1 + 2 * static_cast<int>(columns_.size());
+}
+
+QVariant MetricsModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid()) return {};
+  const auto row = static_cast<Row>(index.row());
+  if (index.column() == 0) {
+    if (role == Qt::DisplayRole) return metricName(row);
+    if (role == Qt::ToolTipRole) return metricHelp(row);
+    return {};
+  }
+  const std::string& name = columns_[static_cast<std::size_t>((index.column() - 1) / 2)];
+  const bool isDelta = (index.column() - 1) % 2 == 1;
+  if (isDelta) {
+    QString tooltip;
+    const QString text = deltaText(row, name, &tooltip);
+    if (role == Qt::DisplayRole) return text;
+    if (role == Qt::ToolTipRole) return tooltip;
+    if (role == Qt::ForegroundRole && !text.isEmpty()) return QBrush(QColor(0x55, 0x55, 0x55));
+    if (role == Qt::TextAlignmentRole) return QVariant(Qt::AlignLeft | Qt::AlignVCenter);
+    return {};
+  }
+  const Cell* c = cell(row, name, false);
+  if (!c) return {};
+  if (role == Qt::DisplayRole) return c->text;
+  if (role == Qt::ToolTipRole) return c->tooltip.isEmpty() ? QVariant() : QVariant(c->tooltip);
+  if (role == Qt::TextAlignmentRole) return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  if (role == Qt::ForegroundRole) {
+    const bool bad = (row == BaseLinear && c->value == 0.0) ||
+                     (row == HBeta && c->value == static_cast<double>(HBetaVerdict::NotCertified)) ||
+                     c->text == tr("diverged") || c->text == tr("cannot compute");
+    if (bad) return QBrush(QColor(0xb0, 0x30, 0x20));
+  }
+  return {};
+}
+
+QVariant MetricsModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal || role != Qt::DisplayRole) return QAbstractTableModel::headerData(section, orientation, role);
+  if (section == 0) return tr("Metric");
+  const std::string& name = columns_[static_cast<std::size_t>((section - 1) / 2)];
+  if ((section - 1) % 2 == 1) return tr("Δ");
+  return labels_.at(name);
+}
+
+}  // namespace resetlab::ui

@@ -1,0 +1,274 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "window/parameter_panel.hpp"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QGroupBox>
+#include <QLabel>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "window/slider_spin.hpp"
+
+namespace resetlab::ui {
+
+namespace {
+
+QString labelOf(const ControllerSpec& c) { return QString::fromStdString(c.label.empty() ? c.name : c.label); }
+
+}  // namespace
+
+ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(buildControllerGroup());
+
+  auto* crossoverGroup = new QGroupBox(tr("Crossover f_c"), this);
+  crossoverGroup->setToolTip(tr("The crossover frequency of each controller: its Kp makes |L_DF(jω_c)| = 1."));
+  crossoverLayout_ = new QVBoxLayout(crossoverGroup);
+  layout->addWidget(crossoverGroup);
+
+  layout->addWidget(buildStageGroup());
+
+  auto* shownGroup = new QGroupBox(tr("Shown controllers"), this);
+  shownLayout_ = new QVBoxLayout(shownGroup);
+  layout->addWidget(shownGroup);
+  layout->addStretch(1);
+}
+
+SliderSpin* ParameterPanel::addControl(QVBoxLayout* layout, const QString& label, double lo, double hi, bool log,
+                                       int decimals, const QString& suffix, Parameter p, const QString& help) {
+  auto* control = new SliderSpin(label, lo, hi, log ? SliderSpin::Scale::Log : SliderSpin::Scale::Linear, decimals,
+                                 suffix, this);
+  control->setHelp(help);
+  layout->addWidget(control);
+  connect(control, &SliderSpin::edited, this, [this, p](double v) {
+    if (updating_) return;
+    const std::string controller = isStageParameter(p) ? std::string() : selectedController();
+    if (!isStageParameter(p) && controller.empty()) return;
+    Q_EMIT edited(ParameterKey{p, controller}, v);
+  });
+  connect(control, &SliderSpin::editFinished, this, &ParameterPanel::editFinished);
+  return control;
+}
+
+QWidget* ParameterPanel::buildControllerGroup() {
+  auto* group = new QGroupBox(tr("Controller"), this);
+  auto* layout = new QVBoxLayout(group);
+  controllerCombo_ = new QComboBox(group);
+  controllerCombo_->setToolTip(tr("The controller whose γ, α, phase margin and frequency ratios the controls below edit."));
+  layout->addWidget(controllerCombo_);
+  connect(controllerCombo_, &QComboBox::currentIndexChanged, this, [this] { showSelected(); });
+
+  gamma_ = addControl(layout, tr("γ"), -0.99, 1.0, false, 3, QString(), Parameter::Gamma,
+                      tr("Reset factor γ of the reset element Σ_r (A_ρ = γ): when the error e crosses zero the "
+                         "reset state jumps to x_r⁺ = γ·x_r. γ = 1 is the base linear lag (no reset), γ = 0 full "
+                         "reset, γ → −1 extreme reset. The further γ is from 1, the more phase lead and the more "
+                         "nonlinearity (higher harmonics). Moving it fixes γ (switches \"auto\" off)."));
+  gammaAuto_ = new QCheckBox(tr("auto: solve γ for the phase margin"), group);
+  gammaAuto_->setToolTip(tr("On: γ ∈ (−1, 1) is solved so that ∠L_DF(jω_c) = −180° + the target phase margin "
+                            "(the paper's tuning of Controllers A and B). Off: γ stays at the slider's value and the "
+                            "phase margin follows from it."));
+  layout->addWidget(gammaAuto_);
+  connect(gammaAuto_, &QCheckBox::toggled, this, [this](bool on) {
+    if (updating_) return;
+    Q_EMIT edited(ParameterKey{Parameter::GammaAuto, selectedController()}, on ? 1.0 : 0.0);
+    Q_EMIT editFinished();
+  });
+  alpha_ = addControl(layout, tr("α"), 0.1, 2.0, false, 3, QString(), Parameter::Alpha,
+                      tr("Corner correction α: Σ_r = 1/(s/(αω_d) + 1). Reset moves the corner of the first-order "
+                         "reset element's describing function (the paper's cutoff ratio, Fig. 4); α compensates "
+                         "it. The paper uses α = 0.7."));
+  phaseMargin_ = addControl(layout, tr("PM"), 5.0, 85.0, false, 1, QStringLiteral("°"), Parameter::PhaseMarginDeg,
+                            tr("Target phase margin 180° + ∠L_DF(jω_c). The PID's lead and the Reset PID's "
+                               "automatic γ are tuned for it; the paper uses 45°."));
+  integratorRatio_ = addControl(layout, tr("ω_c/ω_i"), 1.0, 100.0, true, 2, QString(), Parameter::IntegratorRatio,
+                                tr("Integrator corner ω_i = ω_c / ratio in the factor (1 + ω_i/s). The paper uses 10."));
+  derivativeRatio_ = addControl(layout, tr("ω_c/ω_d"), 1.0, 50.0, true, 2, QString(), Parameter::DerivativeRatio,
+                                tr("Reset PID: derivative corner ω_d = ω_c / ratio in the factor (1 + s/ω_d); "
+                                   "the reset element's corner is αω_d. The paper uses 5."));
+  lowPassRatio_ = addControl(layout, tr("ω_l/ω_c"), 1.0, 50.0, true, 2, QString(), Parameter::LowPassRatio,
+                             tr("Low-pass corner ω_l = ratio · ω_c in the factor 1/(s/ω_l + 1). The paper uses 7."));
+  matchHf_ = new QCheckBox(tr("Kp: match the PID's high-frequency gain"), group);
+  matchHf_->setToolTip(tr("Kp rule of a Reset PID. Off: Kp makes |L_DF(jω_c)| = 1 (Controllers A and B as built "
+                          "in the paper's experiment). On: the paper's theoretical rule for B, Kp is raised until "
+                          "the controller gain at the high-frequency probe equals the PID's."));
+  layout->addWidget(matchHf_);
+  connect(matchHf_, &QCheckBox::toggled, this, [this](bool on) {
+    if (updating_) return;
+    Q_EMIT edited(ParameterKey{Parameter::GainRuleMatchHf, selectedController()}, on ? 1.0 : 0.0);
+    Q_EMIT editFinished();
+  });
+  return group;
+}
+
+QWidget* ParameterPanel::buildStageGroup() {
+  auto* frame = new QWidget(this);
+  auto* outer = new QVBoxLayout(frame);
+  outer->setContentsMargins(0, 0, 0, 0);
+  auto* toggle = new QToolButton(frame);
+  toggle->setText(tr("Stage P(s) = 1/(m s² + c s + k)"));
+  toggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  toggle->setArrowType(Qt::DownArrow);
+  toggle->setCheckable(true);
+  toggle->setChecked(true);
+  toggle->setAutoRaise(true);
+  toggle->setToolTip(tr("Show or hide the stage parameters."));
+  outer->addWidget(toggle);
+  auto* body = new QGroupBox(frame);
+  auto* layout = new QVBoxLayout(body);
+  stageNote_ = new QLabel(body);
+  stageNote_->setWordWrap(true);
+  stageNote_->setStyleSheet(QStringLiteral("color: #555;"));
+  layout->addWidget(stageNote_);
+  stage_[Parameter::Mass] = addControl(layout, tr("m"), 0.05, 50.0, true, 3, tr(" kg"), Parameter::Mass,
+                                       tr("Moving mass m of the Lorentz-actuated stage (kg)."));
+  stage_[Parameter::Damping] = addControl(layout, tr("c"), 0.1, 5000.0, true, 2, tr(" N·s/m"), Parameter::Damping,
+                                          tr("Viscous damping c of the stage (N·s/m)."));
+  stage_[Parameter::Damping]->setSpinRange(0.0, 5000.0);
+  stage_[Parameter::Stiffness] = addControl(layout, tr("k"), 100.0, 1.0e7, true, 0, tr(" N/m"), Parameter::Stiffness,
+                                            tr("Stiffness k of the flexure guiding the stage (N/m); the resonance "
+                                               "is √(k/m)/2π. 0 is a free mass."));
+  stage_[Parameter::Stiffness]->setSpinRange(0.0, 1.0e7);
+  stageSummary_ = new QLabel(body);
+  layout->addWidget(stageSummary_);
+  outer->addWidget(body);
+  connect(toggle, &QToolButton::toggled, body, [toggle, body](bool open) {
+    body->setVisible(open);
+    toggle->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
+  });
+  return frame;
+}
+
+void ParameterPanel::rebuildControllerRows(const Design& design) {
+  for (auto& [name, control] : crossovers_) delete control;
+  for (auto& [name, box] : shown_) delete box;
+  crossovers_.clear();
+  shown_.clear();
+  names_.clear();
+  const std::string previous = selectedController();
+  controllerCombo_->clear();
+  for (const ControllerSpec& c : design.controllers) {
+    names_.push_back(c.name);
+    controllerCombo_->addItem(labelOf(c), QString::fromStdString(c.name));
+    auto* control = new SliderSpin(labelOf(c), 10.0, 2000.0, SliderSpin::Scale::Log, 1, tr(" Hz"), this);
+    control->setHelp(tr("Crossover frequency f_c of %1: Kp makes |L_DF(j2πf_c)| = 1. The paper uses 150 Hz for "
+                        "the PID and Controller A, 200 Hz for Controller B; at most f_s/10.").arg(labelOf(c)));
+    crossoverLayout_->addWidget(control);
+    const std::string name = c.name;
+    connect(control, &SliderSpin::edited, this, [this, name](double v) {
+      if (!updating_) Q_EMIT edited(ParameterKey{Parameter::CrossoverHz, name}, v);
+    });
+    connect(control, &SliderSpin::editFinished, this, &ParameterPanel::editFinished);
+    crossovers_[name] = control;
+    auto* box = new QCheckBox(labelOf(c), this);
+    box->setChecked(true);
+    box->setToolTip(tr("Show %1's curves and metrics (the design is unchanged).").arg(labelOf(c)));
+    connect(box, &QCheckBox::toggled, this, &ParameterPanel::shownChanged);
+    shownLayout_->addWidget(box);
+    shown_[name] = box;
+  }
+  const int keep = controllerCombo_->findData(QString::fromStdString(previous));
+  // Start on the first Reset PID: it has the most to edit.
+  int first = 0;
+  for (std::size_t i = 0; i < design.controllers.size(); ++i)
+    if (design.controllers[i].kind == ControllerKind::ResetPid) { first = static_cast<int>(i); break; }
+  controllerCombo_->setCurrentIndex(keep >= 0 ? keep : first);
+}
+
+void ParameterPanel::setDesign(const Design& design) {
+  updating_ = true;
+  std::vector<std::string> names;
+  for (const ControllerSpec& c : design.controllers) names.push_back(c.name);
+  design_ = design;
+  if (names != names_) rebuildControllerRows(design);
+  for (const ControllerSpec& c : design.controllers) {
+    crossovers_[c.name]->setValue(c.crossoverHz);
+    const int i = controllerCombo_->findData(QString::fromStdString(c.name));
+    if (i >= 0) controllerCombo_->setItemText(i, labelOf(c));
+  }
+  stage_[Parameter::Mass]->setValue(design.plant.mass);
+  stage_[Parameter::Damping]->setValue(design.plant.damping);
+  stage_[Parameter::Stiffness]->setValue(design.plant.stiffness);
+  const MassSpringDamper& p = design.plant;
+  const MassSpringDamper fitted = defaultStage();
+  const bool isDefault = p.mass == fitted.mass && p.damping == fitted.damping && p.stiffness == fitted.stiffness;
+  stageNote_->setText(isDefault ? tr("Default stage: a fitted stand-in. The paper gives no numbers; these are chosen "
+                                     "so that its tuning rules return its gains (Kp ≈ 9.24e5 for A, 1.74e6 for B).")
+                                : tr("Stage of this design (the fitted stand-in is m = %1 kg, c = %2 N·s/m, k = %3 N/m).")
+                                      .arg(fitted.mass)
+                                      .arg(fitted.damping)
+                                      .arg(fitted.stiffness));
+  if (p.mass > 0 && p.stiffness >= 0 && p.damping >= 0)
+    stageSummary_->setText(tr("Resonance %1 Hz, ζ = %2")
+                               .arg(std::sqrt(p.stiffness / p.mass) / (2 * std::numbers::pi), 0, 'f', 1)
+                               .arg(p.stiffness > 0 ? p.damping / (2 * std::sqrt(p.stiffness * p.mass)) : 0.0, 0, 'g', 3));
+  updating_ = false;
+  showSelected();
+}
+
+void ParameterPanel::showSelected() {
+  const ControllerSpec* c = design_.find(selectedController());
+  if (!c) return;
+  updating_ = true;
+  const bool reset = c->kind == ControllerKind::ResetPid;
+  for (QWidget* w : std::initializer_list<QWidget*>{gamma_, gammaAuto_, alpha_, derivativeRatio_, matchHf_})
+    w->setEnabled(reset);
+  gammaAuto_->setChecked(reset && !c->gamma);
+  gamma_->setValue(c->gamma ? *c->gamma : solvedGamma(c->name));
+  alpha_->setValue(c->alpha);
+  phaseMargin_->setValue(c->phaseMarginDeg);
+  integratorRatio_->setValue(c->ratios.integrator);
+  derivativeRatio_->setValue(c->ratios.derivative);
+  lowPassRatio_->setValue(c->ratios.lowPass);
+  matchHf_->setChecked(c->gainRule == GainRule::MatchHighFrequencyGain);
+  phaseMargin_->setToolTip(reset && c->gamma ? tr("γ is fixed: the target phase margin is not used until γ is "
+                                                  "automatic again.")
+                                             : QString());
+  updating_ = false;
+}
+
+void ParameterPanel::setSolvedGammas(const std::map<std::string, double>& gammas) {
+  solvedGammas_ = gammas;
+  const ControllerSpec* c = design_.find(selectedController());
+  if (c && c->kind == ControllerKind::ResetPid && !c->gamma) {
+    updating_ = true;
+    gamma_->setValue(solvedGamma(c->name));
+    updating_ = false;
+  }
+}
+
+double ParameterPanel::solvedGamma(const std::string& controller) const {
+  const auto it = solvedGammas_.find(controller);
+  return it == solvedGammas_.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+}
+
+std::vector<std::string> ParameterPanel::shownControllers() const {
+  std::vector<std::string> names;
+  for (const std::string& name : names_)
+    if (shown_.at(name)->isChecked()) names.push_back(name);
+  return names;
+}
+
+void ParameterPanel::selectController(const std::string& name) {
+  const int i = controllerCombo_->findData(QString::fromStdString(name));
+  if (i >= 0) controllerCombo_->setCurrentIndex(i);
+}
+
+std::string ParameterPanel::selectedController() const {
+  return controllerCombo_->currentData().toString().toStdString();
+}
+
+SliderSpin* ParameterPanel::crossoverControl(const std::string& controller) const {
+  const auto it = crossovers_.find(controller);
+  return it == crossovers_.end() ? nullptr : it->second;
+}
+
+SliderSpin* ParameterPanel::stageControl(Parameter p) const {
+  const auto it = stage_.find(p);
+  return it == stage_.end() ? nullptr : it->second;
+}
+
+}  // namespace resetlab::ui

@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file parameter_panel.hpp
+/// The parameter panel: the controller being edited (γ with its "auto" toggle, α, target phase
+/// margin, frequency ratios, Kp rule), the crossover of every controller, the stage parameters
+/// (collapsible) and which controllers the plots show. It emits edits; the document applies them.
+#include <QStringList>
+#include <QWidget>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "resetlab/design.hpp"
+#include "window/design_edit.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QGroupBox;
+class QLabel;
+class QToolButton;
+class QVBoxLayout;
+
+namespace resetlab::ui {
+
+class SliderSpin;
+
+class ParameterPanel : public QWidget {
+  Q_OBJECT
+
+public:
+  explicit ParameterPanel(QWidget* parent = nullptr);
+
+  /// Shows the design's values (rebuilds the per-controller rows when the controllers changed).
+  /// Emits nothing.
+  void setDesign(const Design& design);
+  /// The γ each Reset PID's tuning found (shown while γ is automatic).
+  void setSolvedGammas(const std::map<std::string, double>& gammas);
+  /// The last solved γ of a controller (NaN if unknown).
+  double solvedGamma(const std::string& controller) const;
+
+  /// Controllers whose curves are shown (names); all by default.
+  std::vector<std::string> shownControllers() const;
+
+  /// Chooses the controller whose γ, α, phase margin and ratios the panel edits.
+  void selectController(const std::string& name);
+  std::string selectedController() const;
+
+  SliderSpin* gammaControl() const { return gamma_; }
+  QCheckBox* gammaAutoBox() const { return gammaAuto_; }
+  SliderSpin* alphaControl() const { return alpha_; }
+  SliderSpin* phaseMarginControl() const { return phaseMargin_; }
+  /// The crossover control of a controller, or nullptr.
+  SliderSpin* crossoverControl(const std::string& controller) const;
+  SliderSpin* stageControl(Parameter p) const;
+
+Q_SIGNALS:
+  void edited(const resetlab::ui::ParameterKey& key, double value);
+  void editFinished();
+  void shownChanged();
+
+private:
+  QWidget* buildControllerGroup();
+  QWidget* buildStageGroup();
+  void rebuildControllerRows(const Design& design);
+  void showSelected();
+  SliderSpin* addControl(QVBoxLayout* layout, const QString& label, double lo, double hi, bool log, int decimals,
+                         const QString& suffix, Parameter p, const QString& help);
+
+  Design design_;
+  std::vector<std::string> names_;
+  std::map<std::string, double> solvedGammas_;
+  bool updating_ = false;
+
+  QComboBox* controllerCombo_ = nullptr;
+  SliderSpin* gamma_ = nullptr;
+  QCheckBox* gammaAuto_ = nullptr;
+  SliderSpin* alpha_ = nullptr;
+  SliderSpin* phaseMargin_ = nullptr;
+  SliderSpin* integratorRatio_ = nullptr;
+  SliderSpin* derivativeRatio_ = nullptr;
+  SliderSpin* lowPassRatio_ = nullptr;
+  QCheckBox* matchHf_ = nullptr;
+  QVBoxLayout* crossoverLayout_ = nullptr;
+  std::map<std::string, SliderSpin*> crossovers_;
+  QVBoxLayout* shownLayout_ = nullptr;
+  std::map<std::string, QCheckBox*> shown_;
+  std::map<Parameter, SliderSpin*> stage_;
+  QLabel* stageSummary_ = nullptr;
+  QLabel* stageNote_ = nullptr;
+};
+
+}  // namespace resetlab::ui

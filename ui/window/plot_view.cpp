@@ -1,0 +1,195 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "window/plot_view.hpp"
+
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMouseEvent>
+#include <QVBoxLayout>
+
+#include "figures/plot_style.hpp"
+#include "window/plot_export.hpp"
+
+namespace resetlab::ui {
+
+namespace {
+
+std::vector<QCPAxis*> allAxes(const QCustomPlot& plot) {
+  std::vector<QCPAxis*> axes;
+  for (QCPAxisRect* rect : plot.axisRects())
+    for (QCPAxis* axis : rect->axes()) axes.push_back(axis);
+  return axes;
+}
+
+}  // namespace
+
+PlotView::PlotView(FigureKind kind, QWidget* parent)
+    : QWidget(parent), kind_(kind), plot_(new QCustomPlot(this)), readout_(new QLabel(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  layout->setSpacing(0);
+  auto* title = new QLabel(figureTitle(kind), this);
+  QFont bold = title->font();
+  bold.setBold(true);
+  title->setFont(bold);
+  layout->addWidget(title);
+  layout->addWidget(plot_, 1);
+  readout_->setMinimumHeight(readout_->fontMetrics().height());
+  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);  // the text never resizes the plot
+  readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  readout_->setToolTip(tr("Nearest point under the cursor. Wheel: zoom, drag: pan, double-click: reset view, "
+                          "right-click: export."));
+  layout->addWidget(readout_);
+  plot_->setObjectName(figureFileStem(kind));
+  plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  // Thick polylines drawn the fast way (joins slightly rougher; exports draw them the exact way):
+  // a replot of a 10⁴-point error curve takes ~2 ms instead of ~60 ms.
+  plot_->setPlottingHint(QCP::phFastPolylines, true);
+  plot_->setContextMenuPolicy(Qt::CustomContextMenu);
+  plot_->setMinimumSize(200, 150);
+  plot_->installEventFilter(this);
+  connect(plot_, &QCustomPlot::customContextMenuRequested, this, &PlotView::showContextMenu);
+  connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this] { resetView(); });
+  connect(plot_, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) { updateReadout(e->position()); });
+  connect(plot_, &QCustomPlot::mouseWheel, this, [this] { userView_ = true; });
+  connect(plot_, &QCustomPlot::mouseRelease, this, [this] {
+    std::vector<QCPRange> now;
+    saveRanges(&now);
+    if (now.size() != defaultRanges_.size()) return;
+    for (std::size_t i = 0; i < now.size(); ++i)
+      if (now[i] != defaultRanges_[i]) userView_ = true;
+  });
+  connect(plot_, &QCustomPlot::afterReplot, this, &PlotView::replotted);
+  reportError_ = [this](const QString& text) { QMessageBox::critical(this, tr("Export failed"), text); };
+}
+
+void PlotView::setDraft(bool draft) {
+  if (draft == draft_) return;
+  draft_ = draft;
+  plot_->setNotAntialiasedElements(draft ? QCP::aePlottables | QCP::aeItems | QCP::aeGrid | QCP::aeSubGrid | QCP::aeZeroLine
+                                         : QCP::aeNone);
+}
+
+void PlotView::refine() {
+  if (!draft_) return;
+  setDraft(false);
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void PlotView::showData(const FigureData& figureData) {
+  if (userView_) saveRanges(&userRanges_);
+  building_ = true;
+  buildFigure(kind_, *plot_, figureData);
+  building_ = false;
+  message_.clear();
+  afterBuild();
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void PlotView::showMessage(const QString& message) {
+  building_ = true;
+  resetPlot(*plot_, 1);
+  showPlotMessage(*plot_, message);
+  building_ = false;
+  message_ = message;
+  saveRanges(&defaultRanges_);
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void PlotView::afterBuild() {
+  const QList<QCPAxisRect*> rects = plot_->axisRects();
+  for (QCPAxisRect* rect : rects) {
+    rect->setRangeDragAxes(rect->axes(QCPAxis::atBottom | QCPAxis::atTop), rect->axes(QCPAxis::atLeft | QCPAxis::atRight));
+    rect->setRangeZoomAxes(rect->axes(QCPAxis::atBottom | QCPAxis::atTop), rect->axes(QCPAxis::atLeft | QCPAxis::atRight));
+  }
+  // Stacked panels share the frequency or time axis: pan and zoom them together.
+  for (QCPAxisRect* rect : rects) {
+    QCPAxis* x = rect->axis(QCPAxis::atBottom);
+    connect(x, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, [this, x](const QCPRange& range) {
+      if (building_) return;
+      for (QCPAxisRect* other : plot_->axisRects())
+        if (QCPAxis* ox = other->axis(QCPAxis::atBottom); ox != x && ox->range() != range) ox->setRange(range);
+    });
+  }
+  saveRanges(&defaultRanges_);
+  if (userView_ && userRanges_.size() == defaultRanges_.size()) applyRanges(userRanges_);
+  else userView_ = false;
+}
+
+void PlotView::saveRanges(std::vector<QCPRange>* out) const {
+  out->clear();
+  for (QCPAxis* axis : allAxes(*plot_)) out->push_back(axis->range());
+}
+
+void PlotView::applyRanges(const std::vector<QCPRange>& ranges) {
+  const std::vector<QCPAxis*> axes = allAxes(*plot_);
+  building_ = true;
+  for (std::size_t i = 0; i < axes.size() && i < ranges.size(); ++i) axes[i]->setRange(ranges[i]);
+  building_ = false;
+}
+
+void PlotView::resetView() {
+  applyRanges(defaultRanges_);
+  userView_ = false;
+  userRanges_.clear();
+  plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void PlotView::updateReadout(const QPointF& pixel) {
+  QString text = nearestPointText(*plot_, pixel);
+  if (text.isEmpty()) {
+    for (QCPAxisRect* rect : plot_->axisRects()) {
+      if (!rect->rect().contains(pixel.toPoint())) continue;
+      QCPAxis* x = rect->axis(QCPAxis::atBottom);
+      QCPAxis* y = rect->axis(QCPAxis::atLeft);
+      text = QStringLiteral("%1 = %2,  %3 = %4")
+                 .arg(x->label().section(QLatin1Char('['), 0, 0).trimmed(), QString::number(x->pixelToCoord(pixel.x()), 'g', 4),
+                      y->label().section(QLatin1Char('['), 0, 0).trimmed(), QString::number(y->pixelToCoord(pixel.y()), 'g', 4));
+    }
+  }
+  readout_->setText(text);
+}
+
+bool PlotView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == plot_ && event->type() == QEvent::Leave) readout_->clear();
+  if (watched == plot_ && event->type() == QEvent::Paint) {
+    // Let the plot paint first, so `painted` marks the end of the repaint.
+    const bool handled = static_cast<QObject*>(plot_)->event(event);
+    Q_EMIT painted();
+    return handled;
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+void PlotView::showContextMenu(const QPoint& pos) {
+  QMenu menu(this);
+  menu.addAction(tr("Reset view"), this, &PlotView::resetView);
+  menu.addSeparator();
+  menu.addAction(tr("Export as PNG…"), this, [this] { exportInteractively(QStringLiteral("png"), tr("PNG image (*.png)")); });
+  menu.addAction(tr("Export as PDF…"), this, [this] { exportInteractively(QStringLiteral("pdf"), tr("PDF document (*.pdf)")); });
+  menu.addAction(tr("Export as SVG…"), this, [this] { exportInteractively(QStringLiteral("svg"), tr("SVG drawing (*.svg)")); });
+  menu.exec(plot_->mapToGlobal(pos));
+}
+
+void PlotView::exportInteractively(const QString& suffix, const QString& filter) {
+  QString path = QFileDialog::getSaveFileName(this, tr("Export figure"), figureFileStem(kind_) + QLatin1Char('.') + suffix, filter);
+  if (path.isEmpty()) return;
+  if (!path.endsWith(QLatin1Char('.') + suffix, Qt::CaseInsensitive)) path += QLatin1Char('.') + suffix;
+  exportTo(path);
+}
+
+bool PlotView::exportTo(const QString& path) {
+  QString error;
+  const bool draft = draft_;
+  setDraft(false);
+  plot_->setPlottingHint(QCP::phFastPolylines, false);
+  const bool ok = exportPlot(*plot_, path, &error);
+  plot_->setPlottingHint(QCP::phFastPolylines, true);
+  setDraft(draft);
+  if (ok) return true;
+  if (reportError_) reportError_(error);
+  return false;
+}
+
+}  // namespace resetlab::ui

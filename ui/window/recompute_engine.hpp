@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file recompute_engine.hpp
+/// Live recompute off the UI thread. schedule() takes a snapshot (copy) of the design; a
+/// single-shot timer coalesces a burst of edits into one request; a worker on its own QThread
+/// computes the fast part first (tuning, DF, metrics, tracking and noise runs), then streams the
+/// identification sweep point by point, then the design landscape of one Reset PID. Every request
+/// has a generation number; a newer request cancels the older one (std::atomic<bool> flags checked
+/// by the core) and results of a superseded generation are dropped, so the latest request wins
+/// and the UI thread never waits.
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <atomic>
+#include <memory>
+#include <string>
+
+#include "resetlab/design.hpp"
+#include "resetlab/design_landscape.hpp"
+#include "resetlab/identification.hpp"
+#include "window/live_result.hpp"
+
+class QThread;
+
+namespace resetlab::ui {
+
+class RecomputeEngine : public QObject {
+  Q_OBJECT
+
+public:
+  explicit RecomputeEngine(QObject* parent = nullptr);
+  ~RecomputeEngine() override;
+
+  /// Debounce interval of the coalescing timer, ms (0: coalesce the edits of one event-loop pass).
+  void setDelay(int ms) { timer_.setInterval(ms); }
+  int delay() const { return timer_.interval(); }
+  /// Whether requests include the identification sweep and the landscape (both on by default).
+  void setStreaming(bool identification, bool landscape);
+  /// The Reset PID whose landscape is computed (empty: none).
+  void setLandscapeController(const std::string& name) { landscapeController_ = name; }
+  const std::string& landscapeController() const { return landscapeController_; }
+
+  /// Schedules a recompute of a copy of `design` and returns its generation. Cancels the request
+  /// in progress at once; the new one starts when the timer fires.
+  quint64 schedule(const Design& design, quint64 editSerial);
+  /// Starts the pending request now instead of waiting for the timer.
+  void flush();
+  /// Recomputes only the landscape for `base` (e.g. another controller was chosen).
+  void scheduleLandscape(const std::shared_ptr<const LiveResult>& base);
+
+  /// The UI has painted the fast result of `generation`: the streamed parts may take the cores.
+  void markPainted(quint64 generation) { painted_->store(generation); }
+
+  /// How long the streamed parts wait, after the fast result was painted, for a newer edit that
+  /// would cancel them anyway (a slider being dragged), ms.
+  static constexpr int kStreamQuietMs = 40;
+  /// The longest they wait for the paint, ms.
+  static constexpr int kPaintWaitMs = 250;
+
+  quint64 latestGeneration() const { return generation_; }
+  /// True while the latest request has not finished all its parts.
+  bool busy() const { return finishedGeneration_ != generation_ || pending_ != nullptr || landscapeBusy_; }
+
+Q_SIGNALS:
+  /// The fast part of the latest request is ready.
+  void fastReady(const std::shared_ptr<resetlab::ui::LiveResult>& result);
+  /// One identified point of `controller` (latest generation only).
+  void identificationPoint(quint64 generation, const QString& controller,
+                           const resetlab::IdentificationPoint& point);
+  /// finished / total points of the whole sweep (all controllers).
+  void identificationProgress(quint64 generation, int finished, int total);
+  /// The sweep of a controller could not run (its message).
+  void identificationFailed(quint64 generation, const QString& message);
+  void landscapeProgress(quint64 generation, int finished, int total);
+  void landscapeReady(quint64 generation, const std::shared_ptr<const resetlab::DesignLandscape>& landscape,
+                      const QString& error);
+  /// Every part of the latest request is done (or failed).
+  void finished(quint64 generation);
+
+private:
+  struct Request;
+  void start();
+  void runOnWorker(const std::shared_ptr<Request>& request);
+  bool runIdentification(const std::shared_ptr<Request>& request, const LiveResult& result);
+  void runLandscape(const std::shared_ptr<Request>& request, const std::shared_ptr<const LiveResult>& base);
+  template <typename F>
+  void post(F&& f);
+
+  QTimer timer_;
+  QThread* thread_;
+  QObject* worker_;  // lives in thread_; runs the requests in order
+  std::shared_ptr<Request> pending_;
+  std::shared_ptr<const LiveResult> lastComputed_;  // used on the worker thread only: runs to reuse
+  std::shared_ptr<std::atomic<bool>> cancel_;
+  std::shared_ptr<std::atomic<bool>> landscapeCancel_;
+  std::shared_ptr<std::atomic<quint64>> painted_;  // shared with the worker
+  quint64 generation_ = 0;
+  quint64 finishedGeneration_ = 0;
+  quint64 requestId_ = 0;
+  bool landscapeBusy_ = false;
+  bool identification_ = true;
+  bool landscape_ = true;
+  std::string landscapeController_;
+};
+
+}  // namespace resetlab::ui

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "window/run_gui.hpp"
+
+#include <QApplication>
+#include <QIcon>
+#include <QLocale>
+#include <QMessageBox>
+#include <iostream>
+
+#include "window/autosave.hpp"
+#include "window/main_window.hpp"
+
+// The window icon and the paper design are compiled into the ui library as a Qt resource.
+static void initResources() { Q_INIT_RESOURCE(resetlab); }
+
+namespace resetlab::ui {
+
+int runGui(int& argc, char** argv, const std::string& designPath) {
+#if defined(Q_OS_LINUX) || defined(Q_OS_FREEBSD)
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+      qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY")) {
+    std::cerr << "resetlab: no display (DISPLAY and WAYLAND_DISPLAY are not set), so the window cannot open.\n"
+                 "For the figures without a display run: resetlab report [DESIGN.json] -o report.pdf\n";
+    return 2;
+  }
+#endif
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("ResetLab"));
+  QApplication::setApplicationName(QStringLiteral("ResetLab"));
+  QApplication::setApplicationVersion(QStringLiteral(RESETLAB_VERSION));
+  initResources();
+  QApplication::setWindowIcon(QIcon(QStringLiteral(":/resetlab/icon.svg")));
+
+  MainWindow window;
+  window.restoreLayout();
+  bool restored = false;
+  const QString pending = Autosave::pendingRecovery();
+  if (!pending.isEmpty()) {
+    const QString source = Autosave::recoverySource();
+    const QString when = QLocale().toString(Autosave::recoveryTime(), QLocale::ShortFormat);
+    const auto answer = QMessageBox::question(
+        nullptr, QObject::tr("Restore autosaved design?"),
+        QObject::tr("ResetLab did not exit cleanly last time. A design with unsaved changes%1 was autosaved at %2.\n\n"
+                    "Restore it?")
+            .arg(source.isEmpty() ? QString() : QObject::tr(" (%1)").arg(source), when),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes) restored = window.restoreAutosave(pending, source);
+    else Autosave::discard();
+  }
+  if (!restored && !designPath.empty()) window.openFile(QString::fromStdString(designPath));
+  window.show();
+  return app.exec();
+}
+
+}  // namespace resetlab::ui

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "window/ui_benchmark.hpp"
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QElapsedTimer>
+#include <QSlider>
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "window/autosave.hpp"
+#include "window/main_window.hpp"
+#include "window/parameter_panel.hpp"
+#include "window/plot_pane.hpp"
+#include "window/plot_view.hpp"
+#include "window/recompute_engine.hpp"
+#include "window/slider_spin.hpp"
+
+namespace resetlab::ui {
+
+namespace {
+
+// Processes events until `done` or `timeoutMs`; returns done().
+template <typename F>
+bool waitFor(F done, int timeoutMs) {
+  QElapsedTimer timer;
+  timer.start();
+  while (!done()) {
+    if (timer.elapsed() > timeoutMs) return false;
+    QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 5);
+  }
+  return true;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto k = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size()))) - 1;
+  return v[std::min(k, v.size() - 1)];
+}
+
+}  // namespace
+
+UiLatency measureUiUpdateLatency(int moves) {
+  std::unique_ptr<QApplication> ownApp;
+  static int argc = 1;
+  static char name[] = "resetlab";
+  static char* argv[] = {name, nullptr};
+  if (!QCoreApplication::instance()) {
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+        qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+      qputenv("QT_QPA_PLATFORM", "offscreen");
+    ownApp = std::make_unique<QApplication>(argc, argv);
+  }
+
+  UiLatency out{0.0, 0.0, 0};
+  {
+    MainWindow window;
+    window.autosave()->setEnabled(false);
+    window.setSavePrompt([] { return QMessageBox::Discard; });
+    window.show();
+    if (!waitFor([&] { return window.isUpToDate(); }, 30000)) return out;
+
+    ParameterPanel* panel = window.parameterPanel();
+    panel->selectController("reset_a");
+    panel->gammaAutoBox()->setChecked(false);
+    waitFor([&] { return window.isUpToDate(); }, 30000);
+    const std::vector<QSlider*> sliders = {panel->gammaControl()->slider(), panel->alphaControl()->slider(),
+                                           panel->crossoverControl("reset_a")->slider()};
+
+    // Paint bookkeeping: which plots have painted since the result arrived.
+    const auto views = window.plotPane()->views();
+    std::vector<char> painted(views.size(), 0);
+    bool armed = false;
+    for (std::size_t i = 0; i < views.size(); ++i)
+      QObject::connect(views[i], &PlotView::painted, &window, [&painted, &armed, i] {
+        if (armed) painted[i] = 1;
+      });
+    quint64 awaited = 0;
+    double shownAtMs = 0.0;
+    QElapsedTimer clock;
+    QObject::connect(&window, &MainWindow::resultShown, &window, [&](quint64 generation) {
+      if (generation != awaited) return;
+      shownAtMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+      std::fill(painted.begin(), painted.end(), 0);
+      armed = true;
+    });
+
+    // Trace only: figure resizes during the run (each one costs a full replot).
+    struct ResizeCounter : QObject {
+      int count = 0;
+      bool eventFilter(QObject*, QEvent* e) override {
+        if (e->type() == QEvent::Resize) ++count;
+        return false;
+      }
+    } resizes;
+    for (PlotView* v : views) v->plot()->installEventFilter(&resizes);
+    std::vector<double> samples;
+    for (int i = 0; i < moves; ++i) {
+      QSlider* slider = sliders[static_cast<std::size_t>(i) % sliders.size()];
+      // Small back-and-forth moves around the paper's design, as a hand on a slider makes.
+      const int step = ((i / static_cast<int>(sliders.size())) % 10) - 5;
+      const int target = std::clamp(slider->value() + (step >= 0 ? 3 : -3), slider->minimum(), slider->maximum());
+      if (target == slider->value()) continue;
+      armed = false;
+      clock.start();
+      slider->setValue(target);
+      awaited = window.engine()->latestGeneration();
+      const bool ok = waitFor(
+          [&] { return armed && std::all_of(painted.begin(), painted.end(), [](char c) { return c != 0; }); }, 10000);
+      if (ok) samples.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+      if (ok && qEnvironmentVariableIsSet("RESETLAB_BENCH_TRACE"))
+        std::fprintf(stderr, "move %d: %.2f ms (compute %.2f ms, result on screen after %.2f ms, %d resizes so far)\n", i,
+                     samples.back(), window.currentResult()->computeMs, shownAtMs, resizes.count);
+    }
+    for (PlotView* v : views) v->plot()->removeEventFilter(&resizes);
+    out.p50Ms = percentile(samples, 0.50);
+    out.p95Ms = percentile(samples, 0.95);
+    out.samples = static_cast<int>(samples.size());
+    // Destroyed without close(): a clean-exit mark would remove the user's own autosave.
+  }
+  return out;
+}
+
+}  // namespace resetlab::ui
