@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "resetlab/study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -59,18 +60,43 @@ ControllerResult tuneController(const Design& design, const ControllerSpec& spec
   return r;
 }
 
-StudyResult tuneAndAnalyse(const Design& design) {
+namespace {
+
+// What tuneController reads besides the spec: the stage, f_s and the probes.
+bool sameTuningSetup(const Design& a, const Design& b) {
+  return a.plant == b.plant && a.samplingHz == b.samplingHz && a.probes == b.probes;
+}
+
+StudyResult tuneAll(const Design& design, const StudyResult* previous) {
   validate(design);
   StudyResult study;
   study.design = design;
   study.plant = design.plant.transferFunction();
+  if (previous && !sameTuningSetup(previous->design, design)) previous = nullptr;
   // Controllers that refer to another (match the PID's HF gain) are tuned after the rest.
   std::vector<const ControllerSpec*> order;
   for (const ControllerSpec& s : design.controllers)
     if (s.gainRule == GainRule::Crossover || s.kind == ControllerKind::Pid) order.push_back(&s);
   for (const ControllerSpec& s : design.controllers)
     if (!(s.gainRule == GainRule::Crossover || s.kind == ControllerKind::Pid)) order.push_back(&s);
+  std::vector<std::string> reused;
+  const auto wasReused = [&reused](const std::string& name) {
+    return std::find(reused.begin(), reused.end(), name) != reused.end();
+  };
   for (const ControllerSpec* s : order) {
+    // The same spec in the same setup tunes to the same result, and so does one that refers to
+    // another controller if that one was reused too.
+    const ControllerResult* old = previous ? previous->find(s->name) : nullptr;
+    const bool refers = s->kind == ControllerKind::ResetPid && s->gainRule == GainRule::MatchHighFrequencyGain;
+    if (old && old->spec == *s && (!refers || wasReused(s->reference))) {
+      ControllerResult copy = *old;
+      copy.tracking.reset();
+      copy.noise.reset();
+      copy.timeDomainError.reset();
+      study.controllers.push_back(std::move(copy));
+      reused.push_back(s->name);
+      continue;
+    }
     try {
       study.controllers.push_back(tuneController(design, *s, study));
     } catch (const DesignError& e) {
@@ -87,5 +113,11 @@ StudyResult tuneAndAnalyse(const Design& design) {
   study.controllers = std::move(ordered);
   return study;
 }
+
+}  // namespace
+
+StudyResult tuneAndAnalyse(const Design& design) { return tuneAll(design, nullptr); }
+
+StudyResult tuneAndAnalyse(const Design& design, const StudyResult& previous) { return tuneAll(design, &previous); }
 
 }  // namespace resetlab

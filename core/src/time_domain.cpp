@@ -173,12 +173,38 @@ ErrorSummary settledError(const SimulationResult& result, double window) {
   return summarise({}, result.e, static_cast<std::size_t>(it - result.t.begin()));
 }
 
+bool TimeDomainInputs::builtFor(const Design& design) const {
+  const ScenarioSpec& a = source.scenario;
+  const ScenarioSpec& b = design.scenario;
+  return source.plant == design.plant && source.samplingHz == design.samplingHz && a.trajectory == b.trajectory &&
+         a.feedforward == b.feedforward && a.noise.amplitude == b.noise.amplitude && a.noise.seed == b.noise.seed &&
+         a.noise.duration == b.noise.duration;
+}
+
+TimeDomainInputs timeDomainInputs(const Design& design) {
+  TimeDomainInputs in;
+  const SampledTrajectory ref = trackingReference(design);
+  in.tracking.feedforward = feedforwardForce(ref, design.plant, design.scenario.feedforward);
+  in.tracking.reference = ref.position;
+  in.firstMoveEnd = ref.firstMoveEnd;
+  in.noise = noiseInput(design);
+  in.source = design;
+  in.source.controllers.clear();
+  return in;
+}
+
+SimulationResult simulate(const StudyResult& study, const ControllerResult& controller, SimulationCase which,
+                          const TimeDomainInputs& inputs) {
+  requireOk(controller);
+  if (!inputs.builtFor(study.design))
+    throw InputError("the simulation inputs were built for another stage, sampling rate or scenario");
+  return run(study, controller, which == SimulationCase::Tracking ? inputs.tracking : inputs.noise);
+}
+
 void addTimeDomain(StudyResult& study) {
-  const SampledTrajectory ref = trackingReference(study.design);
-  SimulationInput tracking;
-  tracking.feedforward = feedforwardForce(ref, study.design.plant, study.design.scenario.feedforward);
-  tracking.reference = ref.position;
-  const SimulationInput noise = noiseInput(study.design);
+  const TimeDomainInputs inputs = timeDomainInputs(study.design);
+  const SimulationInput& tracking = inputs.tracking;
+  const SimulationInput& noise = inputs.noise;
 
   std::vector<ControllerResult*> todo;
   for (ControllerResult& c : study.controllers) {
@@ -189,7 +215,7 @@ void addTimeDomain(StudyResult& study) {
   }
   const auto work = [&](std::atomic<std::size_t>& next) {
     for (std::size_t i = next.fetch_add(1); i < todo.size(); i = next.fetch_add(1))
-      fill(study, *todo[i], tracking, noise, ref.firstMoveEnd);
+      fill(study, *todo[i], tracking, noise, inputs.firstMoveEnd);
   };
   std::atomic<std::size_t> next{0};
   const unsigned threads =

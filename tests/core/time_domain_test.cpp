@@ -113,6 +113,39 @@ TEST_F(TimeDomainPaperStudy, NoiseRunHasZeroReferenceAndTheDesignDuration) {
   EXPECT_EQ(simulate(*study_, pid, SimulationCase::Noise).y, r.y);
 }
 
+// One set of inputs serves every controller: the runs equal those that build their own inputs.
+TEST_F(TimeDomainPaperStudy, SharedInputsGiveTheSameRuns) {
+  const TimeDomainInputs inputs = timeDomainInputs(study_->design);
+  EXPECT_EQ(inputs.firstMoveEnd, trackingReference(study_->design).firstMoveEnd);
+  EXPECT_TRUE(inputs.source.controllers.empty());
+  for (const ControllerResult& c : study_->controllers) {
+    EXPECT_EQ(simulate(*study_, c, SimulationCase::Tracking, inputs).e, simulateTracking(*study_, c).e) << c.spec.name;
+    EXPECT_EQ(simulate(*study_, c, SimulationCase::Noise, inputs).e, simulateNoise(*study_, c).e) << c.spec.name;
+  }
+}
+
+TEST_F(TimeDomainPaperStudy, InputsAreBuiltForTheStageRateAndScenarioOnly) {
+  const Design& d = study_->design;
+  const TimeDomainInputs inputs = timeDomainInputs(d);
+  Design controllers = d;
+  controllers.controllers.front().crossoverHz = 120.0;
+  controllers.scenario.noise.window = 0.25;  // summaries only
+  controllers.scenario.identification.points = 7;
+  controllers.probes.highHz = 1000.0;
+  EXPECT_TRUE(inputs.builtFor(controllers));
+  std::vector<Design> others(6, d);
+  others[0].plant.damping *= 2.0;
+  others[1].samplingHz = 10000.0;
+  others[2].scenario.trajectory.amplitude = 200e-9;
+  others[3].scenario.feedforward.kind = FeedforwardKind::None;
+  others[4].scenario.noise.seed = 2;
+  others[5].scenario.noise.duration = 0.5;
+  for (const Design& o : others) EXPECT_FALSE(inputs.builtFor(o));
+  StudyResult slower = *study_;
+  slower.design.samplingHz = 10000.0;
+  EXPECT_THROW(simulate(slower, slower.controllers.front(), SimulationCase::Noise, inputs), InputError);
+}
+
 TEST_F(TimeDomainPaperStudy, DivergedRunIsReportedWithItsTime) {
   StudyResult s = *study_;
   ControllerResult& pid = s.controllers.front();

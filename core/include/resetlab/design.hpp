@@ -32,6 +32,8 @@ struct ControllerSpec {
   std::optional<double> gamma;       ///< γ (Reset PID); empty = "auto": solved for the PM
   GainRule gainRule = GainRule::Crossover;
   std::string reference;             ///< for MatchHighFrequencyGain: the PID controller's name
+
+  bool operator==(const ControllerSpec&) const = default;
 };
 
 enum class FeedforwardKind { None, Acceleration, Inverse };
@@ -44,11 +46,15 @@ struct TrajectorySpec {
   double maxAcceleration = 1e-3; ///< m/s²
   double maxJerk = 0.25;         ///< m/s³
   double maxSnap = 500.0;        ///< m/s⁴
+
+  bool operator==(const TrajectorySpec&) const = default;
 };
 
 struct FeedforwardSpec {
   FeedforwardKind kind = FeedforwardKind::Acceleration;
   double mismatch = 1.0;  ///< the model used by feedforward is the stage times this factor
+
+  bool operator==(const FeedforwardSpec&) const = default;
 };
 
 struct NoiseSpec {
@@ -56,6 +62,8 @@ struct NoiseSpec {
   std::uint64_t seed = 1;
   double duration = 1.0;     ///< s
   double window = 0.5;       ///< s, metrics over the last `window` seconds
+
+  bool operator==(const NoiseSpec&) const = default;
 };
 
 struct IdentificationSpec {
@@ -66,6 +74,8 @@ struct IdentificationSpec {
   double settleTime = 0.2;     ///< s, at least
   int settlePeriods = 20;      ///< and at least this many periods
   int measurePeriods = 10;     ///< whole periods used for the first harmonic
+
+  bool operator==(const IdentificationSpec&) const = default;
 };
 
 struct ScenarioSpec {
@@ -73,11 +83,15 @@ struct ScenarioSpec {
   FeedforwardSpec feedforward;
   NoiseSpec noise;
   IdentificationSpec identification;
+
+  bool operator==(const ScenarioSpec&) const = default;
 };
 
 struct ProbeSpec {
   double lowHz = 5.0;     ///< tracking index: controller gain here
   double highHz = 1500.0; ///< precision index
+
+  bool operator==(const ProbeSpec&) const = default;
 };
 
 struct Design {

@@ -17,6 +17,8 @@ struct MassSpringDamper {
   double naturalFrequency() const;
   /// ζ = c / (2√(km)).
   double dampingRatio() const;
+
+  bool operator==(const MassSpringDamper&) const = default;
 };
 
 /// The default stage of DESIGN §4: a fitted stand-in (the paper gives no numbers) chosen so that

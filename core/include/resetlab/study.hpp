@@ -54,6 +54,13 @@ MetricProbes probesOf(const Design& design);
 /// Throws InputError for an invalid design.
 StudyResult tuneAndAnalyse(const Design& design);
 
+/// The same, reusing from `previous` (a study of an earlier version of the design) every
+/// controller whose spec, stage, f_s and probes are unchanged; a controller that refers to another
+/// (B matching the PID's HF gain) only if that one is reused too. The result equals
+/// tuneAndAnalyse(design), with the time-domain summaries empty. Moving one slider then retunes
+/// one controller instead of all of them.
+StudyResult tuneAndAnalyse(const Design& design, const StudyResult& previous);
+
 /// Tunes one controller of the design (throws DesignError if infeasible). Uses already-tuned
 /// results in `study` for controllers this one refers to.
 ControllerResult tuneController(const Design& design, const ControllerSpec& spec, const StudyResult& study);

@@ -40,6 +40,28 @@ SimulationResult simulateNoise(const StudyResult& study, const ControllerResult&
 /// simulateTracking or simulateNoise.
 SimulationResult simulate(const StudyResult& study, const ControllerResult& controller, SimulationCase which);
 
+/// The inputs of the tracking and the noise run. They depend on the stage, f_s and the scenario,
+/// not on the controllers: one set serves every controller, and every edit of a controller.
+struct TimeDomainInputs {
+  SimulationInput tracking;      ///< trackingReference(design) with the design's feedforward
+  std::size_t firstMoveEnd = 0;  ///< first sample of the tracking metrics (end of the first move)
+  SimulationInput noise;         ///< r = 0 with the seeded measurement noise
+  Design source;                 ///< the design they were built from (its controllers are dropped)
+
+  /// True if `design` has the same stage, f_s, trajectory, feedforward and noise (amplitude, seed,
+  /// duration) as `source`, so that these are its inputs too.
+  bool builtFor(const Design& design) const;
+};
+
+/// The inputs of `design`'s runs. Throws InputError as simulateTracking and simulateNoise.
+TimeDomainInputs timeDomainInputs(const Design& design);
+
+/// The run `which` of one controller on inputs built for the study's design (builtFor), as
+/// simulate(study, controller, which) returns it. Throws DesignError if the controller could not
+/// be tuned, InputError if the inputs were built for another setup or as simulateClosedLoop.
+SimulationResult simulate(const StudyResult& study, const ControllerResult& controller, SimulationCase which,
+                          const TimeDomainInputs& inputs);
+
 /// RMS and max of |e| over the samples k ≥ firstMoveEnd. Throws InputError if that range is empty
 /// or the run diverged.
 ErrorSummary trackingError(const SimulationResult& result, std::size_t firstMoveEnd);

@@ -14,6 +14,8 @@ struct TuningRatios {
   double integrator = 10.0;  ///< ω_c / ω_i
   double derivative = 5.0;   ///< ω_c / ω_d (Reset PID only)
   double lowPass = 7.0;      ///< ω_l / ω_c
+
+  bool operator==(const TuningRatios&) const = default;
 };
 
 /// PID tuning, DESIGN §3.5: ω_i = ω_c/ratio, ω_l = ratio·ω_c, the lead centred on ω_c with
