@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "allocator_tuning.hpp"
 #include "commands.hpp"
 #include "resetlab/errors.hpp"
 
@@ -102,4 +103,7 @@ static int run(int argc, char** argv) {
   }
 }
 
-int main(int argc, char** argv) { return run(argc, argv); }
+int main(int argc, char** argv) {
+  resetlab::app::keepFreedMemoryInProcess();
+  return run(argc, argv);
+}
