@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The benchmarks that need Qt: report_paper_ms (the full --paper PDF of the built-in design) and
+// The benchmarks that need Qt: report_paper_ms (the full --paper PDF of the built-in design, from
+// tuning to the written file, with nothing cached) and
 // the window's slider-to-repaint latency, on the offscreen platform unless a display is chosen.
 #include "bench_ui.hpp"
 
@@ -12,6 +13,7 @@
 #include <memory>
 
 #include "report/report.hpp"
+#include "resetlab/design_landscape.hpp"
 #include "window/ui_benchmark.hpp"
 
 namespace resetlab::app {
@@ -30,6 +32,8 @@ std::vector<std::pair<std::string, double>> measureUiBenchmarks(int argc, char**
     options.paper = true;
     std::vector<double> ms;
     for (int i = 0; i < std::max(1, std::min(repeats, 5)); ++i) {
+      // Cold every time, as `resetlab report --paper` runs: the landscape is computed, not found.
+      clearDesignLandscapeCache();
       const auto t0 = std::chrono::steady_clock::now();
       ui::writeReport(source, QDir(dir.path()).filePath(QStringLiteral("paper.pdf")).toStdString(), options);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());

@@ -6,9 +6,11 @@
 #include <QtTest>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 #include <set>
 
+#include "figures/dashed_graph.hpp"
 #include "figures/figures.hpp"
 #include "figures/paper_figures.hpp"
 #include "figures/plot_style.hpp"
@@ -77,6 +79,9 @@ private Q_SLOTS:
   void paperCaptionsNameThePaperAndResetLab();
   void hoverTextDescribesTheNearestPoint();
   void numberFormatting();
+  void dashesFollowThePatternAlongThePolyline();
+  void dashedCurvesAreDashedGraphs();
+  void reusedLayoutBuildsWhatAFreshPlotBuilds();
 
 private:
   StudyResult study_;
@@ -306,6 +311,102 @@ void FiguresTest::numberFormatting() {
   QCOMPARE(g.front(), 1.0);
   QVERIFY(std::abs(g.back() - 1e4) < 1e-9);
   QVERIFY(std::abs(g[1] - 10.0) < 1e-12);
+}
+
+namespace {
+
+bool sameLines(const QVector<QLineF>& got, const QVector<QLineF>& want) {
+  if (got.size() != want.size()) return false;
+  for (qsizetype i = 0; i < got.size(); ++i) {
+    const QLineF& a = got[i];
+    const QLineF& b = want[i];
+    if (QLineF(a.p1(), b.p1()).length() > 1e-12 || QLineF(a.p2(), b.p2()).length() > 1e-12) return false;
+  }
+  return true;
+}
+
+QLineF line(double x1, double y1, double x2, double y2) { return QLineF(QPointF(x1, y1), QPointF(x2, y2)); }
+
+}  // namespace
+
+// Pattern 4 on, 2 off (Qt's DashLine at width 1), worked out by hand.
+void FiguresTest::dashesFollowThePatternAlongThePolyline() {
+  const std::vector<double> dash{4.0, 2.0};
+  // A straight 20 px line: on 0–4, 6–10, 12–16, 18–20.
+  QVERIFY(sameLines(dashSegments({QPointF(0, 0), QPointF(20, 0)}, dash),
+                    {line(0, 0, 4, 0), line(6, 0, 10, 0), line(12, 0, 16, 0), line(18, 0, 20, 0)}));
+  // Round a corner: the first dash runs 3 px along x and 1 px along y; the gap is y 1–3.
+  QVERIFY(sameLines(dashSegments({QPointF(0, 0), QPointF(3, 0), QPointF(3, 4)}, dash),
+                    {line(0, 0, 3, 0), line(3, 0, 3, 1), line(3, 3, 3, 4)}));
+  // A gap in the data: the pattern goes on after it (1 px of the gap is left, then a 4 px dash).
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  QVERIFY(sameLines(dashSegments({QPointF(0, 0), QPointF(5, 0), QPointF(nan, nan), QPointF(10, 0), QPointF(15, 0)}, dash),
+                    {line(0, 0, 4, 0), line(11, 0, 15, 0)}));
+  // Starting 5 px into the pattern: 1 px of gap first.
+  QVERIFY(sameLines(dashSegments({QPointF(0, 0), QPointF(10, 0)}, dash, 5.0), {line(1, 0, 5, 0), line(7, 0, 10, 0)}));
+  // Degenerate input draws nothing rather than looping.
+  QVERIFY(dashSegments({QPointF(0, 0), QPointF(10, 0)}, {}).isEmpty());
+  QVERIFY(dashSegments({QPointF(0, 0), QPointF(10, 0)}, {0.0, 0.0}).isEmpty());
+  QVERIFY(dashSegments({QPointF(0, 0)}, dash).isEmpty());
+}
+
+void FiguresTest::dashedCurvesAreDashedGraphs() {
+  QCustomPlot plot;
+  buildResetElementDf(plot, data_);
+  int dashed = 0;
+  for (int i = 0; i < plot.graphCount(); ++i) {
+    const QCPGraph* g = plot.graph(i);
+    const bool isDashed = dynamic_cast<const DashedGraph*>(g) != nullptr;
+    QCOMPARE(isDashed, g->pen().style() != Qt::SolidLine && g->pen().style() != Qt::NoPen && g->data()->size() > 1);
+    dashed += isDashed ? 1 : 0;
+  }
+  QVERIFY(dashed >= 4);  // γ = 1 and the third harmonic of A and of B
+  // It paints, on screen and exactly.
+  QVERIFY(!plot.toPixmap(400, 300).isNull());
+}
+
+// A window plot rebuilt on every edit keeps its axis rects; what it shows must not depend on that.
+void FiguresTest::reusedLayoutBuildsWhatAFreshPlotBuilds() {
+  FigureData one = data_;
+  one.shown = {"reset_a"};
+  QCustomPlot reused;
+  reuseLayoutBetweenBuilds(reused);
+  // The tracking figure colours and shows its right axis; the one-controller noise figure that
+  // follows in the same single rect must not inherit that.
+  buildTracking(reused, data_);
+  QCPAxisRect* rect = reused.axisRect();
+  buildNoise(reused, one);
+  QCOMPARE(reused.axisRect(), rect);  // reused, not rebuilt
+  const auto figures = {std::pair{FigureKind::Noise, &one}, std::pair{FigureKind::OpenLoopBode, &data_},
+                        std::pair{FigureKind::OpenLoopBode, &data_}, std::pair{FigureKind::Sensitivity, &data_},
+                        std::pair{FigureKind::ResetElementDf, &data_}, std::pair{FigureKind::Tracking, &data_}};
+  for (const auto& [kind, data] : figures) {
+    buildFigure(kind, reused, *data);
+    QCustomPlot fresh;
+    buildFigure(kind, fresh, *data);
+    const QString what = figureTitle(kind);
+    QCOMPARE(reused.axisRectCount(), fresh.axisRectCount());
+    QCOMPARE(reused.graphCount(), fresh.graphCount());
+    QCOMPARE(reused.itemCount(), fresh.itemCount());
+    QCOMPARE(reused.legend->itemCount(), fresh.legend->itemCount());
+    QCOMPARE(reused.legend->visible(), fresh.legend->visible());
+    for (int r = 0; r < fresh.axisRectCount(); ++r) {
+      const QList<QCPAxis*> a = reused.axisRect(r)->axes();
+      const QList<QCPAxis*> b = fresh.axisRect(r)->axes();
+      QCOMPARE(a.size(), b.size());
+      for (qsizetype i = 0; i < a.size(); ++i) {
+        QVERIFY2(a[i]->visible() == b[i]->visible(), qPrintable(what));
+        QVERIFY2(a[i]->scaleType() == b[i]->scaleType(), qPrintable(what));
+        QVERIFY2(a[i]->range() == b[i]->range(), qPrintable(what));
+        QVERIFY2(a[i]->label() == b[i]->label(), qPrintable(what));
+        QVERIFY2(a[i]->labelColor() == b[i]->labelColor(), qPrintable(what));
+        QVERIFY2(a[i]->tickLabelColor() == b[i]->tickLabelColor(), qPrintable(what));
+        QVERIFY2(a[i]->grid()->visible() == b[i]->grid()->visible(), qPrintable(what));
+        QVERIFY2(a[i]->grid()->subGridVisible() == b[i]->grid()->subGridVisible(), qPrintable(what));
+      }
+    }
+    QVERIFY2(reused.toPixmap(500, 400).toImage() == fresh.toPixmap(500, 400).toImage(), qPrintable(what));
+  }
 }
 
 QTEST_MAIN(FiguresTest)

@@ -3,7 +3,9 @@
 /// @file figure_data.hpp
 /// What the figure builders draw from: the results of a study, as plain values. The window and
 /// the report fill one of these and call the same builders (figures.hpp).
+#include <cstddef>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,9 @@ struct FigureData {
   std::map<std::string, SimulationResult> noise;        ///< by controller name
   std::map<std::string, IdentifiedPoints> identified;   ///< by controller name; may be partial (streaming)
   std::vector<std::string> shown;                       ///< controller names to draw; empty = all
+  /// First sample of the tracking metrics (TimeDomainInputs::firstMoveEnd); empty: computed from
+  /// the design's reference.
+  std::optional<std::size_t> firstMoveEnd;
 
   bool isShown(const std::string& name) const;
 };

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "figures/plot_style.hpp"
 
+#include "figures/dashed_graph.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -58,27 +60,85 @@ QString unitOf(const QCPAxis* axis) {
 QColor referenceLineColor() { return QColor(120, 120, 120); }
 QColor referenceSignalColor() { return QColor(150, 150, 150); }
 
+namespace {
+
+constexpr char kReuseLayoutProperty[] = "resetlab.reuseLayout";
+constexpr char kOwnRectProperty[] = "resetlab.rect";  // set up by resetPlot (not QCustomPlot's default)
+
+void removeLegend(QCustomPlot& plot) {
+  if (!plot.legend) return;
+  if (QCPLayout* host = plot.legend->layout()) host->remove(plot.legend);  // deletes it
+  else delete plot.legend;
+  plot.legend = nullptr;
+}
+
+// The axis rects of the previous build if there are `rows` of them and nothing else.
+std::vector<QCPAxisRect*> reusableRects(QCustomPlot& plot, int rows) {
+  if (!plot.property(kReuseLayoutProperty).toBool()) return {};
+  QCPLayoutGrid* grid = plot.plotLayout();
+  grid->simplify();  // drops the emptied legend row
+  if (grid->rowCount() != rows || grid->columnCount() != 1) return {};
+  std::vector<QCPAxisRect*> rects;
+  for (int i = 0; i < rows; ++i) {
+    auto* rect = qobject_cast<QCPAxisRect*>(grid->element(i, 0));
+    if (!rect || !rect->property(kOwnRectProperty).toBool() || rect->axisCount(QCPAxis::atBottom) != 1 || rect->axisCount(QCPAxis::atLeft) != 1 ||
+        rect->axisCount(QCPAxis::atTop) != 1 || rect->axisCount(QCPAxis::atRight) != 1 ||
+        rect->insetLayout()->elementCount() != 0)
+      return {};
+    rects.push_back(rect);
+  }
+  return rects;
+}
+
+// An axis as a new QCPAxisRect has it, in ResetLab's style: every property a builder sets.
+void restoreAxis(QCPAxis* axis) {
+  const bool primary = axis->axisType() == QCPAxis::atBottom || axis->axisType() == QCPAxis::atLeft;
+  styleAxis(axis);
+  axis->setVisible(primary);
+  axis->setScaleType(QCPAxis::stLinear);
+  axis->setTicker(QSharedPointer<QCPAxisTicker>::create());
+  axis->setLabel(QString());
+  axis->setTickLabels(true);
+  axis->setLabelColor(Qt::black);
+  axis->setTickLabelColor(Qt::black);
+  axis->setRangeReversed(false);
+  axis->setRange(0.0, 5.0);
+  axis->grid()->setVisible(primary);
+  axis->grid()->setSubGridVisible(false);
+}
+
+}  // namespace
+
+void reuseLayoutBetweenBuilds(QCustomPlot& plot) { plot.setProperty(kReuseLayoutProperty, true); }
+
 std::vector<QCPAxisRect*> resetPlot(QCustomPlot& plot, int rows) {
   plot.clearItems();
   plot.clearPlottables();
-  plot.plotLayout()->clear();
-  plot.plotLayout()->simplify();
+  removeLegend(plot);
   plot.setBackground(Qt::white);
   plot.setAutoAddPlottableToLegend(true);
   rows = std::max(rows, 1);
-  auto* group = new QCPMarginGroup(&plot);
-  std::vector<QCPAxisRect*> rects;
-  for (int i = 0; i < rows; ++i) {
-    auto* rect = new QCPAxisRect(&plot, true);
-    plot.plotLayout()->addElement(i, 0, rect);
-    rect->setMarginGroup(QCP::msLeft | QCP::msRight, group);
-    // Room above and on the right for the end tick labels (QCustomPlot drops labels that would be
-    // cut off).
-    rect->setMinimumMargins(QMargins(0, 8, 20, 0));
-    for (QCPAxis* axis : rect->axes()) styleAxis(axis);
-    rect->axis(QCPAxis::atTop)->setVisible(false);
-    rect->axis(QCPAxis::atRight)->setVisible(false);
-    rects.push_back(rect);
+  std::vector<QCPAxisRect*> rects = reusableRects(plot, rows);
+  if (!rects.empty()) {
+    for (QCPAxisRect* rect : rects)
+      for (QCPAxis* axis : rect->axes()) restoreAxis(axis);
+  } else {
+    plot.plotLayout()->clear();
+    plot.plotLayout()->simplify();
+    auto* group = new QCPMarginGroup(&plot);
+    for (int i = 0; i < rows; ++i) {
+      auto* rect = new QCPAxisRect(&plot, true);
+      plot.plotLayout()->addElement(i, 0, rect);
+      rect->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+      // Room above and on the right for the end tick labels (QCustomPlot drops labels that would
+      // be cut off).
+      rect->setMinimumMargins(QMargins(0, 8, 20, 0));
+      rect->setProperty(kOwnRectProperty, true);
+      for (QCPAxis* axis : rect->axes()) styleAxis(axis);
+      rect->axis(QCPAxis::atTop)->setVisible(false);
+      rect->axis(QCPAxis::atRight)->setVisible(false);
+      rects.push_back(rect);
+    }
   }
   plot.plotLayout()->setRowSpacing(4);
   plot.legend = new QCPLegend;
@@ -134,10 +194,14 @@ void fitValueAxis(QCPAxisRect* rect, double step, double minSpan, double floor) 
   double hi = -lo;
   for (QCPGraph* g : rect->graphs()) {
     if (!g->visible() || g->valueAxis() != valueAxis) continue;
-    for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
-      if (it->key < keys.lower || it->key > keys.upper || !std::isfinite(it->value)) continue;
-      lo = std::min(lo, it->value);
-      hi = std::max(hi, it->value);
+    // The keys are sorted: only the points in the key range are visited.
+    const auto data = g->data();
+    const auto end = data->findEnd(keys.upper, false);
+    for (auto it = data->findBegin(keys.lower, false); it != end; ++it) {
+      const double v = it->value;
+      if (!std::isfinite(v)) continue;
+      lo = v < lo ? v : lo;
+      hi = v > hi ? v : hi;
     }
   }
   if (!std::isfinite(lo) || !std::isfinite(hi)) {
@@ -167,17 +231,21 @@ QPen curvePen(const QColor& color, double width, Qt::PenStyle style) {
 QCPGraph* addCurve(QCPAxisRect* rect, std::span<const double> x, std::span<const double> y, const QPen& pen,
                    const QString& name, bool legend) {
   QCustomPlot& plot = *rect->parentPlot();
-  QCPGraph* g = plot.addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
-  QVector<double> xs, ys;
+  QCPAxis* keyAxis = rect->axis(QCPAxis::atBottom);
+  QCPAxis* valueAxis = rect->axis(QCPAxis::atLeft);
+  // A graph registers itself with the plot (and its legend), as addGraph's do.
+  QCPGraph* g = pen.style() == Qt::SolidLine ? plot.addGraph(keyAxis, valueAxis) : new DashedGraph(keyAxis, valueAxis);
   const std::size_t n = std::min(x.size(), y.size());
-  xs.reserve(static_cast<qsizetype>(n));
-  ys.reserve(static_cast<qsizetype>(n));
+  QVector<QCPGraphData> points(static_cast<qsizetype>(n));
+  qsizetype kept = 0;
+  bool sorted = true;
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
-    xs.push_back(x[i]);
-    ys.push_back(y[i]);
+    sorted = sorted && (kept == 0 || points[kept - 1].key <= x[i]);
+    points[kept++] = QCPGraphData(x[i], y[i]);
   }
-  g->setData(xs, ys, true);
+  points.resize(kept);
+  g->data()->set(points, sorted);
   g->setPen(pen);
   g->setName(name);
   g->setAdaptiveSampling(true);

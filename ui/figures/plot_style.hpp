@@ -29,7 +29,13 @@ QColor referenceSignalColor();
 /// Clears `plot` (plottables, items, layout, legend) and lays out `rows` axis rects stacked
 /// vertically with aligned left and right margins; the legend sits inside the first rect (top
 /// right). Returns the rects from top to bottom.
+/// With reuseLayoutBetweenBuilds, the rects of the previous build are kept when it had as many
+/// rows, their axes restored to the state of new ones; QCustomPlot caches the rendered tick labels
+/// per axis, so the first replot after a rebuild costs what any replot costs.
 std::vector<QCPAxisRect*> resetPlot(QCustomPlot& plot, int rows = 1);
+
+/// Lets resetPlot reuse the axis rects of `plot` (a window plot rebuilt on every edit).
+void reuseLayoutBetweenBuilds(QCustomPlot& plot);
 
 /// Log frequency axis in Hz over [fromHz, toHz]: ticks at every decade labelled 1, 10, 100, 1k,
 /// 10k; minor ticks and a light grid at 2…9; title "Frequency [Hz]" unless `withTitle` is false.

@@ -57,11 +57,9 @@ void buildTracking(QCustomPlot& plot, const FigureData& data) {
     if (!first) {
       first = r;
       // The reference, behind the errors, on the right axis.
-      QCPGraph* g = plot.addGraph(rect->axis(QCPAxis::atBottom), refAxis);
-      const std::vector<double> rn = nanometres(r->r);
-      g->setData(QVector<double>(r->t.begin(), r->t.end()), QVector<double>(rn.begin(), rn.end()), true);
-      g->setPen(curvePen(referenceSignalColor(), 1.0, Qt::DashLine));
-      g->setName(QStringLiteral("reference r (right axis)"));
+      QCPGraph* g = addCurve(rect, r->t, nanometres(r->r), curvePen(referenceSignalColor(), 1.0, Qt::DashLine),
+                             QStringLiteral("reference r (right axis)"));
+      g->setValueAxis(refAxis);
     }
     tEnd = std::max(tEnd, r->t.back());
     QString name = s.label;
@@ -84,12 +82,16 @@ void buildTracking(QCustomPlot& plot, const FigureData& data) {
   const double span = std::max(std::abs(yr.lower), std::abs(yr.upper));
   rect->axis(QCPAxis::atLeft)->setRange(-span, span);
   addHorizontalLine(rect, 0.0, referenceLineColor());
-  try {
-    const SampledTrajectory ref = trackingReference(study.design);
-    const double tMove = static_cast<double>(ref.firstMoveEnd) * ref.sampleTime;
-    addVerticalMarker(rect, tMove, referenceLineColor(), QStringLiteral("RMS window →"), Qt::DotLine);
-  } catch (const std::exception&) {
+  std::optional<std::size_t> firstMoveEnd = data.firstMoveEnd;
+  if (!firstMoveEnd) {
+    try {
+      firstMoveEnd = trackingReference(study.design).firstMoveEnd;
+    } catch (const std::exception&) {
+    }
   }
+  if (firstMoveEnd)
+    addVerticalMarker(rect, static_cast<double>(*firstMoveEnd) / study.design.samplingHz, referenceLineColor(),
+                      QStringLiteral("RMS window →"), Qt::DotLine);
   if (!notes.isEmpty())
     addNote(rect, 0.01, 0.98, notes.join(QLatin1Char('\n')), Qt::AlignLeft | Qt::AlignBottom, QColor(150, 30, 30));
   placeLegendBelow(plot, 2);

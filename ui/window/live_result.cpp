@@ -9,7 +9,6 @@
 #include <thread>
 #include <vector>
 
-#include "resetlab/design_io.hpp"
 #include "resetlab/time_domain.hpp"
 
 namespace resetlab::ui {
@@ -31,10 +30,10 @@ struct Run {
   std::optional<std::string> error;
 };
 
-void simulate(const StudyResult& study, Run& run) {
+void simulate(const StudyResult& study, const TimeDomainInputs& inputs, Run& run) {
   const ControllerResult& c = study.controllers[run.controller];
   try {
-    run.result = run.tracking ? simulateTracking(study, c) : simulateNoise(study, c);
+    run.result = resetlab::simulate(study, c, run.tracking ? SimulationCase::Tracking : SimulationCase::Noise, inputs);
   } catch (const std::exception& e) {
     run.error = c.spec.name + ": " + e.what();
   }
@@ -63,14 +62,6 @@ void summarise(ControllerResult& c, const Run& tracking, const Run& noise, std::
     c.noise.reset();
     c.timeDomainError = c.spec.name + ": " + e.what();
   }
-}
-
-// What the runs depend on besides the controller: the stage, the sampling and the scenario.
-std::string simulationSetup(const Design& design) {
-  Design setup = design;
-  setup.name.clear();
-  setup.controllers.clear();
-  return serializeDesign(setup);
 }
 
 bool sameTunedController(const ControllerResult& a, const ControllerResult& b) {
@@ -115,8 +106,9 @@ std::shared_ptr<LiveResult> computeFast(const Design& design, const std::atomic<
   const auto start = std::chrono::steady_clock::now();
   auto result = std::make_shared<LiveResult>();
   const auto cancelled = [cancel] { return cancel && cancel->load(std::memory_order_relaxed); };
+  if (previous && previous->error) previous = nullptr;
   try {
-    result->study = tuneAndAnalyse(design);
+    result->study = previous ? tuneAndAnalyse(design, previous->study) : tuneAndAnalyse(design);
   } catch (const std::exception& e) {
     result->error = e.what();
     result->study = StudyResult{};
@@ -125,17 +117,25 @@ std::shared_ptr<LiveResult> computeFast(const Design& design, const std::atomic<
   }
   if (cancelled()) return nullptr;
 
-  std::size_t firstMoveEnd = 0;
-  try {
-    firstMoveEnd = trackingReference(design).firstMoveEnd;
-  } catch (const std::exception& e) {
-    for (ControllerResult& c : result->study.controllers)
-      if (c.ok()) c.timeDomainError = c.spec.name + ": " + e.what();
-    return result;
+  if (previous && previous->inputs && previous->inputs->builtFor(design)) {
+    result->inputs = previous->inputs;
+  } else {
+    try {
+      result->inputs = std::make_shared<const TimeDomainInputs>(timeDomainInputs(design));
+    } catch (const std::exception& e) {
+      for (ControllerResult& c : result->study.controllers)
+        if (c.ok()) c.timeDomainError = c.spec.name + ": " + e.what();
+      return result;
+    }
   }
+  const TimeDomainInputs& inputs = *result->inputs;
+  result->figures.firstMoveEnd = inputs.firstMoveEnd;
 
   StudyResult& study = result->study;
-  if (previous && (previous->error || simulationSetup(previous->study.design) != simulationSetup(design)))
+  // The runs of a controller are a function of its tuning, the inputs, and f_s and the noise
+  // window for the summaries.
+  if (previous && (previous->inputs != result->inputs || previous->study.design.scenario.noise.window !=
+                                                              design.scenario.noise.window))
     previous = nullptr;
   std::vector<Run> runs;
   for (std::size_t i = 0; i < study.controllers.size(); ++i) {
@@ -149,7 +149,7 @@ std::shared_ptr<LiveResult> computeFast(const Design& design, const std::atomic<
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
     for (std::size_t k = next.fetch_add(1); k < runs.size() && !cancelled(); k = next.fetch_add(1))
-      simulate(study, runs[k]);
+      simulate(study, inputs, runs[k]);
   };
   const unsigned threads = static_cast<unsigned>(
       std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), runs.size()));
@@ -167,7 +167,7 @@ std::shared_ptr<LiveResult> computeFast(const Design& design, const std::atomic<
     for (const Run& other : runs)
       if (!other.tracking && other.controller == run.controller) noise = &other;
     ControllerResult& c = study.controllers[run.controller];
-    summarise(c, run, *noise, firstMoveEnd, window);
+    summarise(c, run, *noise, inputs.firstMoveEnd, window);
     if (c.timeDomainError) continue;
     result->figures.tracking[c.spec.name] = std::move(*runs[k].result);
     for (Run& other : runs)

@@ -12,6 +12,7 @@
 
 #include "figures/figure_data.hpp"
 #include "resetlab/study.hpp"
+#include "resetlab/time_domain.hpp"
 
 namespace resetlab::ui {
 
@@ -25,15 +26,18 @@ struct LiveResult {
   std::optional<std::string> error;    ///< the design as a whole cannot be computed (InputError)
   StudyResult study;                   ///< every controller tuned and analysed, with its summaries
   FigureData figures;                  ///< study, runs and identified points for the figure builders
+  std::shared_ptr<const TimeDomainInputs> inputs;  ///< what the runs were driven with (shared by results)
   double computeMs = 0.0;              ///< wall time of the fast part
 };
 
 /// The fast part: tuneAndAnalyse, then the tracking and noise runs of every controller that could
 /// be tuned (in parallel), summarised as resetlab::addTimeDomain does. A run that diverges sets the
 /// controller's timeDomainError and is not kept. Never throws: an invalid design sets `error`.
-/// Returns nullptr if `cancel` became true. A controller whose tuned parameters, stage and scenario
-/// equal those of `previous` reuses its runs instead of simulating again (the runs are a pure
-/// function of them), so an edit of one controller simulates only that one.
+/// Returns nullptr if `cancel` became true. From `previous` it reuses what an edit left unchanged,
+/// all of it pure functions of their inputs: the tuning of every controller whose spec is the same
+/// (tuneAndAnalyse(design, previous)), the run inputs if the stage and scenario are the same, and
+/// the runs of a controller whose tuned parameters are the same. An edit of one controller so
+/// tunes and simulates only that one.
 std::shared_ptr<LiveResult> computeFast(const Design& design, const std::atomic<bool>* cancel = nullptr,
                                         const LiveResult* previous = nullptr);
 

@@ -142,6 +142,7 @@ void MetricsModel::clear() {
 }
 
 void MetricsModel::setShown(const std::vector<std::string>& names) {
+  if (names == shown_) return;  // every result sets it again: no second reset and re-measure
   beginResetModel();
   shown_ = names;
   updateColumns();

@@ -46,6 +46,10 @@ PlotView::PlotView(FigureKind kind, QWidget* parent)
   // Thick polylines drawn the fast way (joins slightly rougher; exports draw them the exact way):
   // a replot of a 10⁴-point error curve takes ~2 ms instead of ~60 ms.
   plot_->setPlottingHint(QCP::phFastPolylines, true);
+  // A replot marks the widget for the next paint instead of painting at once (QCustomPlot's
+  // default): the five plots of a result then paint, with the rest of the window, in one pass.
+  plot_->setPlottingHint(QCP::phImmediateRefresh, false);
+  reuseLayoutBetweenBuilds(*plot_);
   plot_->setContextMenuPolicy(Qt::CustomContextMenu);
   plot_->setMinimumSize(200, 150);
   plot_->installEventFilter(this);
@@ -106,6 +110,7 @@ void PlotView::afterBuild() {
   // Stacked panels share the frequency or time axis: pan and zoom them together.
   for (QCPAxisRect* rect : rects) {
     QCPAxis* x = rect->axis(QCPAxis::atBottom);
+    disconnect(x, nullptr, this, nullptr);  // a reused axis keeps its connection of the last build
     connect(x, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this, [this, x](const QCPRange& range) {
       if (building_) return;
       for (QCPAxisRect* other : plot_->axisRects())
