@@ -82,6 +82,7 @@ private Q_SLOTS:
   void dashesFollowThePatternAlongThePolyline();
   void dashedCurvesAreDashedGraphs();
   void reusedLayoutBuildsWhatAFreshPlotBuilds();
+  void compactLegendsNameTheCurvesAndFitThePlot();
 
 private:
   StudyResult study_;
@@ -407,6 +408,37 @@ void FiguresTest::reusedLayoutBuildsWhatAFreshPlotBuilds() {
     }
     QVERIFY2(reused.toPixmap(500, 400).toImage() == fresh.toPixmap(500, 400).toImage(), qPrintable(what));
   }
+}
+
+// The window's figures are a third of a screen wide; their legends leave the numbers to the
+// metrics table and must not run past the plot's edge.
+void FiguresTest::compactLegendsNameTheCurvesAndFitThePlot() {
+  FigureData compact = data_;
+  compact.compact = true;
+  for (FigureKind kind : kAllFigures) {
+    QCustomPlot full;
+    buildFigure(kind, full, data_);
+    QCustomPlot small;
+    small.resize(250, 400);
+    buildFigure(kind, small, compact);
+    QCOMPARE(small.legend->itemCount(), full.legend->itemCount());
+    small.setViewport(small.rect());  // a hidden widget gets its resize event only when shown
+    small.replot();
+    const QRect plotArea = small.rect();
+    for (int i = 0; i < small.legend->itemCount(); ++i) {
+      auto* item = qobject_cast<QCPPlottableLegendItem*>(small.legend->item(i));
+      QVERIFY(item);
+      const QString name = item->plottable()->name();
+      QVERIFY2(!name.contains(QStringLiteral("PM ")) && !name.contains(QStringLiteral("RMS ")) &&
+                   !name.contains(QStringLiteral("peak |S|")),
+               qPrintable(name));
+      QVERIFY2(plotArea.contains(item->outerRect()), qPrintable(figureTitle(kind) + QStringLiteral(": ") + name));
+    }
+  }
+  // The report's figures keep the numbers.
+  QCustomPlot full;
+  buildOpenLoopBode(full, data_);
+  QVERIFY(graphNamed(full, QStringLiteral("PID: f_c 150.0 Hz, PM 45.0°")));
 }
 
 QTEST_MAIN(FiguresTest)

@@ -23,6 +23,11 @@ void buildOpenLoopBode(QCustomPlot& plot, const FigureData& data) {
     curve.pen = curvePen(s.color);
     const LoopMetrics& m = s.result->metrics;
     QString name = s.label + (c.resetElement ? QStringLiteral(" (DF)") : QString());
+    if (data.compact) {
+      curve.name = name;
+      curves.push_back(std::move(curve));
+      continue;
+    }
     if (m.crossover && m.phaseMarginDeg)
       name += QStringLiteral(": f_c %1 Hz, PM %2°")
                   .arg(formatNumber(radPerSecToHz(*m.crossover), 1), formatNumber(*m.phaseMarginDeg, 1));
@@ -45,7 +50,9 @@ void buildOpenLoopBode(QCustomPlot& plot, const FigureData& data) {
     if (m.gainMarginDb && m.phaseCrossover)
       addPointMarker(rects[0], radPerSecToHz(*m.phaseCrossover), -*m.gainMarginDb, s.color);
   }
-  addNote(rects[1], 0.01, 0.03, QStringLiteral("dots: gain crossover f_c (PM = 180° + ∠L there) and the −180° crossing (GM)"));
+  addNote(rects[1], 0.01, 0.03,
+          data.compact ? QStringLiteral("dots: f_c (PM) and the −180° crossing (GM)")
+                       : QStringLiteral("dots: gain crossover f_c (PM = 180° + ∠L there) and the −180° crossing (GM)"));
   rects[0]->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
   if (curves.empty()) showPlotMessage(plot, QStringLiteral("No controller of the design could be computed"));
   noteFailures(rects[0], shown);

@@ -30,6 +30,9 @@ struct FigureData {
   /// First sample of the tracking metrics (TimeDomainInputs::firstMoveEnd); empty: computed from
   /// the design's reference.
   std::optional<std::size_t> firstMoveEnd;
+  /// Window-sized figures: legends name the curves only, since the numbers they would quote are in
+  /// the metrics table beside the plots; legends below a plot use its own width.
+  bool compact = false;
 
   bool isShown(const std::string& name) const;
 };

@@ -42,6 +42,10 @@ BodeData bodeData(const std::function<Complex(double omega)>& response, const st
   return b;
 }
 
+double legendWidth(const QCustomPlot& plot, const FigureData& data) {
+  return data.compact && plot.width() > 0 ? plot.width() - 16.0 : kReportPlotWidth;
+}
+
 double figureStartHz() { return 1.0; }
 double figureStopHz(const Design& design) { return std::min(1.0e4, 0.5 * design.samplingHz); }
 

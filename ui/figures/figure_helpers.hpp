@@ -67,7 +67,12 @@ enum class ClosedLoopPanel { Sensitivity, Complementary };
 int drawClosedLoopPanel(QCPAxisRect* rect, const FigureData& data, ClosedLoopPanel which, bool legend,
                         bool& identified, bool frequencyTitle = true);
 
-/// The legend entries that explain lines and markers of the closed-loop panels.
-void addClosedLoopLegendKey(QCustomPlot& plot, bool identified);
+/// The width a legend below the plot may take: the plot's own for compact figures, else a report
+/// plot's.
+double legendWidth(const QCustomPlot& plot, const FigureData& data);
+
+/// The legend entries that explain lines and markers of the closed-loop panels (shorter when
+/// `compact`).
+void addClosedLoopLegendKey(QCustomPlot& plot, bool identified, bool compact = false);
 
 }  // namespace resetlab::ui

@@ -261,7 +261,7 @@ QCPGraph* addPoints(QCPAxisRect* rect, std::span<const double> x, std::span<cons
   return g;
 }
 
-void placeLegendBelow(QCustomPlot& plot, int columns) {
+void placeLegendBelow(QCustomPlot& plot, int columns, double usableWidth) {
   if (!plot.legend) return;
   QCPLayoutElement* host = plot.legend->layout();
   if (auto* inset = qobject_cast<QCPLayoutInset*>(host)) inset->take(plot.legend);
@@ -275,8 +275,7 @@ void placeLegendBelow(QCustomPlot& plot, int columns) {
   for (int i = 0; i < plot.legend->itemCount(); ++i)
     if (auto* item = qobject_cast<QCPPlottableLegendItem*>(plot.legend->item(i)))
       widest = std::max(widest, metrics.horizontalAdvance(item->plottable()->name()) + plot.legend->iconSize().width() + 16.0);
-  constexpr double kUsableWidth = 580.0;  // the narrowest plot of a report page, minus margins
-  if (widest > 0.0) columns = std::clamp(static_cast<int>(kUsableWidth / widest), 1, columns);
+  if (widest > 0.0) columns = std::clamp(static_cast<int>(usableWidth / widest), 1, columns);
   plot.legend->setWrap(columns);
   plot.legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);  // `columns` per row; re-lays out the items
   plot.legend->setBorderPen(Qt::NoPen);

@@ -51,6 +51,9 @@ void fitValueAxis(QCPAxisRect* rect, double step, double minSpan, double floor =
 /// A solid pen of the given colour and width (points), with round joins.
 QPen curvePen(const QColor& color, double width = 1.6, Qt::PenStyle style = Qt::SolidLine);
 
+/// Width of the narrowest plot of a report page minus its margins, px.
+inline constexpr double kReportPlotWidth = 580.0;
+
 /// Adds a line graph to `rect` (bottom and left axes); points where x or y is not finite are
 /// dropped. `legend` false keeps it out of the legend.
 QCPGraph* addCurve(QCPAxisRect* rect, std::span<const double> x, std::span<const double> y, const QPen& pen,
@@ -60,7 +63,7 @@ QCPGraph* addPoints(QCPAxisRect* rect, std::span<const double> x, std::span<cons
                     QCPScatterStyle::ScatterShape shape, const QString& name, bool legend = true, double size = 6.0);
 /// Moves the legend out of the axis rect into a row under the plot, up to `columns` entries per row
 /// (fewer when the entries are too wide for them to fit side by side).
-void placeLegendBelow(QCustomPlot& plot, int columns);
+void placeLegendBelow(QCustomPlot& plot, int columns, double usableWidth = kReportPlotWidth);
 /// A legend-only entry (an empty graph with this style), e.g. "markers: simulated identification".
 void addLegendEntry(QCustomPlot& plot, const QPen& pen, const QCPScatterStyle& scatter, const QString& name);
 

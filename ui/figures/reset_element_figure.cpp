@@ -31,14 +31,17 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
       BodeCurve df;
       df.data = bodeData([&](double w) { return describingFunction(sigmaR, w) * zeroPart.at(w); }, hz);
       df.pen = curvePen(s.color);
-      df.name = QStringLiteral("%1: reset lead, DF (γ = %2, α = %3)")
-                    .arg(s.label, formatNumber(p.gamma, 3), formatNumber(p.alpha, 2));
+      df.name = data.compact ? QStringLiteral("%1: reset lead (DF)").arg(s.label)
+                             : QStringLiteral("%1: reset lead, DF (γ = %2, α = %3)")
+                                   .arg(s.label, formatNumber(p.gamma, 3), formatNumber(p.alpha, 2));
       curves.push_back(std::move(df));
       BodeCurve linear;
       const TransferFunction base = lowPass(p.alpha * p.derivativeCorner) * zeroPart;
       linear.data = bodeData([&](double w) { return base.at(w); }, hz);
       linear.pen = curvePen(s.color, 1.3, Qt::DashLine);
-      linear.name = QStringLiteral("%1: same network without reset (γ = 1)").arg(s.label);
+      linear.name = (data.compact ? QStringLiteral("%1: without reset (γ = 1)")
+                                  : QStringLiteral("%1: same network without reset (γ = 1)"))
+                        .arg(s.label);
       curves.push_back(std::move(linear));
       std::vector<double> h3(hz.size());
       for (std::size_t i = 0; i < hz.size(); ++i) {
@@ -52,8 +55,9 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
       BodeCurve c;
       c.data = bodeData([&](double w) { return l.at(w); }, hz);
       c.pen = curvePen(s.color);
-      c.name = QStringLiteral("%1: linear lead (s/ω_d + 1)/(s/ω_t + 1), ω_t/ω_d = %2")
-                   .arg(s.label, formatNumber(p.tamingCorner / p.derivativeCorner, 2));
+      c.name = data.compact ? QStringLiteral("%1: linear lead").arg(s.label)
+                            : QStringLiteral("%1: linear lead (s/ω_d + 1)/(s/ω_t + 1), ω_t/ω_d = %2")
+                                  .arg(s.label, formatNumber(p.tamingCorner / p.derivativeCorner, 2));
       curves.push_back(std::move(c));
     }
     crossovers.emplace_back(radPerSecToHz(s.result->crossover), s.color);
@@ -70,7 +74,8 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
     addCurve(rects[0], hz, h3, pen, QString(), false);
   }
   addLegendEntry(plot, curvePen(Qt::black, 1.1, Qt::DotLine), QCPScatterStyle(),
-                 QStringLiteral("dotted: third harmonic |H₃| of the reset lead"));
+                 data.compact ? QStringLiteral("dotted: third harmonic |H₃|")
+                              : QStringLiteral("dotted: third harmonic |H₃| of the reset lead"));
   fitValueAxis(rects[0], 10.0, 30.0, -40.0);
   int row = 0;
   std::vector<double> labelled;
@@ -82,7 +87,7 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
     labelled.push_back(fc);
   }
   addHorizontalLine(rects[1], 0.0, referenceLineColor());
-  placeLegendBelow(plot, 2);
+  placeLegendBelow(plot, 2, legendWidth(plot, data));
   noteFailures(rects[0], shown);
 }
 

@@ -30,8 +30,11 @@ int drawClosedLoopPanel(QCPAxisRect* rect, const FigureData& data, ClosedLoopPan
       db[i] = toDb(std::abs(isS ? 1.0 / (1.0 + l) : l / (1.0 + l)));
     }
     const LoopMetrics& m = s.result->metrics;
-    QString name = s.label + QStringLiteral(": peak |S| %1 dB").arg(formatNumber(m.peakSensitivityDb, 2));
-    if (m.bandwidth) name += QStringLiteral(", BW %1 Hz").arg(formatNumber(radPerSecToHz(*m.bandwidth), 0));
+    QString name = s.label;
+    if (!data.compact) {
+      name += QStringLiteral(": peak |S| %1 dB").arg(formatNumber(m.peakSensitivityDb, 2));
+      if (m.bandwidth) name += QStringLiteral(", BW %1 Hz").arg(formatNumber(radPerSecToHz(*m.bandwidth), 0));
+    }
     addCurve(rect, hz, db, curvePen(s.color), name, legend);
     if (isS) addPointMarker(rect, radPerSecToHz(m.peakSensitivityFrequency), m.peakSensitivityDb, s.color);
     else if (m.bandwidth) addPointMarker(rect, radPerSecToHz(*m.bandwidth), -3.0, s.color);
@@ -51,12 +54,12 @@ int drawClosedLoopPanel(QCPAxisRect* rect, const FigureData& data, ClosedLoopPan
   return drawn;
 }
 
-void addClosedLoopLegendKey(QCustomPlot& plot, bool identified) {
+void addClosedLoopLegendKey(QCustomPlot& plot, bool identified, bool compact) {
   addLegendEntry(plot, curvePen(Qt::black), QCPScatterStyle(), QStringLiteral("lines: describing function"));
   if (identified)
     addLegendEntry(plot, QPen(Qt::NoPen),
                    QCPScatterStyle(QCPScatterStyle::ssCircle, QPen(Qt::black, 1.3), QBrush(Qt::white), 6),
-                   QStringLiteral("markers: identified (simulated sine sweep)"));
+                   compact ? QStringLiteral("markers: identified") : QStringLiteral("markers: identified (simulated sine sweep)"));
 }
 
 void buildSensitivity(QCustomPlot& plot, const FigureData& data) {
@@ -65,7 +68,7 @@ void buildSensitivity(QCustomPlot& plot, const FigureData& data) {
   bool identified = false;
   const int drawn = drawClosedLoopPanel(rects[0], data, ClosedLoopPanel::Sensitivity, true, identified, false);
   drawClosedLoopPanel(rects[1], data, ClosedLoopPanel::Complementary, false, identified, true);
-  addClosedLoopLegendKey(plot, identified);
+  addClosedLoopLegendKey(plot, identified, data.compact);
   addNote(rects[1], 0.01, 0.97, QStringLiteral("dotted: −3 dB; dots: bandwidth"), Qt::AlignLeft | Qt::AlignBottom);
   addNote(rects[0], 0.01, 0.03, QStringLiteral("dots: peak |S|"));
   rects[0]->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);

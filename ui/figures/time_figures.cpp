@@ -63,7 +63,7 @@ void buildTracking(QCustomPlot& plot, const FigureData& data) {
     }
     tEnd = std::max(tEnd, r->t.back());
     QString name = s.label;
-    if (s.result->tracking)
+    if (s.result->tracking && !data.compact)
       name += QStringLiteral(": RMS %1 nm, max %2 nm")
                   .arg(formatNumber(s.result->tracking->rms * 1e9, 1), formatNumber(s.result->tracking->max * 1e9, 1));
     addCurve(rect, r->t, nanometres(r->e), curvePen(s.color, 1.3), name);
@@ -94,7 +94,7 @@ void buildTracking(QCustomPlot& plot, const FigureData& data) {
                       QStringLiteral("RMS window →"), Qt::DotLine);
   if (!notes.isEmpty())
     addNote(rect, 0.01, 0.98, notes.join(QLatin1Char('\n')), Qt::AlignLeft | Qt::AlignBottom, QColor(150, 30, 30));
-  placeLegendBelow(plot, 2);
+  placeLegendBelow(plot, 2, legendWidth(plot, data));
   noteFailures(rect, shown);
 }
 

@@ -17,7 +17,10 @@
 namespace resetlab::ui {
 
 struct LiveResult {
-  LiveResult() { figures.study = &study; }
+  LiveResult() {
+    figures.study = &study;
+    figures.compact = true;
+  }
   LiveResult(const LiveResult&) = delete;
   LiveResult& operator=(const LiveResult&) = delete;
 
