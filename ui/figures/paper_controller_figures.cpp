@@ -12,16 +12,6 @@ namespace resetlab::ui::paper {
 
 namespace {
 
-PaperFigure missing(PaperFigure f, const QString& what) {
-  f.caption = QStringLiteral("%1 cannot be regenerated: %2.").arg(f.id, what);
-  f.claims.push_back(claim(f.id, f.title, what, ClaimVerdict::NotAvailable));
-  f.build = [what](QCustomPlot& plot) {
-    resetPlot(plot, 1);
-    showPlotMessage(plot, what);
-  };
-  return f;
-}
-
 BodeCurve controllerCurve(const Controller& c, const std::vector<double>& hz, const QPen& pen, const QString& name) {
   return {bodeData([&](double w) { return controllerResponse(c, w); }, hz), pen, name, true};
 }
@@ -46,6 +36,18 @@ void markProbes(QCPAxisRect* mag, const std::vector<std::pair<const Controller*,
                     2);
 }
 
+// Figs. 7a/b: the Bode plot of two controllers, their gains marked at the two probes. Returns the
+// magnitude and phase rects for the figure's own crossover markers.
+std::vector<QCPAxisRect*> drawControllerComparison(QCustomPlot& plot, const std::vector<BodeCurve>& curves, double stopHz,
+                                                   const std::vector<std::pair<const Controller*, QColor>>& probed,
+                                                   double lowHz, double highHz) {
+  const std::vector<QCPAxisRect*> rects = resetPlot(plot, 2);
+  drawBode(rects, curves, figureStartHz(), stopHz);
+  setupLinearAxis(rects[0]->axis(QCPAxis::atLeft), QStringLiteral("Controller gain [dB]"));
+  markProbes(rects[0], probed, lowHz, highHz);
+  return rects;
+}
+
 PaperFigure fig7a(const FigureData& data) {
   PaperFigure f;
   f.id = QStringLiteral("Fig. 7a");
@@ -53,7 +55,7 @@ PaperFigure fig7a(const FigureData& data) {
   f.title = QStringLiteral("Reset PID A versus PID with the same bandwidth and phase margin (controller DF)");
   const ControllerResult* pid = computed(data, "pid");
   const ControllerResult* a = computed(data, "reset_a");
-  if (!pid || !a) return missing(f, QStringLiteral("the design needs computed controllers \"pid\" and \"reset_a\""));
+  if (!pid || !a) return notAvailable(f, QStringLiteral("the design needs computed controllers \"pid\" and \"reset_a\""));
   const Design& design = data.study->design;
   const double lowHz = design.probes.lowHz, highHz = design.probes.highHz;
   const double dLf = a->metrics.lowFrequencyGainDb - pid->metrics.lowFrequencyGainDb;
@@ -90,10 +92,7 @@ PaperFigure fig7a(const FigureData& data) {
   const Controller cPid = pid->controller, cA = a->controller;
   const double stop = figureStopHz(design);
   f.build = [=](QCustomPlot& plot) {
-    const std::vector<QCPAxisRect*> rects = resetPlot(plot, 2);
-    drawBode(rects, curves, figureStartHz(), stop);
-    setupLinearAxis(rects[0]->axis(QCPAxis::atLeft), QStringLiteral("Controller gain [dB]"));
-    markProbes(rects[0], {{&cPid, cp}, {&cA, ca}}, lowHz, highHz);
+    const std::vector<QCPAxisRect*> rects = drawControllerComparison(plot, curves, stop, {{&cPid, cp}, {&cA, ca}}, lowHz, highHz);
     for (QCPAxisRect* r : rects) addVerticalMarker(r, fcA, ca, r == rects[1] ? QStringLiteral("f_c") : QString());
     placeLegendBelow(plot, 2);
   };
@@ -108,7 +107,7 @@ PaperFigure fig7b(const FigureData& data) {
   const ControllerResult* pid = computed(data, "pid");
   const ControllerResult* a = computed(data, "reset_a");
   if (!pid || !a || !a->resetPid)
-    return missing(f, QStringLiteral("the design needs computed controllers \"pid\" and \"reset_a\""));
+    return notAvailable(f, QStringLiteral("the design needs computed controllers \"pid\" and \"reset_a\""));
   const Design& design = data.study->design;
   const TransferFunction& plant = data.study->plant;
   const MetricProbes probes = probesOf(design);
@@ -167,10 +166,8 @@ PaperFigure fig7b(const FigureData& data) {
   const double lowHz = design.probes.lowHz, highHz = design.probes.highHz;
   const double stop = figureStopHz(design);
   f.build = [=](QCustomPlot& plot) {
-    const std::vector<QCPAxisRect*> rects = resetPlot(plot, 2);
-    drawBode(rects, curves, figureStartHz(), stop);
-    setupLinearAxis(rects[0]->axis(QCPAxis::atLeft), QStringLiteral("Controller gain [dB]"));
-    markProbes(rects[0], {{&cPid, cp}, {&theory, cb}}, lowHz, highHz);
+    const std::vector<QCPAxisRect*> rects =
+        drawControllerComparison(plot, curves, stop, {{&cPid, cp}, {&theory, cb}}, lowHz, highHz);
     for (QCPAxisRect* r : rects) {
       addVerticalMarker(r, fc, cp, r == rects[1] ? QStringLiteral("ω_c: %1 Hz").arg(formatNumber(fc, 0)) : QString(), Qt::DashLine, 0);
       addVerticalMarker(r, fcr, cb, r == rects[1] ? QStringLiteral("ω_cr: %1 Hz").arg(formatNumber(fcr, 0)) : QString(),

@@ -12,16 +12,6 @@ namespace resetlab::ui::paper {
 
 namespace {
 
-PaperFigure unavailable(PaperFigure f, const QString& why) {
-  f.caption = QStringLiteral("%1 cannot be regenerated: %2.").arg(f.id, why);
-  f.claims.push_back(claim(f.id, f.title, why, ClaimVerdict::NotAvailable));
-  f.build = [why](QCustomPlot& plot) {
-    resetPlot(plot, 1);
-    showPlotMessage(plot, why);
-  };
-  return f;
-}
-
 // Change in percent, and whether it is within `tolerancePoints` percentage points of the paper's.
 ClaimVerdict compareReduction(double paperPercent, double ours, double tolerancePoints) {
   if (std::signbit(paperPercent) != std::signbit(ours)) return ClaimVerdict::NotReproduced;
@@ -42,9 +32,9 @@ PaperFigure trackingFigure(const FigureData& data, const char* resetName, bool b
   f.aspect = 0.5;
   const ControllerResult* pid = computed(data, "pid");
   const ControllerResult* r = computed(data, resetName);
-  if (!pid || !r) return unavailable(f, QStringLiteral("the design needs computed controllers \"pid\" and \"%1\"").arg(QLatin1String(resetName)));
+  if (!pid || !r) return notAvailable(f, QStringLiteral("the design needs computed controllers \"pid\" and \"%1\"").arg(QLatin1String(resetName)));
   if (!pid->tracking || !r->tracking)
-    return unavailable(f, QStringLiteral("the tracking simulation has no result (%1)")
+    return notAvailable(f, QStringLiteral("the tracking simulation has no result (%1)")
                               .arg(QString::fromStdString(r->timeDomainError.value_or(pid->timeDomainError.value_or("not run")))));
   const double rmsP = pid->tracking->rms * 1e9, rmsR = r->tracking->rms * 1e9;
   const double ours = change(rmsP, rmsR);
@@ -96,9 +86,9 @@ PaperFigure noiseFigure(const FigureData& data, const char* resetName, bool b) {
   f.aspect = 0.55;
   const ControllerResult* pid = computed(data, "pid");
   const ControllerResult* r = computed(data, resetName);
-  if (!pid || !r) return unavailable(f, QStringLiteral("the design needs computed controllers \"pid\" and \"%1\"").arg(QLatin1String(resetName)));
+  if (!pid || !r) return notAvailable(f, QStringLiteral("the design needs computed controllers \"pid\" and \"%1\"").arg(QLatin1String(resetName)));
   if (!pid->noise || !r->noise)
-    return unavailable(f, QStringLiteral("the noise simulation has no result (%1)")
+    return notAvailable(f, QStringLiteral("the noise simulation has no result (%1)")
                               .arg(QString::fromStdString(r->timeDomainError.value_or(pid->timeDomainError.value_or("not run")))));
   const double maxP = pid->noise->max * 1e9, maxR = r->noise->max * 1e9;
   const double ours = change(maxP, maxR);
@@ -199,7 +189,7 @@ PaperFigure closedLoopFigure(const FigureData& data, const char* name, ClosedLoo
                      b ? QStringLiteral("B") : QStringLiteral("A"));
   f.aspect = 0.5;
   const ControllerResult* c = computed(data, name);
-  if (!c) return unavailable(f, QStringLiteral("the design has no computed controller \"%1\"").arg(QLatin1String(name)));
+  if (!c) return notAvailable(f, QStringLiteral("the design has no computed controller \"%1\"").arg(QLatin1String(name)));
   const IdentifiedStats st = identifiedStats(data, *c, which);
   FigureData subset = only(data, {name});
   auto build = [subset, which](QCustomPlot& plot) {

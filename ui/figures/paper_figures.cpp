@@ -59,6 +59,16 @@ QString caption(const QString& paperSays, const QString& resetlabComputes) {
   return QStringLiteral("Paper: %1 ResetLab: %2").arg(paperSays, resetlabComputes);
 }
 
+PaperFigure notAvailable(PaperFigure f, const QString& why) {
+  f.caption = QStringLiteral("%1 cannot be regenerated: %2.").arg(f.id, why);
+  f.claims.push_back(claim(f.id, f.title, why, ClaimVerdict::NotAvailable));
+  f.build = [why](QCustomPlot& plot) {
+    resetPlot(plot, 1);
+    showPlotMessage(plot, why);
+  };
+  return f;
+}
+
 }  // namespace paper
 
 std::vector<PaperFigure> paperFigures(const FigureData& data) {

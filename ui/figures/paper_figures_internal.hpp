@@ -42,5 +42,8 @@ QColor familyColor(int index, int count);
 PaperClaim claim(const QString& figure, const QString& claim, const QString& computed, ClaimVerdict verdict);
 /// Caption text from the paper's claim and ResetLab's result.
 QString caption(const QString& paperSays, const QString& resetlabComputes);
+/// `f` as a figure that cannot be regenerated: its caption and its one claim ("not available")
+/// say why, and its plot shows the reason.
+PaperFigure notAvailable(PaperFigure f, const QString& why);
 
 }  // namespace resetlab::ui::paper

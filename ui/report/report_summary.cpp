@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The report's first page: what was computed, from which design, with which result.
 #include <cmath>
+#include <functional>
 
 #include "figures/figure_helpers.hpp"
 #include "report/report_html.hpp"
@@ -86,99 +87,106 @@ QString provenance(const ReportData& data) {
   return t;
 }
 
+// A table with a row per quantity and a column per controller of the study.
+class ControllerTable {
+public:
+  using Cell = std::function<QString(const ControllerResult&)>;
+
+  ControllerTable(const StudyResult& study, const QString& firstHeader) : study_(study) {
+    QStringList header{firstHeader};
+    for (const ControllerResult& c : study.controllers) header << esc(controllerLabel(c));
+    rows_.push_back(header);
+  }
+  /// A row of what the design asks for: every controller has it.
+  void specRow(const QString& name, const Cell& cell) { add(name, cell, false); }
+  /// A row of a computed result: "not computed" for a controller that could not be tuned.
+  void resultRow(const QString& name, const Cell& cell) { add(name, cell, true); }
+  QString toHtml(int firstColumnPercent) const { return html::table(rows_, firstColumnPercent); }
+
+private:
+  void add(const QString& name, const Cell& cell, bool needsResult) {
+    QStringList r{name};
+    for (const ControllerResult& c : study_.controllers)
+      r << (c.ok() || !needsResult ? cell(c) : html::colored(QStringLiteral("not computed"), kBad));
+    rows_.push_back(r);
+  }
+
+  const StudyResult& study_;
+  std::vector<QStringList> rows_;
+};
+
 QString parameters(const StudyResult& study) {
-  std::vector<QStringList> rows;
-  QStringList header{QStringLiteral("Parameter")};
-  for (const ControllerResult& c : study.controllers) header << esc(controllerLabel(c));
-  rows.push_back(header);
-  auto row = [&](const QString& name, const std::function<QString(const ControllerResult&)>& cell) {
-    QStringList r{name};
-    for (const ControllerResult& c : study.controllers) r << (c.ok() ? cell(c) : html::colored(QStringLiteral("not computed"), kBad));
-    rows.push_back(r);
-  };
-  auto rowAll = [&](const QString& name, const std::function<QString(const ControllerResult&)>& cell) {
-    QStringList r{name};
-    for (const ControllerResult& c : study.controllers) r << cell(c);
-    rows.push_back(r);
-  };
-  rowAll(QStringLiteral("Name in the design"), [](const ControllerResult& c) { return esc(c.spec.name); });
-  rowAll(QStringLiteral("Structure"), [](const ControllerResult& c) {
+  ControllerTable table(study, QStringLiteral("Parameter"));
+  table.specRow(QStringLiteral("Name in the design"), [](const ControllerResult& c) { return esc(c.spec.name); });
+  table.specRow(QStringLiteral("Structure"), [](const ControllerResult& c) {
     return c.spec.kind == ControllerKind::Pid ? QStringLiteral("PID (eq. pid1)") : QStringLiteral("Reset PID (eq. rpid1)");
   });
-  rowAll(QStringLiteral("Target crossover f_c [Hz]"), [](const ControllerResult& c) { return formatNumber(c.spec.crossoverHz, 1); });
-  rowAll(QStringLiteral("Target phase margin [°]"), [](const ControllerResult& c) { return formatNumber(c.spec.phaseMarginDeg, 1); });
-  rowAll(QStringLiteral("Gain rule"), [](const ControllerResult& c) {
+  table.specRow(QStringLiteral("Target crossover f_c [Hz]"), [](const ControllerResult& c) { return formatNumber(c.spec.crossoverHz, 1); });
+  table.specRow(QStringLiteral("Target phase margin [°]"), [](const ControllerResult& c) { return formatNumber(c.spec.phaseMarginDeg, 1); });
+  table.specRow(QStringLiteral("Gain rule"), [](const ControllerResult& c) {
     if (c.spec.kind == ControllerKind::Pid) return QStringLiteral("|L(jω_c)| = 1");
     return c.spec.gainRule == GainRule::MatchHighFrequencyGain
                ? QStringLiteral("HF gain of %1").arg(esc(c.spec.reference))
                : QStringLiteral("|L_DF(jω_c)| = 1");
   });
-  rowAll(QStringLiteral("ω_c/ω_i, ω_c/ω_d, ω_l/ω_c"), [](const ControllerResult& c) {
+  table.specRow(QStringLiteral("ω_c/ω_i, ω_c/ω_d, ω_l/ω_c"), [](const ControllerResult& c) {
     return QStringLiteral("%1, %2, %3")
         .arg(formatNumber(c.spec.ratios.integrator, 1),
              c.spec.kind == ControllerKind::Pid ? QStringLiteral("lead") : formatNumber(c.spec.ratios.derivative, 1),
              formatNumber(c.spec.ratios.lowPass, 1));
   });
-  row(QStringLiteral("γ (reset factor)"), [](const ControllerResult& c) {
+  table.resultRow(QStringLiteral("γ (reset factor)"), [](const ControllerResult& c) {
     if (!c.gamma) return QStringLiteral("—");
     return formatNumber(*c.gamma, 4) + (c.spec.gamma ? QStringLiteral(" (fixed)") : QStringLiteral(" (solved for PM)"));
   });
-  row(QStringLiteral("α (corner correction)"),
+  table.resultRow(QStringLiteral("α (corner correction)"),
       [](const ControllerResult& c) { return c.resetPid ? formatNumber(c.resetPid->alpha, 3) : QStringLiteral("—"); });
-  row(QStringLiteral("Kp"), [](const ControllerResult& c) { return formatScientific(c.kp, 4); });
-  row(QStringLiteral("f_i = ω_i/2π [Hz]"), [](const ControllerResult& c) {
+  table.resultRow(QStringLiteral("Kp"), [](const ControllerResult& c) { return formatScientific(c.kp, 4); });
+  table.resultRow(QStringLiteral("f_i = ω_i/2π [Hz]"), [](const ControllerResult& c) {
     return hz(c.pid ? c.pid->integratorCorner : c.resetPid->integratorCorner);
   });
-  row(QStringLiteral("f_d = ω_d/2π [Hz]"), [](const ControllerResult& c) {
+  table.resultRow(QStringLiteral("f_d = ω_d/2π [Hz]"), [](const ControllerResult& c) {
     return hz(c.pid ? c.pid->derivativeCorner : c.resetPid->derivativeCorner);
   });
-  row(QStringLiteral("f_t [Hz] (PID) / αf_d [Hz] (reset)"), [](const ControllerResult& c) {
+  table.resultRow(QStringLiteral("f_t [Hz] (PID) / αf_d [Hz] (reset)"), [](const ControllerResult& c) {
     return c.pid ? hz(c.pid->tamingCorner) : hz(c.resetPid->alpha * c.resetPid->derivativeCorner);
   });
-  row(QStringLiteral("f_l = ω_l/2π [Hz]"), [](const ControllerResult& c) {
+  table.resultRow(QStringLiteral("f_l = ω_l/2π [Hz]"), [](const ControllerResult& c) {
     return hz(c.pid ? c.pid->lowPassCorner : c.resetPid->lowPassCorner);
   });
-  return html::table(rows, 30);
+  return table.toHtml(30);
 }
 
 QString metrics(const StudyResult& study) {
   const Design& d = study.design;
-  std::vector<QStringList> rows;
-  QStringList header{QStringLiteral("Metric")};
-  for (const ControllerResult& c : study.controllers) header << esc(controllerLabel(c));
-  rows.push_back(header);
-  auto row = [&](const QString& name, const std::function<QString(const ControllerResult&)>& cell) {
-    QStringList r{name};
-    for (const ControllerResult& c : study.controllers) r << (c.ok() ? cell(c) : html::colored(QStringLiteral("not computed"), kBad));
-    rows.push_back(r);
-  };
-  row(QStringLiteral("Gain crossover [Hz]"), [](const ControllerResult& c) { return hzOpt(c.metrics.crossover); });
-  row(QStringLiteral("Phase margin [°]"), [](const ControllerResult& c) { return opt(c.metrics.phaseMarginDeg, 2); });
-  row(QStringLiteral("Gain margin [dB]"), [](const ControllerResult& c) { return opt(c.metrics.gainMarginDb, 2); });
-  row(QStringLiteral("Bandwidth, |T| = −3 dB [Hz]"), [](const ControllerResult& c) { return hzOpt(c.metrics.bandwidth); });
-  row(QStringLiteral("Peak |S| [dB]"), [](const ControllerResult& c) { return formatNumber(c.metrics.peakSensitivityDb, 2); });
-  row(QStringLiteral("|C| at %1 Hz (tracking) [dB]").arg(formatNumber(d.probes.lowHz, 1)),
+  ControllerTable table(study, QStringLiteral("Metric"));
+  table.resultRow(QStringLiteral("Gain crossover [Hz]"), [](const ControllerResult& c) { return hzOpt(c.metrics.crossover); });
+  table.resultRow(QStringLiteral("Phase margin [°]"), [](const ControllerResult& c) { return opt(c.metrics.phaseMarginDeg, 2); });
+  table.resultRow(QStringLiteral("Gain margin [dB]"), [](const ControllerResult& c) { return opt(c.metrics.gainMarginDb, 2); });
+  table.resultRow(QStringLiteral("Bandwidth, |T| = −3 dB [Hz]"), [](const ControllerResult& c) { return hzOpt(c.metrics.bandwidth); });
+  table.resultRow(QStringLiteral("Peak |S| [dB]"), [](const ControllerResult& c) { return formatNumber(c.metrics.peakSensitivityDb, 2); });
+  table.resultRow(QStringLiteral("|C| at %1 Hz (tracking) [dB]").arg(formatNumber(d.probes.lowHz, 1)),
       [](const ControllerResult& c) { return formatNumber(c.metrics.lowFrequencyGainDb, 2); });
-  row(QStringLiteral("|C| at %1 Hz (precision) [dB]").arg(formatNumber(d.probes.highHz, 0)),
+  table.resultRow(QStringLiteral("|C| at %1 Hz (precision) [dB]").arg(formatNumber(d.probes.highHz, 0)),
       [](const ControllerResult& c) { return formatNumber(c.metrics.highFrequencyGainDb, 2); });
-  row(QStringLiteral("<b>RMS tracking error [nm]</b>"), [](const ControllerResult& c) { return QStringLiteral("<b>%1</b>").arg(nm(c.tracking, true)); });
-  row(QStringLiteral("Max tracking error [nm]"), [](const ControllerResult& c) { return nm(c.tracking, false); });
-  row(QStringLiteral("<b>Max. steady-state error, noise [nm]</b>"),
+  table.resultRow(QStringLiteral("<b>RMS tracking error [nm]</b>"), [](const ControllerResult& c) { return QStringLiteral("<b>%1</b>").arg(nm(c.tracking, true)); });
+  table.resultRow(QStringLiteral("Max tracking error [nm]"), [](const ControllerResult& c) { return nm(c.tracking, false); });
+  table.resultRow(QStringLiteral("<b>Max. steady-state error, noise [nm]</b>"),
       [](const ControllerResult& c) { return QStringLiteral("<b>%1</b>").arg(nm(c.noise, false)); });
-  row(QStringLiteral("RMS steady-state error, noise [nm]"), [](const ControllerResult& c) { return nm(c.noise, true); });
-  row(QStringLiteral("Base linear loop (γ = 1)"), [](const ControllerResult& c) {
+  table.resultRow(QStringLiteral("RMS steady-state error, noise [nm]"), [](const ControllerResult& c) { return nm(c.noise, true); });
+  table.resultRow(QStringLiteral("Base linear loop (γ = 1)"), [](const ControllerResult& c) {
     return c.stability.baseLinearStable ? html::colored(QStringLiteral("stable"), kGood) : html::colored(QStringLiteral("unstable"), kBad);
   });
-  row(QStringLiteral("H_β condition"), [](const ControllerResult& c) {
+  table.resultRow(QStringLiteral("H_β condition"), [](const ControllerResult& c) {
     const QString v = QString::fromLatin1(toString(c.stability.hBeta));
     if (c.stability.hBeta == HBetaVerdict::Certified) return html::colored(v, kGood);
     if (c.stability.hBeta == HBetaVerdict::NotCertified) return html::colored(v, kBad);
     return html::colored(v, kNeutral);
   });
-  row(QStringLiteral("Simulations"), [](const ControllerResult& c) {
+  table.resultRow(QStringLiteral("Simulations"), [](const ControllerResult& c) {
     return c.timeDomainError ? html::colored(QStringLiteral("diverged / failed"), kBad) : html::colored(QStringLiteral("bounded"), kGood);
   });
-  return html::table(rows, 34);
+  return table.toHtml(34);
 }
 
 }  // namespace

@@ -59,21 +59,27 @@ void RecomputeEngine::post(F&& f) {
   QMetaObject::invokeMethod(this, std::forward<F>(f), Qt::QueuedConnection);
 }
 
-quint64 RecomputeEngine::schedule(const Design& design, quint64 editSerial) {
-  cancel_->store(true);
+std::shared_ptr<RecomputeEngine::Request> RecomputeEngine::makeRequest() {
   landscapeCancel_->store(true);
-  cancel_ = std::make_shared<std::atomic<bool>>(false);
   landscapeCancel_ = std::make_shared<std::atomic<bool>>(false);
   auto request = std::make_shared<Request>();
-  request->generation = ++generation_;
-  request->editSerial = editSerial;
-  request->design = design;
-  request->identification = identification_;
-  request->landscape = landscape_;
+  request->generation = generation_;
   request->landscapeController = landscapeController_;
   request->cancel = cancel_;
   request->landscapeCancel = landscapeCancel_;
   request->painted = painted_;
+  return request;
+}
+
+quint64 RecomputeEngine::schedule(const Design& design, quint64 editSerial) {
+  cancel_->store(true);
+  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  ++generation_;
+  std::shared_ptr<Request> request = makeRequest();
+  request->editSerial = editSerial;
+  request->design = design;
+  request->identification = identification_;
+  request->landscape = landscape_;
   pending_ = std::move(request);
   // Coalesce from the first edit of a burst: a continuous drag still gets a result per interval.
   if (!timer_.isActive()) timer_.start();
@@ -82,17 +88,11 @@ quint64 RecomputeEngine::schedule(const Design& design, quint64 editSerial) {
 
 void RecomputeEngine::scheduleLandscape(const std::shared_ptr<const LiveResult>& base) {
   if (!base || base->generation != generation_) return;
-  landscapeCancel_->store(true);
-  landscapeCancel_ = std::make_shared<std::atomic<bool>>(false);
-  auto request = std::make_shared<Request>();
-  request->generation = generation_;
+  std::shared_ptr<Request> request = makeRequest();
   request->fast = false;
   request->identification = false;
   request->landscape = true;
-  request->landscapeController = landscapeController_;
   request->base = base;
-  request->cancel = cancel_;
-  request->landscapeCancel = landscapeCancel_;
   request->id = ++requestId_;
   landscapeBusy_ = true;
   QMetaObject::invokeMethod(worker_, [this, request] { runOnWorker(request); }, Qt::QueuedConnection);

@@ -79,6 +79,9 @@ Q_SIGNALS:
 
 private:
   struct Request;
+  /// A request for the current generation, cancelling the landscape in progress: it gets a new
+  /// landscape flag and the current cancel flag.
+  std::shared_ptr<Request> makeRequest();
   void start();
   void runOnWorker(const std::shared_ptr<Request>& request);
   bool runIdentification(const std::shared_ptr<Request>& request, const LiveResult& result);
