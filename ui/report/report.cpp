@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cctype>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <cmath>
@@ -16,8 +17,8 @@
 #include <QDir>
 #include <QPageSize>
 #include <QPdfWriter>
-#include <QSaveFile>
 
+#include "figures/atomic_file.hpp"
 #include "figures/paper_figures.hpp"
 #include "report/report_content.hpp"
 #include "report/report_data.hpp"
@@ -33,16 +34,15 @@ namespace {
 
 QString qpath(const fs::path& p) { return QString::fromStdString(p.string()); }
 
+// Through writeFileAtomically; InputError naming the file and the reason if that fails.
+void writeFile(const fs::path& path, const std::function<bool(QIODevice&)>& write) {
+  const QString why = writeFileAtomically(qpath(path), write);
+  if (!why.isEmpty()) throw InputError("cannot write " + path.string() + ": " + why.toStdString());
+}
+
 void saveImage(const QImage& image, const fs::path& path) {
-  QSaveFile file(qpath(path));
-  if (!file.open(QIODevice::WriteOnly))
-    throw InputError("cannot write " + path.string() + ": " + file.errorString().toStdString());
   // Quality 60: zlib level 3, several times faster than the default for a few percent more bytes.
-  if (!image.save(&file, "PNG", 60)) {
-    file.cancelWriting();
-    throw InputError("cannot write " + path.string() + ": PNG encoding failed");
-  }
-  if (!file.commit()) throw InputError("cannot write " + path.string() + ": " + file.errorString().toStdString());
+  writeFile(path, [&image](QIODevice& file) { return image.save(&file, "PNG", 60); });
 }
 
 void saveImagesInParallel(const std::vector<std::pair<QImage, fs::path>>& images) {
@@ -73,15 +73,12 @@ QString footerText(const ReportData& data) {
            QString::fromStdString(data.digest.substr(0, 12)));
 }
 
-// The PDF of the blocks, written through QSaveFile; `painted` sees every figure and image.
+// The PDF of the blocks, written atomically; `painted` sees every figure and image.
 int writePdf(const std::vector<ReportBlock>& blocks, const ReportData& data, const fs::path& path, QCustomPlot& plot,
              const BlockPainted& painted) {
-  QSaveFile file(qpath(path));
-  if (!file.open(QIODevice::WriteOnly))
-    throw InputError("cannot write " + path.string() + ": " + file.errorString().toStdString());
   const PageGeometry g;
   int pageCount = 0;
-  {
+  writeFile(path, [&](QIODevice& file) {
     QPdfWriter writer(&file);
     writer.setPageSize(QPageSize(QPageSize::A4));
     writer.setPageMargins(QMarginsF(0, 0, 0, 0));
@@ -92,10 +89,7 @@ int writePdf(const std::vector<ReportBlock>& blocks, const ReportData& data, con
     const std::vector<Page> pages = paginate(blocks, layout, g);
     pageCount = static_cast<int>(pages.size());
     QCPPainter painter;
-    if (!painter.begin(&writer)) {
-      file.cancelWriting();
-      throw InputError("cannot write " + path.string() + ": the PDF could not be started");
-    }
+    if (!painter.begin(&writer)) return false;
     painter.setMode(QCPPainter::pmVectorized);
     painter.setMode(QCPPainter::pmNoCaching);
     const QString footer = footerText(data);
@@ -103,9 +97,8 @@ int writePdf(const std::vector<ReportBlock>& blocks, const ReportData& data, con
       if (i > 0) writer.newPage();
       paintPage(painter, blocks, layout, pages[i], g, static_cast<int>(i) + 1, pageCount, footer, plot, painted);
     }
-    painter.end();
-  }
-  if (!file.commit()) throw InputError("cannot write " + path.string() + ": " + file.errorString().toStdString());
+    return painter.end();
+  });
   return pageCount;
 }
 

@@ -5,9 +5,9 @@
 #include <QFileInfo>
 #include <QPageSize>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QSvgGenerator>
 
+#include "figures/atomic_file.hpp"
 #include "figures/qcustomplot_include.hpp"
 
 namespace resetlab::ui {
@@ -78,14 +78,8 @@ bool exportPlot(QCustomPlot& plot, const QString& path, QString* error, int widt
   QByteArray bytes;
   if (!render(plot, format, width, height, scale, &bytes) || bytes.isEmpty())
     return fail(QObject::tr("rendering failed"));
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) return fail(file.errorString());
-  if (file.write(bytes) != bytes.size()) {
-    file.cancelWriting();
-    return fail(file.errorString());
-  }
-  if (!file.commit()) return fail(file.errorString());
-  return true;
+  const QString why = writeFileAtomically(path, [&bytes](QIODevice& file) { return file.write(bytes) == bytes.size(); });
+  return why.isEmpty() || fail(why);
 }
 
 }  // namespace resetlab::ui
