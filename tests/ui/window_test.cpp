@@ -108,6 +108,7 @@ private Q_SLOTS:
   void saveOpenRoundTrip();
   void malformedFileIsReportedAndChangesNothing();
   void unreachablePhaseMarginShowsAMessage();
+  void valueBeyondTheSliderIsShownAsItIs();
   void burstOfEditsEndsWithTheLastEdit();
   void exportWritesEachFormatAndReportsFailure();
   void autosaveIsOfferedUntilACleanExit();
@@ -327,6 +328,23 @@ void WindowTest::unreachablePhaseMarginShowsAMessage() {
   }
   // The other controllers are still drawn.
   QVERIFY(pointCount(curvesOf(plotOf(w, FigureKind::OpenLoopBode), QStringLiteral("Reset PID B"))) > 100);
+}
+
+// A design file may hold a phase margin of 89° (valid: 0 < PM < 180°) while the slider spans
+// 5–85°: the box must show 89°, not the 85° the slider stops at.
+void WindowTest::valueBeyondTheSliderIsShownAsItIs() {
+  ParameterPanel panel;
+  Design d = paperDesign();
+  d.controllers[1].phaseMarginDeg = 89.0;
+  panel.setDesign(d);
+  panel.selectController("reset_a");
+  SliderSpin* pm = panel.phaseMarginControl();
+  QCOMPARE(pm->spinBox()->value(), 89.0);
+  QCOMPARE(pm->slider()->value(), pm->slider()->maximum());
+  panel.setDesign(paperDesign());
+  panel.selectController("reset_a");
+  QCOMPARE(pm->spinBox()->value(), 45.0);
+  QCOMPARE(pm->spinBox()->maximum(), 85.0);  // back to its own range
 }
 
 void WindowTest::burstOfEditsEndsWithTheLastEdit() {

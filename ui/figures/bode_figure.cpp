@@ -55,7 +55,7 @@ void buildOpenLoopBode(QCustomPlot& plot, const FigureData& data) {
                        : QStringLiteral("dots: gain crossover f_c (PM = 180° + ∠L there) and the −180° crossing (GM)"));
   rects[0]->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
   if (curves.empty()) showPlotMessage(plot, QStringLiteral("No controller of the design could be computed"));
-  noteFailures(rects[0], shown);
+  noteFailures(rects[0], shown, data.compact);
 }
 
 }  // namespace resetlab::ui

@@ -49,15 +49,20 @@ double legendWidth(const QCustomPlot& plot, const FigureData& data) {
 double figureStartHz() { return 1.0; }
 double figureStopHz(const Design& design) { return std::min(1.0e4, 0.5 * design.samplingHz); }
 
-void noteFailures(QCPAxisRect* rect, const std::vector<ShownController>& shown) {
+void noteFailures(QCPAxisRect* rect, const std::vector<ShownController>& shown, bool compact) {
   QStringList lines;
   for (const ShownController& s : shown) {
     if (s.result->ok()) continue;
-    lines << QStringLiteral("%1 could not be computed: %2").arg(s.label, QString::fromStdString(*s.result->error));
+    // The window gives the reason once, in the notes under the metrics table, where it fits.
+    lines << (compact ? QStringLiteral("%1: not computed").arg(s.label)
+                      : QStringLiteral("%1 could not be computed: %2").arg(s.label, QString::fromStdString(*s.result->error)));
   }
   if (lines.isEmpty()) return;
-  QCPItemText* note = addNote(rect, 0.01, 0.98, lines.join(QLatin1Char('\n')), Qt::AlignLeft | Qt::AlignBottom,
-                              QColor(150, 30, 30));
+  // Compact: top right, clear of the window's legends (bottom left or top right of the rect below).
+  QCPItemText* note = compact ? addNote(rect, 0.99, 0.02, lines.join(QLatin1Char('\n')), Qt::AlignRight | Qt::AlignTop,
+                                        QColor(150, 30, 30))
+                              : addNote(rect, 0.01, 0.98, lines.join(QLatin1Char('\n')), Qt::AlignLeft | Qt::AlignBottom,
+                                        QColor(150, 30, 30));
   note->setPen(QPen(QColor(150, 30, 30), 1));
 }
 

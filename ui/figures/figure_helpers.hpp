@@ -40,8 +40,8 @@ double figureStartHz();
 double figureStopHz(const Design& design);
 
 /// A note in the bottom-left corner of `rect` naming every shown controller that could not be
-/// computed (with its message); nothing if all are fine.
-void noteFailures(QCPAxisRect* rect, const std::vector<ShownController>& shown);
+/// computed (with its message, or a pointer to the notes when `compact`); nothing if all are fine.
+void noteFailures(QCPAxisRect* rect, const std::vector<ShownController>& shown, bool compact = false);
 
 /// Draws the two Bode panels (magnitude, phase) of several responses into a plot laid out with
 /// resetPlot(plot, 2).

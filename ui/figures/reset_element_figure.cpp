@@ -65,7 +65,7 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
   if (!anyReset) {
     drawBode(rects, curves, f0, f1);
     showPlotMessage(plot, QStringLiteral("The design has no Reset PID to show"));
-    noteFailures(rects[0], shown);
+    noteFailures(rects[0], shown, data.compact);
     return;
   }
   drawBode(rects, curves, f0, f1, 30.0);
@@ -88,7 +88,7 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
   }
   addHorizontalLine(rects[1], 0.0, referenceLineColor());
   placeLegendBelow(plot, 2, legendWidth(plot, data));
-  noteFailures(rects[0], shown);
+  noteFailures(rects[0], shown, data.compact);
 }
 
 }  // namespace resetlab::ui

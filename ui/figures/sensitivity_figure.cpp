@@ -73,7 +73,7 @@ void buildSensitivity(QCustomPlot& plot, const FigureData& data) {
   addNote(rects[0], 0.01, 0.03, QStringLiteral("dots: peak |S|"));
   rects[0]->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
   if (drawn == 0) showPlotMessage(plot, QStringLiteral("No controller of the design could be computed"));
-  noteFailures(rects[0], shownControllers(data));
+  noteFailures(rects[0], shownControllers(data), data.compact);
 }
 
 }  // namespace resetlab::ui

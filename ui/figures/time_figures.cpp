@@ -71,7 +71,7 @@ void buildTracking(QCustomPlot& plot, const FigureData& data) {
   }
   if (!first) {
     showPlotMessage(plot, QStringLiteral("No tracking simulation to show"));
-    noteFailures(rect, shown);
+    noteFailures(rect, shown, data.compact);
     return;
   }
   rect->axis(QCPAxis::atBottom)->setRange(0.0, tEnd);
@@ -95,7 +95,7 @@ void buildTracking(QCustomPlot& plot, const FigureData& data) {
   if (!notes.isEmpty())
     addNote(rect, 0.01, 0.98, notes.join(QLatin1Char('\n')), Qt::AlignLeft | Qt::AlignBottom, QColor(150, 30, 30));
   placeLegendBelow(plot, 2, legendWidth(plot, data));
-  noteFailures(rect, shown);
+  noteFailures(rect, shown, data.compact);
 }
 
 void buildNoise(QCustomPlot& plot, const FigureData& data) {
@@ -115,7 +115,7 @@ void buildNoise(QCustomPlot& plot, const FigureData& data) {
     setupLinearAxis(rects[0]->axis(QCPAxis::atBottom), QStringLiteral("Time [s]"));
     setupLinearAxis(rects[0]->axis(QCPAxis::atLeft), QStringLiteral("Error r − y [nm]"));
     showPlotMessage(plot, QStringLiteral("No noise simulation to show"));
-    noteFailures(rects[0], all);
+    noteFailures(rects[0], all, data.compact);
     return;
   }
   double peak = 0.0;
@@ -153,7 +153,7 @@ void buildNoise(QCustomPlot& plot, const FigureData& data) {
           Qt::AlignRight | Qt::AlignBottom, QColor(90, 90, 90));
   if (!notes.isEmpty())
     addNote(rects[0], 0.99, 0.04, notes.join(QLatin1Char('\n')), Qt::AlignRight | Qt::AlignTop, QColor(150, 30, 30));
-  noteFailures(rects.back(), all);
+  noteFailures(rects.back(), all, data.compact);
 }
 
 }  // namespace resetlab::ui

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "figures/figure_helpers.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
 #include "window/landscape_pane.hpp"
@@ -221,7 +222,8 @@ void MainWindow::onFastResult(const std::shared_ptr<LiveResult>& result) {
     std::map<std::string, double> gammas;
     for (const ControllerResult& c : result->study.controllers) {
       if (c.gamma) gammas[c.spec.name] = *c.gamma;
-      if (c.error) problems << QString::fromStdString(*c.error);
+      if (c.error)
+        problems << tr("%1 cannot be computed: %2").arg(controllerLabel(c), QString::fromStdString(*c.error));
       if (c.timeDomainError) problems << QString::fromStdString(*c.timeDomainError);
       if (c.ok() && !c.stability.baseLinearStable && c.controller.resetElement)
         problems << tr("%1: the base linear loop (γ = 1) is unstable, so H_β cannot certify it; the sampled "

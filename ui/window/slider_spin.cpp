@@ -18,6 +18,8 @@ SliderSpin::SliderSpin(const QString& label, double minimum, double maximum, Sca
       spin_(new QDoubleSpinBox(this)),
       minimum_(minimum),
       maximum_(maximum),
+      spinMinimum_(minimum),
+      spinMaximum_(maximum),
       scale_(scale) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -61,12 +63,15 @@ double SliderSpin::value() const { return spin_->value(); }
 void SliderSpin::setValue(double value) {
   if (!std::isfinite(value)) return;
   updating_ = true;
+  spin_->setRange(std::min(value, spinMinimum_), std::max(value, spinMaximum_));
   spin_->setValue(value);
   slider_->setValue(toSlider(value));
   updating_ = false;
 }
 
 void SliderSpin::setSpinRange(double minimum, double maximum) {
+  spinMinimum_ = minimum;
+  spinMaximum_ = maximum;
   updating_ = true;
   spin_->setRange(minimum, maximum);
   updating_ = false;

@@ -22,7 +22,8 @@ public:
              const QString& suffix, QWidget* parent = nullptr);
 
   double value() const;
-  /// Shows `value` without emitting `edited` (clamped to the range).
+  /// Shows `value` without emitting `edited`. A value beyond the spin box's range (a design file
+  /// may hold one) widens that range to show it as it is; the slider then stays at its end.
   void setValue(double value);
   /// Lets the spin box go beyond the slider's range (e.g. down to 0 under a log slider).
   void setSpinRange(double minimum, double maximum);
@@ -47,8 +48,10 @@ private:
   QLabel* label_;
   QSlider* slider_;
   QDoubleSpinBox* spin_;
-  double minimum_;
+  double minimum_;  // of the slider
   double maximum_;
+  double spinMinimum_;  // of the spin box, as configured
+  double spinMaximum_;
   Scale scale_;
   bool updating_ = false;
 };
