@@ -23,6 +23,12 @@ const SimulationResult* runOf(const std::map<std::string, SimulationResult>& run
   return it == runs.end() || it->second.t.empty() ? nullptr : &it->second;
 }
 
+// Why a controller has no run to show; the window, short of room, points to its notes instead.
+QString missingRunNote(const ShownController& s, bool compact) {
+  return compact ? QStringLiteral("%1: no run (see the notes)").arg(s.label)
+                 : QString::fromStdString(*s.result->timeDomainError);
+}
+
 QString divergedNote(const ShownController& s, const SimulationResult& r) {
   return QStringLiteral("%1: the simulation diverged at t = %2 s (shown up to there)")
       .arg(s.label, formatNumber(r.divergenceTime.value_or(r.t.empty() ? 0.0 : r.t.back()), 4));
@@ -50,8 +56,7 @@ void buildTracking(QCustomPlot& plot, const FigureData& data) {
   for (const ShownController& s : shown) {
     const SimulationResult* r = s.result->ok() ? runOf(data.tracking, s.result->spec.name) : nullptr;
     if (!r) {
-      if (s.result->ok() && s.result->timeDomainError)
-        notes << QString::fromStdString(*s.result->timeDomainError);
+      if (s.result->ok() && s.result->timeDomainError) notes << missingRunNote(s, data.compact);
       continue;
     }
     if (!first) {
@@ -107,7 +112,7 @@ void buildNoise(QCustomPlot& plot, const FigureData& data) {
   for (const ShownController& s : all) {
     const SimulationResult* r = s.result->ok() ? runOf(data.noise, s.result->spec.name) : nullptr;
     if (r) runs.emplace_back(s, r);
-    else if (s.result->ok() && s.result->timeDomainError) notes << QString::fromStdString(*s.result->timeDomainError);
+    else if (s.result->ok() && s.result->timeDomainError) notes << missingRunNote(s, data.compact);
   }
   const std::vector<QCPAxisRect*> rects = resetPlot(plot, std::max<int>(1, static_cast<int>(runs.size())));
   plot.legend->setVisible(false);
@@ -152,7 +157,7 @@ void buildNoise(QCustomPlot& plot, const FigureData& data) {
               .arg(formatNumber(amp, 0), QString::number(study.design.scenario.noise.seed)),
           Qt::AlignRight | Qt::AlignBottom, QColor(90, 90, 90));
   if (!notes.isEmpty())
-    addNote(rects[0], 0.99, 0.04, notes.join(QLatin1Char('\n')), Qt::AlignRight | Qt::AlignTop, QColor(150, 30, 30));
+    addNote(rects.back(), 0.01, 0.96, notes.join(QLatin1Char('\n')), Qt::AlignLeft | Qt::AlignBottom, QColor(150, 30, 30));
   noteFailures(rects.back(), all, data.compact);
 }
 
