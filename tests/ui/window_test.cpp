@@ -109,6 +109,7 @@ private Q_SLOTS:
   void malformedFileIsReportedAndChangesNothing();
   void unreachablePhaseMarginShowsAMessage();
   void valueBeyondTheSliderIsShownAsItIs();
+  void draftCurvesAreThinAndRefinedOnesKeepTheirWidth();
   void burstOfEditsEndsWithTheLastEdit();
   void exportWritesEachFormatAndReportsFailure();
   void autosaveIsOfferedUntilACleanExit();
@@ -345,6 +346,32 @@ void WindowTest::valueBeyondTheSliderIsShownAsItIs() {
   panel.selectController("reset_a");
   QCOMPARE(pm->spinBox()->value(), 45.0);
   QCOMPARE(pm->spinBox()->maximum(), 85.0);  // back to its own range
+}
+
+// While results keep coming the curves are drawn 1 px wide; full quality gives them back their
+// widths, and so does every export.
+void WindowTest::draftCurvesAreThinAndRefinedOnesKeepTheirWidth() {
+  StudyResult study = tuneAndAnalyse(paperDesign());
+  FigureData data;
+  data.study = &study;
+  PlotView view(FigureKind::OpenLoopBode);
+  const auto widest = [&view] {
+    double w = 0.0;
+    for (int i = 0; i < view.plot()->graphCount(); ++i) w = std::max(w, view.plot()->graph(i)->pen().widthF());
+    return w;
+  };
+  view.showData(data);
+  const double full = widest();
+  QVERIFY(full > 1.0);
+  view.setDraft(true);
+  QCOMPARE(widest(), 1.0);
+  view.showData(data);  // a new result while in draft: thin at once
+  QCOMPARE(widest(), 1.0);
+  QTemporaryDir dir;
+  QVERIFY(view.exportTo(dir.filePath(QStringLiteral("bode.png"))));
+  QCOMPARE(widest(), 1.0);  // still a draft on screen after the export
+  view.refine();
+  QCOMPARE(widest(), full);
 }
 
 void WindowTest::burstOfEditsEndsWithTheLastEdit() {

@@ -73,6 +73,31 @@ void PlotView::setDraft(bool draft) {
   draft_ = draft;
   plot_->setNotAntialiasedElements(draft ? QCP::aePlottables | QCP::aeItems | QCP::aeGrid | QCP::aeSubGrid | QCP::aeZeroLine
                                          : QCP::aeNone);
+  setThinCurves(draft);
+}
+
+namespace {
+constexpr char kFullWidthProperty[] = "resetlab.fullPenWidth";
+}
+
+void PlotView::setThinCurves(bool thin) {
+  // Qt draws a pen up to 1 px wide with its cosmetic line rasteriser, a wider one through the
+  // general stroker: thin curves halve the cost of a replot while a slider moves.
+  for (int i = 0; i < plot_->graphCount(); ++i) {
+    QCPGraph* g = plot_->graph(i);
+    QPen pen = g->pen();
+    const QVariant full = g->property(kFullWidthProperty);
+    if (thin && pen.widthF() > 1.0) {
+      g->setProperty(kFullWidthProperty, pen.widthF());
+      pen.setWidthF(1.0);
+    } else if (!thin && full.isValid()) {
+      pen.setWidthF(full.toDouble());
+      g->setProperty(kFullWidthProperty, QVariant());
+    } else {
+      continue;
+    }
+    g->setPen(pen);
+  }
 }
 
 void PlotView::refine() {
@@ -85,6 +110,7 @@ void PlotView::showData(const FigureData& figureData) {
   if (userView_) saveRanges(&userRanges_);
   building_ = true;
   buildFigure(kind_, *plot_, figureData);
+  if (draft_) setThinCurves(true);
   building_ = false;
   message_.clear();
   afterBuild();

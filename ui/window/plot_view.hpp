@@ -32,9 +32,9 @@ public:
   /// The message shown instead of curves, empty when curves are shown.
   const QString& message() const { return message_; }
 
-  /// Draft quality (no antialiasing of curves, items and grid) replots ~2× faster: used while
-  /// results keep coming; refine() redraws in full quality once they stop. Exports are always
-  /// drawn in full quality.
+  /// Draft quality (no antialiasing of curves, items and grid; curves 1 px wide) replots ~3×
+  /// faster: used while results keep coming; refine() redraws in full quality once they stop.
+  /// Exports are always drawn in full quality.
   void setDraft(bool draft);
   bool isDraft() const { return draft_; }
   /// Back to full quality, with one queued replot (nothing if already there).
@@ -59,6 +59,7 @@ protected:
 
 private:
   void afterBuild();
+  void setThinCurves(bool thin);
   void saveRanges(std::vector<QCPRange>* out) const;
   void applyRanges(const std::vector<QCPRange>& ranges);
   void showContextMenu(const QPoint& pos);
