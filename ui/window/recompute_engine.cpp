@@ -3,7 +3,6 @@
 
 #include <QThread>
 #include <chrono>
-#include <thread>
 #include <exception>
 #include <utility>
 
@@ -44,6 +43,7 @@ RecomputeEngine::RecomputeEngine(QObject* parent)
 RecomputeEngine::~RecomputeEngine() {
   cancel_->store(true);
   landscapeCancel_->store(true);
+  wake();
   thread_->quit();
   thread_->wait();
   delete worker_;
@@ -71,8 +71,19 @@ std::shared_ptr<RecomputeEngine::Request> RecomputeEngine::makeRequest() {
   return request;
 }
 
+void RecomputeEngine::wake() {
+  { std::lock_guard<std::mutex> lock(wakeMutex_); }  // a waiting worker has checked or is waiting
+  wake_.notify_all();
+}
+
+void RecomputeEngine::markPainted(quint64 generation) {
+  painted_->store(generation);
+  wake();
+}
+
 quint64 RecomputeEngine::schedule(const Design& design, quint64 editSerial) {
   cancel_->store(true);
+  wake();
   cancel_ = std::make_shared<std::atomic<bool>>(false);
   ++generation_;
   std::shared_ptr<Request> request = makeRequest();
@@ -131,14 +142,13 @@ void RecomputeEngine::runOnWorker(const std::shared_ptr<Request>& request) {
     if (!result->error && (request->identification || request->landscape)) {
       // The UI thread builds and paints the fast result first; the sweeps would take both cores
       // from it. Then a short quiet time: during a drag the next edit comes and cancels them.
+      // Waits that a newer edit ends at once (wake()), so the worker is free for it.
       const auto painted = request->painted;
-      const auto start = std::chrono::steady_clock::now();
-      while (!stale() && painted->load() < request->generation &&
-             std::chrono::steady_clock::now() - start < std::chrono::milliseconds(kPaintWaitMs))
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      const auto quiet = std::chrono::steady_clock::now();
-      while (!stale() && std::chrono::steady_clock::now() - quiet < std::chrono::milliseconds(kStreamQuietMs))
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      std::unique_lock<std::mutex> lock(wakeMutex_);
+      wake_.wait_for(lock, std::chrono::milliseconds(kPaintWaitMs),
+                     [&] { return stale() || painted->load() >= request->generation; });
+      wake_.wait_for(lock, std::chrono::milliseconds(kStreamQuietMs), stale);
+      lock.unlock();
       if (stale()) return;
     }
     if (!result->error && request->identification && !runIdentification(request, *result)) return;

@@ -12,6 +12,8 @@
 #include <QString>
 #include <QTimer>
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <memory>
 #include <string>
 
@@ -49,7 +51,7 @@ public:
   void scheduleLandscape(const std::shared_ptr<const LiveResult>& base);
 
   /// The UI has painted the fast result of `generation`: the streamed parts may take the cores.
-  void markPainted(quint64 generation) { painted_->store(generation); }
+  void markPainted(quint64 generation);
 
   /// How long the streamed parts wait, after the fast result was painted, for a newer edit that
   /// would cancel them anyway (a slider being dragged), ms.
@@ -88,6 +90,8 @@ private:
   void runLandscape(const std::shared_ptr<Request>& request, const std::shared_ptr<const LiveResult>& base);
   template <typename F>
   void post(F&& f);
+  /// Wakes the worker from its waits before the streamed parts (a flag it checks changed).
+  void wake();
 
   QTimer timer_;
   QThread* thread_;
@@ -97,6 +101,8 @@ private:
   std::shared_ptr<std::atomic<bool>> cancel_;
   std::shared_ptr<std::atomic<bool>> landscapeCancel_;
   std::shared_ptr<std::atomic<quint64>> painted_;  // shared with the worker
+  std::mutex wakeMutex_;
+  std::condition_variable wake_;
   quint64 generation_ = 0;
   quint64 finishedGeneration_ = 0;
   quint64 requestId_ = 0;
