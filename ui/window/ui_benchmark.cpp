@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QElapsedTimer>
 #include <QSlider>
+#include <QTimer>
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
@@ -23,14 +24,18 @@ namespace resetlab::ui {
 
 namespace {
 
-// Processes events until `done` or `timeoutMs`; returns done().
+// Processes events until `done` or `timeoutMs`; returns done(). Sleeps between events as the
+// application's own event loop does: processEvents(flags, maxtime) would poll without sleeping and
+// take a core from the recompute threads.
 template <typename F>
 bool waitFor(F done, int timeoutMs) {
   QElapsedTimer timer;
   timer.start();
+  QTimer tick;  // wakes the wait now and then to check the timeout
+  tick.start(20);
   while (!done()) {
     if (timer.elapsed() > timeoutMs) return false;
-    QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 5);
+    QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents);
   }
   return true;
 }
