@@ -52,64 +52,30 @@ SimulationInput noiseInput(const Design& design) {
   return in;
 }
 
-SimulationResult run(const StudyResult& study, const ControllerResult& c, const SimulationInput& in,
-                     const SimulationOptions& options = {}) {
+SimulationResult run(const StudyResult& study, const ControllerResult& c, const SimulationInput& in) {
   requireOk(c);
-  return simulateClosedLoop(c.controller, study.design.plant, study.design.samplingHz, in, options);
+  return simulateClosedLoop(c.controller, study.design.plant, study.design.samplingHz, in);
 }
 
-// RMS and max of |r_k − y_k| for k ≥ first (first < y.size()); r empty means r = 0.
-ErrorSummary summarise(const std::vector<double>& r, const std::vector<double>& y, std::size_t first) {
+// RMS and max of |e_k| for k ≥ first (first < e.size()).
+ErrorSummary summarise(const std::vector<double>& e, std::size_t first) {
   ErrorSummary s;
   double sum = 0.0;
-  for (std::size_t k = first; k < y.size(); ++k) {
-    const double e = (r.empty() ? 0.0 : r[k]) - y[k];
-    sum += e * e;
-    s.max = std::max(s.max, std::abs(e));
+  for (std::size_t k = first; k < e.size(); ++k) {
+    sum += e[k] * e[k];
+    s.max = std::max(s.max, std::abs(e[k]));
   }
-  s.rms = std::sqrt(sum / static_cast<double>(y.size() - first));
+  s.rms = std::sqrt(sum / static_cast<double>(e.size() - first));
   return s;
 }
 
-// The first sample of the last `window` seconds of n samples at f_s: t_k ≥ t_{n−1} − window.
-std::size_t windowStart(std::size_t n, double samplingHz, double window) {
-  const double last = static_cast<double>(n - 1);
-  const double first = std::ceil(last - window * samplingHz - 1e-9 * std::max(1.0, last));
-  return first <= 0.0 ? 0 : static_cast<std::size_t>(first);
-}
-
-std::string divergedMessage(const std::string& name, const char* which, const SimulationResult& r) {
-  std::ostringstream msg;
-  msg << name << ": the " << which << " simulation diverged at t = " << std::fixed << std::setprecision(4)
-      << r.divergenceTime.value_or(0.0) << " s";
-  return msg.str();
-}
-
-// Only y is recorded: the metrics need r − y, and the reference is at hand.
-void fill(const StudyResult& study, ControllerResult& c, const SimulationInput& tracking, const SimulationInput& noise,
-          std::size_t firstMoveEnd) {
-  SimulationOptions yOnly;
-  yOnly.record = false;
-  try {
-    const SimulationResult t = run(study, c, tracking, yOnly);
-    if (t.diverged) {
-      c.timeDomainError = divergedMessage(c.spec.name, "tracking", t);
-      return;
-    }
-    const SimulationResult n = run(study, c, noise, yOnly);
-    if (n.diverged) {
-      c.timeDomainError = divergedMessage(c.spec.name, "noise", n);
-      return;
-    }
-    if (firstMoveEnd >= t.y.size()) throw InputError("the tracking reference ends with its first move");
-    c.tracking = summarise(tracking.reference, t.y, firstMoveEnd);
-    c.noise = summarise(noise.reference, n.y,
-                        windowStart(n.y.size(), study.design.samplingHz, study.design.scenario.noise.window));
-  } catch (const std::exception& e) {
-    c.tracking.reset();
-    c.noise.reset();
-    c.timeDomainError = c.spec.name + ": " + e.what();
+// The message of an outcome that gives no summary, if it is one.
+std::optional<std::string> failure(const std::string& name, SimulationCase which, const RunOutcome& run) {
+  if (run.result) {
+    if (run.result->diverged) return divergedMessage(name, which, *run.result);
+    return std::nullopt;
   }
+  return name + ": " + (run.error.empty() ? std::string("the ") + toString(which) + " simulation did not run" : run.error);
 }
 
 }  // namespace
@@ -154,7 +120,7 @@ ErrorSummary trackingError(const SimulationResult& result, std::size_t firstMove
     throw InputError("tracking error: the first move ends at sample " + std::to_string(firstMoveEnd) +
                      " but the run has only " + std::to_string(result.e.size()) + " samples");
   }
-  return summarise({}, result.e, firstMoveEnd);  // |0 − e| = |e|
+  return summarise(result.e, firstMoveEnd);
 }
 
 ErrorSummary settledError(const SimulationResult& result, double window) {
@@ -170,7 +136,7 @@ ErrorSummary settledError(const SimulationResult& result, double window) {
   // The first sample at or after t_last − window (to within rounding of k/f_s).
   const double tolerance = 1e-9 * std::max(1.0, std::abs(result.t.back()));
   const auto it = std::lower_bound(result.t.begin(), result.t.end(), from - tolerance);
-  return summarise({}, result.e, static_cast<std::size_t>(it - result.t.begin()));
+  return summarise(result.e, static_cast<std::size_t>(it - result.t.begin()));
 }
 
 bool TimeDomainInputs::builtFor(const Design& design) const {
@@ -201,11 +167,43 @@ SimulationResult simulate(const StudyResult& study, const ControllerResult& cont
   return run(study, controller, which == SimulationCase::Tracking ? inputs.tracking : inputs.noise);
 }
 
+RunOutcome trySimulate(const StudyResult& study, const ControllerResult& controller, SimulationCase which,
+                       const TimeDomainInputs& inputs) {
+  RunOutcome out;
+  try {
+    out.result = simulate(study, controller, which, inputs);
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
+std::string divergedMessage(const std::string& controller, SimulationCase which, const SimulationResult& run) {
+  std::ostringstream msg;
+  msg << controller << ": the " << toString(which) << " simulation diverged at t = " << std::fixed
+      << std::setprecision(4) << run.divergenceTime.value_or(0.0) << " s";
+  return msg.str();
+}
+
+void summariseRuns(ControllerResult& c, const RunOutcome& tracking, const RunOutcome& noise, std::size_t firstMoveEnd,
+                   double window) {
+  c.tracking.reset();
+  c.noise.reset();
+  c.timeDomainError = failure(c.spec.name, SimulationCase::Tracking, tracking);
+  if (!c.timeDomainError) c.timeDomainError = failure(c.spec.name, SimulationCase::Noise, noise);
+  if (c.timeDomainError) return;
+  try {
+    c.tracking = trackingError(*tracking.result, firstMoveEnd);
+    c.noise = settledError(*noise.result, window);
+  } catch (const std::exception& e) {
+    c.tracking.reset();
+    c.noise.reset();
+    c.timeDomainError = c.spec.name + ": " + e.what();
+  }
+}
+
 void addTimeDomain(StudyResult& study) {
   const TimeDomainInputs inputs = timeDomainInputs(study.design);
-  const SimulationInput& tracking = inputs.tracking;
-  const SimulationInput& noise = inputs.noise;
-
   std::vector<ControllerResult*> todo;
   for (ControllerResult& c : study.controllers) {
     c.tracking.reset();
@@ -213,9 +211,14 @@ void addTimeDomain(StudyResult& study) {
     c.timeDomainError.reset();
     if (c.ok()) todo.push_back(&c);
   }
+  const auto fill = [&](ControllerResult& c) {
+    const RunOutcome tracking = trySimulate(study, c, SimulationCase::Tracking, inputs);
+    const bool tracked = tracking.result && !tracking.result->diverged;
+    const RunOutcome noise = tracked ? trySimulate(study, c, SimulationCase::Noise, inputs) : RunOutcome{};
+    summariseRuns(c, tracking, noise, inputs.firstMoveEnd, study.design.scenario.noise.window);
+  };
   const auto work = [&](std::atomic<std::size_t>& next) {
-    for (std::size_t i = next.fetch_add(1); i < todo.size(); i = next.fetch_add(1))
-      fill(study, *todo[i], tracking, noise, inputs.firstMoveEnd);
+    for (std::size_t i = next.fetch_add(1); i < todo.size(); i = next.fetch_add(1)) fill(*todo[i]);
   };
   std::atomic<std::size_t> next{0};
   const unsigned threads =

@@ -48,6 +48,78 @@ TEST(TimeDomain, SettledErrorIsOverTheLastWindow) {
   EXPECT_THROW(settledError(SimulationResult{}, 0.2), InputError);
 }
 
+// Hand-made runs: t = 0, 0.1, 0.2, 0.3 with e = 1, −2, 3, −4.
+RunOutcome finishedRun() {
+  RunOutcome run;
+  run.result.emplace();
+  run.result->t = {0.0, 0.1, 0.2, 0.3};
+  run.result->e = {1.0, -2.0, 3.0, -4.0};
+  return run;
+}
+
+RunOutcome divergedRun(double at) {
+  RunOutcome run;
+  run.result.emplace();
+  run.result->diverged = true;
+  run.result->divergenceTime = at;
+  return run;
+}
+
+RunOutcome failedRun(const std::string& why) {
+  RunOutcome run;
+  run.error = why;
+  return run;
+}
+
+ControllerResult namedController() {
+  ControllerResult c;
+  c.spec.name = "reset_a";
+  c.tracking = ErrorSummary{9.0, 9.0};  // stale summaries of an earlier run
+  return c;
+}
+
+// Both runs finished: tracking after sample 2 gives RMS √12.5, max 4; the last 0.15 s of the
+// noise run are t = 0.2, 0.3: the same samples.
+TEST(SummariseRuns, FinishedRunsGiveBothSummaries) {
+  ControllerResult c = namedController();
+  summariseRuns(c, finishedRun(), finishedRun(), 2, 0.15);
+  ASSERT_FALSE(c.timeDomainError) << *c.timeDomainError;
+  ASSERT_TRUE(c.tracking && c.noise);
+  EXPECT_DOUBLE_EQ(c.tracking->rms, std::sqrt(12.5));
+  EXPECT_DOUBLE_EQ(c.tracking->max, 4.0);
+  EXPECT_DOUBLE_EQ(c.noise->rms, std::sqrt(12.5));
+  EXPECT_DOUBLE_EQ(c.noise->max, 4.0);
+}
+
+TEST(SummariseRuns, TheFirstFailureInRunOrderIsReported) {
+  struct Case {
+    RunOutcome tracking, noise;
+    const char* message;
+  };
+  const Case cases[] = {
+      {failedRun("no reference"), divergedRun(0.5), "reset_a: no reference"},
+      {divergedRun(0.01234), failedRun("no noise"), "reset_a: the tracking simulation diverged at t = 0.0123 s"},
+      {finishedRun(), failedRun("no noise"), "reset_a: no noise"},
+      {finishedRun(), divergedRun(2.5), "reset_a: the noise simulation diverged at t = 2.5000 s"},
+      {finishedRun(), RunOutcome{}, "reset_a: the noise simulation did not run"},
+      // A summary that cannot be formed: the first move ends after the run.
+      {[] {
+         RunOutcome r = finishedRun();
+         r.result->e.resize(2);
+         return r;
+       }(),
+       finishedRun(), "reset_a: tracking error: the first move ends at sample 2 but the run has only 2 samples"},
+  };
+  for (const Case& k : cases) {
+    ControllerResult c = namedController();
+    summariseRuns(c, k.tracking, k.noise, 2, 0.15);
+    ASSERT_TRUE(c.timeDomainError) << k.message;
+    EXPECT_EQ(*c.timeDomainError, k.message);
+    EXPECT_FALSE(c.tracking) << k.message;
+    EXPECT_FALSE(c.noise) << k.message;
+  }
+}
+
 class TimeDomainPaperStudy : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { study_ = new StudyResult(tuneAndAnalyse(paperDesign())); }
@@ -76,7 +148,7 @@ TEST_F(TimeDomainPaperStudy, AddTimeDomainFillsEveryController) {
   }
 }
 
-// addTimeDomain records only y; its numbers must be those of the recorded runs.
+// addTimeDomain's numbers are those of the runs simulateTracking and simulateNoise return.
 TEST_F(TimeDomainPaperStudy, SummariesEqualTheRecordedRuns) {
   StudyResult s = *study_;
   addTimeDomain(s);

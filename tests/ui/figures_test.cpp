@@ -95,11 +95,11 @@ void FiguresTest::initTestCase() {
   const std::size_t firstMoveEnd = trackingReference(study_.design).firstMoveEnd;
   for (ControllerResult& c : study_.controllers) {
     QVERIFY(c.ok());
-    data_.tracking[c.spec.name] = simulateTracking(study_, c);
-    data_.noise[c.spec.name] = simulateNoise(study_, c);
+    data_.tracking[c.spec.name] = std::make_shared<const SimulationResult>(simulateTracking(study_, c));
+    data_.noise[c.spec.name] = std::make_shared<const SimulationResult>(simulateNoise(study_, c));
     // The summaries the captions quote, as the report and the window fill them.
-    c.tracking = trackingError(data_.tracking[c.spec.name], firstMoveEnd);
-    c.noise = settledError(data_.noise[c.spec.name], study_.design.scenario.noise.window);
+    c.tracking = trackingError(*data_.tracking[c.spec.name], firstMoveEnd);
+    c.noise = settledError(*data_.noise[c.spec.name], study_.design.scenario.noise.window);
     const IdentificationResult id = identify(study_, c);
     IdentifiedPoints& p = data_.identified[c.spec.name];
     for (std::size_t k = 0; k < id.omega.size(); ++k) {

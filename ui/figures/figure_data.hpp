@@ -5,6 +5,7 @@
 /// the report fill one of these and call the same builders (figures.hpp).
 #include <cstddef>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,10 +22,14 @@ struct IdentifiedPoints {
   std::vector<Complex> complementary;       ///< identified T(jf)
 };
 
+/// Recorded runs by controller name. Shared: a result the next recompute leaves unchanged, and a
+/// figure that shows a subset, refer to the same run instead of copying its samples.
+using RunsByController = std::map<std::string, std::shared_ptr<const SimulationResult>>;
+
 struct FigureData {
   const StudyResult* study = nullptr;                   ///< tuned and analysed design (required)
-  std::map<std::string, SimulationResult> tracking;     ///< by controller name
-  std::map<std::string, SimulationResult> noise;        ///< by controller name
+  RunsByController tracking;                            ///< never null
+  RunsByController noise;                               ///< never null
   std::map<std::string, IdentifiedPoints> identified;   ///< by controller name; may be partial (streaming)
   std::vector<std::string> shown;                       ///< controller names to draw; empty = all
   /// First sample of the tracking metrics (TimeDomainInputs::firstMoveEnd); empty: computed from

@@ -18,9 +18,9 @@ std::vector<double> nanometres(const std::vector<double>& metres) {
   return v;
 }
 
-const SimulationResult* runOf(const std::map<std::string, SimulationResult>& runs, const std::string& name) {
+const SimulationResult* runOf(const RunsByController& runs, const std::string& name) {
   const auto it = runs.find(name);
-  return it == runs.end() || it->second.t.empty() ? nullptr : &it->second;
+  return it == runs.end() || !it->second || it->second->t.empty() ? nullptr : it->second.get();
 }
 
 // Why a controller has no run to show; the window, short of room, points to its notes instead.

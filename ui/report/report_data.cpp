@@ -4,9 +4,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <functional>
-#include <iomanip>
 #include <optional>
-#include <sstream>
 #include <thread>
 
 #include "report/report_landscape.hpp"
@@ -28,13 +26,6 @@ void runParallel(std::vector<std::function<void()>>& tasks) {
   for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
-}
-
-std::string divergedMessage(const std::string& name, const char* which, const SimulationResult& r) {
-  std::ostringstream msg;
-  msg << name << ": the " << which << " simulation diverged at t = " << std::fixed << std::setprecision(4)
-      << r.divergenceTime.value_or(0.0) << " s";
-  return msg.str();
 }
 
 QDateTime reportDate(const ReportOptions& options) {
@@ -62,9 +53,17 @@ std::unique_ptr<ReportData> computeReportData(const ReportSource& source, const 
   StudyResult& study = data->study;
 
   const std::size_t n = study.controllers.size();
-  std::vector<std::optional<SimulationResult>> tracking(n), noise(n);
+  std::optional<TimeDomainInputs> inputs;
+  std::string inputsError;
+  try {
+    inputs = timeDomainInputs(study.design);
+    data->figures.firstMoveEnd = inputs->firstMoveEnd;
+  } catch (const std::exception& e) {
+    inputsError = e.what();
+  }
+  std::vector<RunOutcome> tracking(n), noise(n);
   std::vector<std::optional<IdentificationResult>> identified(n);
-  std::vector<std::string> trackingError(n), noiseError(n), identificationError(n);
+  std::vector<std::string> identificationError(n);
   std::vector<std::shared_ptr<const DesignLandscape>> landscapes(n);
   std::vector<std::string> landscapeError(n);
 
@@ -96,50 +95,26 @@ std::unique_ptr<ReportData> computeReportData(const ReportSource& source, const 
       }
     });
   }
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n && inputs; ++i) {
     if (!study.controllers[i].ok()) continue;
-    tasks.emplace_back([&, i] {
-      try {
-        noise[i] = simulateNoise(study, study.controllers[i]);
-      } catch (const std::exception& e) {
-        noiseError[i] = e.what();
-      }
-    });
-    tasks.emplace_back([&, i] {
-      try {
-        tracking[i] = simulateTracking(study, study.controllers[i]);
-      } catch (const std::exception& e) {
-        trackingError[i] = e.what();
-      }
-    });
+    tasks.emplace_back([&, i] { noise[i] = trySimulate(study, study.controllers[i], SimulationCase::Noise, *inputs); });
+    tasks.emplace_back(
+        [&, i] { tracking[i] = trySimulate(study, study.controllers[i], SimulationCase::Tracking, *inputs); });
   }
   runParallel(tasks);
 
-  std::size_t firstMoveEnd = 0;
-  try {
-    firstMoveEnd = trackingReference(study.design).firstMoveEnd;
-  } catch (const std::exception&) {
-  }
   for (std::size_t i = 0; i < n; ++i) {
     ControllerResult& c = study.controllers[i];
     if (!c.ok()) continue;
     const std::string& name = c.spec.name;
-    try {
-      if (!trackingError[i].empty()) c.timeDomainError = name + ": " + trackingError[i];
-      else if (!noiseError[i].empty()) c.timeDomainError = name + ": " + noiseError[i];
-      else if (tracking[i]->diverged) c.timeDomainError = divergedMessage(name, "tracking", *tracking[i]);
-      else if (noise[i]->diverged) c.timeDomainError = divergedMessage(name, "noise", *noise[i]);
-      else {
-        c.tracking = resetlab::trackingError(*tracking[i], firstMoveEnd);
-        c.noise = settledError(*noise[i], study.design.scenario.noise.window);
-      }
-    } catch (const std::exception& e) {
-      c.tracking.reset();
-      c.noise.reset();
-      c.timeDomainError = name + ": " + e.what();
+    if (!inputs) {
+      c.timeDomainError = name + ": " + inputsError;
+    } else {
+      summariseRuns(c, tracking[i], noise[i], inputs->firstMoveEnd, study.design.scenario.noise.window);
+      // Diverged runs are kept: the report shows them up to the divergence.
+      if (tracking[i].result) data->figures.tracking[name] = std::make_shared<const SimulationResult>(std::move(*tracking[i].result));
+      if (noise[i].result) data->figures.noise[name] = std::make_shared<const SimulationResult>(std::move(*noise[i].result));
     }
-    if (tracking[i]) data->figures.tracking[name] = std::move(*tracking[i]);
-    if (noise[i]) data->figures.noise[name] = std::move(*noise[i]);
     if (identified[i]) {
       IdentifiedPoints p;
       std::size_t diverged = 0;

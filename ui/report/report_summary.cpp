@@ -241,13 +241,13 @@ void summary(std::vector<ReportBlock>& out, const ReportData& data) {
       const auto id = data.identificationDiverged.find(c.spec.name);
       const auto idPoints = data.figures.identified.find(c.spec.name);
       QString e = QStringLiteral("%1: ").arg(esc(controllerLabel(c)));
-      if (t != data.figures.tracking.end() && !t->second.t.empty())
+      if (t != data.figures.tracking.end() && !t->second->t.empty())
         e += QStringLiteral("tracking run %1 over %2 s (%3 resets)")
-                 .arg(t->second.diverged ? QStringLiteral("diverged") : QStringLiteral("bounded"),
-                      formatNumber(t->second.t.back(), 3), QString::number(t->second.resetCount));
-      if (n != data.figures.noise.end() && !n->second.t.empty())
+                 .arg(t->second->diverged ? QStringLiteral("diverged") : QStringLiteral("bounded"),
+                      formatNumber(t->second->t.back(), 3), QString::number(t->second->resetCount));
+      if (n != data.figures.noise.end() && !n->second->t.empty())
         e += QStringLiteral(", noise run %1 over %2 s")
-                 .arg(n->second.diverged ? QStringLiteral("diverged") : QStringLiteral("bounded"), formatNumber(n->second.t.back(), 3));
+                 .arg(n->second->diverged ? QStringLiteral("diverged") : QStringLiteral("bounded"), formatNumber(n->second->t.back(), 3));
       if (id != data.identificationDiverged.end() && idPoints != data.figures.identified.end())
         e += QStringLiteral(", %1 of %2 identification runs diverged")
                  .arg(QString::number(id->second), QString::number(idPoints->second.hz.size()));

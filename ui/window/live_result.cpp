@@ -3,9 +3,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <exception>
-#include <iomanip>
-#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -15,54 +12,12 @@ namespace resetlab::ui {
 
 namespace {
 
-std::string divergedMessage(const std::string& name, const char* which, const SimulationResult& r) {
-  std::ostringstream msg;
-  msg << name << ": the " << which << " simulation diverged at t = " << std::fixed << std::setprecision(4)
-      << r.divergenceTime.value_or(0.0) << " s";
-  return msg.str();
-}
-
 // One run of one controller; the runs are independent, so they are spread over the threads.
 struct Run {
   std::size_t controller = 0;
-  bool tracking = true;
-  std::optional<SimulationResult> result;
-  std::optional<std::string> error;
+  SimulationCase which = SimulationCase::Tracking;
+  RunOutcome outcome;
 };
-
-void simulate(const StudyResult& study, const TimeDomainInputs& inputs, Run& run) {
-  const ControllerResult& c = study.controllers[run.controller];
-  try {
-    run.result = resetlab::simulate(study, c, run.tracking ? SimulationCase::Tracking : SimulationCase::Noise, inputs);
-  } catch (const std::exception& e) {
-    run.error = c.spec.name + ": " + e.what();
-  }
-}
-
-// resetlab::addTimeDomain's rules: a diverged tracking run is reported first, then a diverged
-// noise run; only when both ran to the end are the summaries filled.
-void summarise(ControllerResult& c, const Run& tracking, const Run& noise, std::size_t firstMoveEnd, double window) {
-  c.tracking.reset();
-  c.noise.reset();
-  for (const Run* run : {&tracking, &noise}) {
-    if (run->error) {
-      c.timeDomainError = run->error;
-      return;
-    }
-    if (run->result->diverged) {
-      c.timeDomainError = divergedMessage(c.spec.name, run->tracking ? "tracking" : "noise", *run->result);
-      return;
-    }
-  }
-  try {
-    c.tracking = trackingError(*tracking.result, firstMoveEnd);
-    c.noise = settledError(*noise.result, window);
-  } catch (const std::exception& e) {
-    c.tracking.reset();
-    c.noise.reset();
-    c.timeDomainError = c.spec.name + ": " + e.what();
-  }
-}
 
 bool sameTunedController(const ControllerResult& a, const ControllerResult& b) {
   if (!a.ok() || !b.ok() || a.spec.kind != b.spec.kind) return false;
@@ -81,7 +36,7 @@ bool sameTunedController(const ControllerResult& a, const ControllerResult& b) {
   return false;
 }
 
-// Copies the runs and summaries of the same controller in `previous`; false if it has none.
+// Shares the runs and copies the summaries of the same controller in `previous`; false if it has none.
 bool reuse(const LiveResult& previous, ControllerResult& c, LiveResult& into) {
   const ControllerResult* old = previous.study.find(c.spec.name);
   if (!old || !sameTunedController(*old, c)) return false;
@@ -97,6 +52,11 @@ bool reuse(const LiveResult& previous, ControllerResult& c, LiveResult& into) {
   into.figures.tracking[c.spec.name] = tracking->second;
   into.figures.noise[c.spec.name] = noise->second;
   return true;
+}
+
+unsigned hardwareThreads() {
+  static const unsigned n = std::max(1u, std::thread::hardware_concurrency());  // reads sysfs: once
+  return n;
 }
 
 }  // namespace
@@ -141,18 +101,17 @@ std::shared_ptr<LiveResult> computeFast(const Design& design, const std::atomic<
   for (std::size_t i = 0; i < study.controllers.size(); ++i) {
     if (!study.controllers[i].ok()) continue;
     if (previous && reuse(*previous, study.controllers[i], *result)) continue;
-    runs.push_back(Run{i, true, std::nullopt, std::nullopt});
-    runs.push_back(Run{i, false, std::nullopt, std::nullopt});
+    runs.push_back(Run{i, SimulationCase::Tracking, {}});
+    runs.push_back(Run{i, SimulationCase::Noise, {}});
   }
   // The noise runs are the longest: start them first so the threads finish together.
-  std::stable_partition(runs.begin(), runs.end(), [](const Run& r) { return !r.tracking; });
+  std::stable_partition(runs.begin(), runs.end(), [](const Run& r) { return r.which == SimulationCase::Noise; });
   std::atomic<std::size_t> next{0};
   const auto work = [&] {
     for (std::size_t k = next.fetch_add(1); k < runs.size() && !cancelled(); k = next.fetch_add(1))
-      simulate(study, inputs, runs[k]);
+      runs[k].outcome = trySimulate(study, study.controllers[runs[k].controller], runs[k].which, inputs);
   };
-  const unsigned threads = static_cast<unsigned>(
-      std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), runs.size()));
+  const auto threads = static_cast<unsigned>(std::min<std::size_t>(hardwareThreads(), runs.size()));
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
   work();
@@ -160,18 +119,16 @@ std::shared_ptr<LiveResult> computeFast(const Design& design, const std::atomic<
   if (cancelled()) return nullptr;
 
   const double window = design.scenario.noise.window;
-  for (std::size_t k = 0; k < runs.size(); ++k) {
-    const Run& run = runs[k];
-    if (!run.tracking) continue;
-    const Run* noise = nullptr;
-    for (const Run& other : runs)
-      if (!other.tracking && other.controller == run.controller) noise = &other;
-    ControllerResult& c = study.controllers[run.controller];
-    summarise(c, run, *noise, inputs.firstMoveEnd, window);
+  for (Run& tracking : runs) {
+    if (tracking.which != SimulationCase::Tracking) continue;
+    Run& noise = *std::find_if(runs.begin(), runs.end(), [&](const Run& r) {
+      return r.which == SimulationCase::Noise && r.controller == tracking.controller;
+    });
+    ControllerResult& c = study.controllers[tracking.controller];
+    summariseRuns(c, tracking.outcome, noise.outcome, inputs.firstMoveEnd, window);
     if (c.timeDomainError) continue;
-    result->figures.tracking[c.spec.name] = std::move(*runs[k].result);
-    for (Run& other : runs)
-      if (!other.tracking && other.controller == run.controller) result->figures.noise[c.spec.name] = std::move(*other.result);
+    result->figures.tracking[c.spec.name] = std::make_shared<const SimulationResult>(std::move(*tracking.outcome.result));
+    result->figures.noise[c.spec.name] = std::make_shared<const SimulationResult>(std::move(*noise.outcome.result));
   }
   result->computeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -34,7 +34,7 @@ struct LiveResult {
 };
 
 /// The fast part: tuneAndAnalyse, then the tracking and noise runs of every controller that could
-/// be tuned (in parallel), summarised as resetlab::addTimeDomain does. A run that diverges sets the
+/// be tuned (in parallel), summarised by resetlab::summariseRuns as addTimeDomain does. A run that diverges sets the
 /// controller's timeDomainError and is not kept. Never throws: an invalid design sets `error`.
 /// Returns nullptr if `cancel` became true. From `previous` it reuses what an edit left unchanged,
 /// all of it pure functions of their inputs: the tuning of every controller whose spec is the same

@@ -8,6 +8,7 @@
 ///    last `window` seconds;
 ///  - identification of S and T by sine injection (identification.hpp).
 /// Errors are in metres.
+#include <optional>
 #include <string>
 
 #include "resetlab/identification.hpp"
@@ -70,10 +71,30 @@ ErrorSummary trackingError(const SimulationResult& result, std::size_t firstMove
 /// Throws InputError if window is not finite and > 0, the run is empty or diverged.
 ErrorSummary settledError(const SimulationResult& result, double window);
 
-/// For every controller that ok(): runs tracking and noise and fills `tracking` and `noise`, or,
-/// if a run diverges or cannot be computed, `timeDomainError` ("reset_a: the tracking simulation
-/// diverged at t = 0.1234 s") with both summaries left empty. Controllers run in parallel
-/// threads. Throws InputError / DesignError if the reference itself cannot be built.
+/// One run of one controller: its result, or why there is none.
+struct RunOutcome {
+  std::optional<SimulationResult> result;
+  std::string error;  ///< what the simulation threw, when `result` is empty
+};
+
+/// simulate(study, controller, which, inputs), with what it throws caught into `error`.
+RunOutcome trySimulate(const StudyResult& study, const ControllerResult& controller, SimulationCase which,
+                       const TimeDomainInputs& inputs);
+
+/// "reset_a: the tracking simulation diverged at t = 0.1234 s".
+std::string divergedMessage(const std::string& controller, SimulationCase which, const SimulationResult& run);
+
+/// The summaries of one controller from its two runs, as addTimeDomain, the window and the report
+/// give them. The first of: tracking could not run, tracking diverged, noise could not run, noise
+/// diverged, sets c.timeDomainError ("reset_a: …") and leaves both summaries empty; otherwise
+/// c.tracking = trackingError(tracking, firstMoveEnd) and c.noise = settledError(noise, window).
+/// The noise outcome is not looked at when the tracking run failed.
+void summariseRuns(ControllerResult& c, const RunOutcome& tracking, const RunOutcome& noise, std::size_t firstMoveEnd,
+                   double window);
+
+/// For every controller that ok(): runs tracking and noise and summarises them (summariseRuns).
+/// Controllers run in parallel threads. Throws InputError / DesignError if the inputs themselves
+/// cannot be built.
 void addTimeDomain(StudyResult& study);
 
 /// Identification of S and T for one controller on the design's grid and settings.
