@@ -12,6 +12,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -103,6 +104,7 @@ class WindowTest : public QObject {
 private Q_SLOTS:
   void initTestCase();
   void metricsAgreeWithTheCore();
+  void anEditSignalsOnlyTheMetricsItChanged();
   void gammaSliderChangesControllerAAndUndoRestoresIt();
   void sliderDragIsOneUndoStep();
   void saveOpenRoundTrip();
@@ -141,6 +143,47 @@ void WindowTest::metricsAgreeWithTheCore() {
     QCOMPARE(*m.value(MetricsModel::NoiseMax, n), c.noise->max * 1e9);
     QCOMPARE(m.text(MetricsModel::HBeta, n), QString::fromUtf8(toString(c.stability.hBeta)));
   }
+}
+
+// A new γ for Reset PID A: its value and Δ columns change; the PID's and B's (tuned to the PID's
+// high-frequency gain) do not, and the model is not reset (which would repaint every cell).
+void WindowTest::anEditSignalsOnlyTheMetricsItChanged() {
+  MetricsModel model;
+  Design design = paperDesign();
+  const StudyResult before = tuneAndAnalyse(design);
+  model.setStudy(before, true);
+  const int columns = model.columnCount();
+  QCOMPARE(columns, 7);  // metric, then value and Δ of PID, A, B
+  std::vector<QString> shown;
+  for (int r = 0; r < MetricsModel::RowCount; ++r)
+    for (int c = 0; c < columns; ++c) shown.push_back(model.data(model.index(r, c), Qt::DisplayRole).toString());
+
+  for (ControllerSpec& c : design.controllers)
+    if (c.name == "reset_a") c.gamma = 0.3;
+  const StudyResult after = tuneAndAnalyse(design, before);
+  QSignalSpy resets(&model, &QAbstractItemModel::modelReset);
+  QSignalSpy changes(&model, &QAbstractItemModel::dataChanged);
+  model.setStudy(after, true);
+  QCOMPARE(resets.count(), 0);
+  QVERIFY(changes.count() > 0);
+  const auto signalled = [&](int r, int c) {
+    for (const QList<QVariant>& args : changes) {
+      const auto from = args[0].value<QModelIndex>();
+      const auto to = args[1].value<QModelIndex>();
+      if (r >= from.row() && r <= to.row() && c >= from.column() && c <= to.column()) return true;
+    }
+    return false;
+  };
+  for (int r = 0; r < MetricsModel::RowCount; ++r)
+    for (int c = 0; c < columns; ++c) {
+      const QString now = model.data(model.index(r, c), Qt::DisplayRole).toString();
+      if (now != shown[static_cast<std::size_t>(r * columns) + static_cast<std::size_t>(c)])
+        QVERIFY2(signalled(r, c), qPrintable(QStringLiteral("row %1, column %2 changed unsignalled").arg(r).arg(c)));
+      if (c != 3 && c != 4) QVERIFY2(!signalled(r, c), qPrintable(QStringLiteral("row %1, column %2").arg(r).arg(c)));
+    }
+  QCOMPARE(*model.value(MetricsModel::Gamma, "reset_a"), 0.3);
+  QCOMPARE(*model.value(MetricsModel::Kp, "reset_a"), after.find("reset_a")->kp);
+  QVERIFY(!model.data(model.index(MetricsModel::PhaseMargin, 4), Qt::DisplayRole).toString().isEmpty());  // its Δ
 }
 
 void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {

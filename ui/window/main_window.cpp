@@ -19,6 +19,7 @@
 #include "window/document.hpp"
 #include "window/landscape_pane.hpp"
 #include "window/metrics_model.hpp"
+#include "window/status_text.hpp"
 #include "window/parameter_panel.hpp"
 #include "window/plot_pane.hpp"
 #include "window/plot_view.hpp"
@@ -40,7 +41,7 @@ MainWindow::MainWindow(QWidget* parent)
       landscape_(new LandscapePane),
       tabs_(new QTabWidget(this)),
       metrics_(new MetricsModel(this)),
-      status_(new QLabel(this)),
+      status_(new StatusText(this)),
       progress_(new QProgressBar(this)),
       autosave_(new Autosave(document_, this)) {
   setObjectName(QStringLiteral("ResetLabMainWindow"));
@@ -71,7 +72,6 @@ MainWindow::MainWindow(QWidget* parent)
   progress_->setToolTip(tr("Closed-loop identification of S and T: a sine injected at the sensor of the sampled "
                            "loop, one frequency at a time; the points appear in the S/T plot as they finish."));
   progress_->setVisible(false);
-  status_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // long messages never widen the window
   statusBar()->addWidget(status_, 1);
   statusBar()->addPermanentWidget(progress_);
   plots_->setErrorReporter([this](const QString& text) { reportError(tr("Export failed"), text); });
@@ -138,22 +138,9 @@ QWidget* MainWindow::buildMetricsPanel() {
   metricsView_->setAlternatingRowColors(true);
   // Column widths only ever grow, so new values do not resize the figures next to the table.
   metricsView_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
-  connect(metrics_, &QAbstractItemModel::modelReset, this, [this] {
-    QHeaderView* header = metricsView_->horizontalHeader();
-    const QFontMetrics fm = metricsView_->fontMetrics();
-    const int deltaWidth = std::max(fm.horizontalAdvance(QStringLiteral("▼0.055")), fm.horizontalAdvance(QStringLiteral("▼1.3e-5"))) + 12;
-    for (int c = 0; c < metrics_->columnCount(); ++c) {
-      const int wanted = c > 0 && c % 2 == 0 ? deltaWidth : std::max(static_cast<QAbstractItemView*>(metricsView_)->sizeHintForColumn(c), header->sectionSizeHint(c)) + 8;
-      if (static_cast<std::size_t>(c) >= columnWidths_.size()) columnWidths_.push_back(0);
-      columnWidths_[static_cast<std::size_t>(c)] = std::max(columnWidths_[static_cast<std::size_t>(c)], wanted);
-      header->resizeSection(c, columnWidths_[static_cast<std::size_t>(c)]);
-    }
-    const int frame = 2 * metricsView_->frameWidth();
-    const int width = header->length() + frame;
-    if (width > metricsView_->minimumWidth()) metricsView_->setMinimumWidth(width);
-    const int headerHeight = std::max(header->height(), header->sizeHint().height());
-    metricsView_->setFixedHeight(headerHeight + metricsView_->verticalHeader()->length() + frame);
-  });
+  connect(metrics_, &QAbstractItemModel::modelReset, this, [this] { fitMetricsColumns(0, metrics_->columnCount() - 1); });
+  connect(metrics_, &QAbstractItemModel::dataChanged, this,
+          [this](const QModelIndex& from, const QModelIndex& to) { fitMetricsColumns(from.column(), to.column()); });
   layout->addWidget(metricsView_);
   // The notes scroll rather than grow, so their length never moves the figures.
   problems_ = new QLabel;
@@ -178,6 +165,26 @@ void MainWindow::setIdentificationEnabled(bool enabled) {
 }
 
 bool MainWindow::isUpToDate() const { return current_ && current_->generation == engine_->latestGeneration(); }
+
+void MainWindow::fitMetricsColumns(int first, int last) {
+  QHeaderView* header = metricsView_->horizontalHeader();
+  const QFontMetrics fm = metricsView_->fontMetrics();
+  const int deltaWidth = std::max(fm.horizontalAdvance(QStringLiteral("▼0.055")), fm.horizontalAdvance(QStringLiteral("▼1.3e-5"))) + 12;
+  for (int c = first; c <= last; ++c) {
+    const bool delta = c > 0 && c % 2 == 0;
+    const int wanted = delta ? deltaWidth
+                             : std::max(static_cast<QAbstractItemView*>(metricsView_)->sizeHintForColumn(c), header->sectionSizeHint(c)) + 8;
+    if (static_cast<std::size_t>(c) >= columnWidths_.size()) columnWidths_.resize(static_cast<std::size_t>(c) + 1, 0);
+    int& width = columnWidths_[static_cast<std::size_t>(c)];
+    width = std::max(width, wanted);
+    header->resizeSection(c, width);
+  }
+  const int frame = 2 * metricsView_->frameWidth();
+  const int width = header->length() + frame;
+  if (width > metricsView_->minimumWidth()) metricsView_->setMinimumWidth(width);
+  const int headerHeight = std::max(header->height(), header->sizeHint().height());
+  metricsView_->setFixedHeight(headerHeight + metricsView_->verticalHeader()->length() + frame);
+}
 
 QString MainWindow::statusText() const { return status_->text(); }
 

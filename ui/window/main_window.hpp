@@ -28,6 +28,7 @@ class LandscapePane;
 class MetricsModel;
 class ParameterPanel;
 class PlotPane;
+class StatusText;
 class RecentFiles;
 class RecomputeEngine;
 
@@ -93,6 +94,9 @@ protected:
 private:
   void buildMenus();
   QWidget* buildMetricsPanel();
+  /// Widens the metrics columns first..last to their contents (never narrows them: new values do
+  /// not move the figures beside the table) and fits the table's height to its rows.
+  void fitMetricsColumns(int first, int last);
   void onDocumentChanged();
   void onFastResult(const std::shared_ptr<LiveResult>& result);
   void onIdentificationPoint(quint64 generation, const QString& controller, const IdentificationPoint& point);
@@ -112,7 +116,7 @@ private:
   QTableView* metricsView_ = nullptr;
   QLabel* problems_ = nullptr;
   std::vector<int> columnWidths_;
-  QLabel* status_;
+  StatusText* status_;
   QProgressBar* progress_;
   Autosave* autosave_;
   RecentFiles* recent_ = nullptr;

@@ -21,6 +21,7 @@
 #include "window/main_window.hpp"
 #include "window/plot_pane.hpp"
 #include "window/recent_files.hpp"
+#include "window/status_text.hpp"
 
 namespace resetlab::ui {
 

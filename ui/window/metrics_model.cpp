@@ -119,18 +119,49 @@ MetricsModel::Column MetricsModel::columnOf(const ControllerResult& c) {
 }
 
 void MetricsModel::setStudy(const StudyResult& study, bool newStep) {
+  std::vector<std::string> order;
+  std::map<std::string, QString> labels;
+  std::map<std::string, Column> current;
+  for (const ControllerResult& c : study.controllers) {
+    order.push_back(c.spec.name);
+    labels[c.spec.name] = QString::fromStdString(c.spec.label.empty() ? c.spec.name : c.spec.label);
+    current[c.spec.name] = columnOf(c);
+  }
+  if (order == order_ && labels == labels_ && !current_.empty()) {
+    // The same rows and columns (a slider moved): only the cells whose text changed repaint.
+    const std::vector<QString> before = shownTexts();
+    if (newStep) baseline_ = current_;
+    current_ = std::move(current);
+    const std::vector<QString> after = shownTexts();
+    const int columns = columnCount();
+    for (int c = 1; c < columns; ++c) {
+      int first = RowCount;
+      int last = -1;
+      for (int r = 0; r < RowCount; ++r) {
+        const auto k = static_cast<std::size_t>(r * columns + c);
+        if (before[k] == after[k]) continue;
+        first = std::min(first, r);
+        last = r;
+      }
+      if (last >= 0) Q_EMIT dataChanged(index(first, c), index(last, c), {Qt::DisplayRole});
+    }
+    return;
+  }
   beginResetModel();
   if (newStep) baseline_ = current_;
-  current_.clear();
-  order_.clear();
-  labels_.clear();
-  for (const ControllerResult& c : study.controllers) {
-    order_.push_back(c.spec.name);
-    labels_[c.spec.name] = QString::fromStdString(c.spec.label.empty() ? c.spec.name : c.spec.label);
-    current_[c.spec.name] = columnOf(c);
-  }
+  order_ = std::move(order);
+  labels_ = std::move(labels);
+  current_ = std::move(current);
   updateColumns();
   endResetModel();
+}
+
+std::vector<QString> MetricsModel::shownTexts() const {
+  const int columns = columnCount();
+  std::vector<QString> texts(static_cast<std::size_t>(RowCount * columns));
+  for (int r = 0; r < RowCount; ++r)
+    for (int c = 1; c < columns; ++c) texts[static_cast<std::size_t>(r * columns + c)] = data(index(r, c), Qt::DisplayRole).toString();
+  return texts;
 }
 
 void MetricsModel::clear() {

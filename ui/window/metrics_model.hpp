@@ -3,7 +3,9 @@
 /// @file metrics_model.hpp
 /// The metrics table: one row per metric (DESIGN §3.6 loop metrics, time-domain errors, the two
 /// stability verdicts), a value and a Δ column per shown controller. Δ is the change since the
-/// result shown before the last edit step (a merged slider drag is one step).
+/// result shown before the last edit step (a merged slider drag is one step). A new study of the
+/// same controllers signals, per column, the rows whose text changed (dataChanged), so the view
+/// repaints those cells only; any other change resets the model.
 #include <QAbstractTableModel>
 #include <QString>
 #include <map>
@@ -53,6 +55,8 @@ private:
   static Column columnOf(const ControllerResult& c);
   const Cell* cell(Row row, const std::string& controller, bool baseline) const;
   QString deltaText(Row row, const std::string& controller, QString* tooltip) const;
+  /// The display text of every cell, row by row (column 0, the metric names, left empty).
+  std::vector<QString> shownTexts() const;
 
   std::vector<std::string> order_;            // controllers of the study, in design order
   std::map<std::string, QString> labels_;

@@ -20,6 +20,8 @@ SliderSpin::SliderSpin(const QString& label, double minimum, double maximum, Sca
       maximum_(maximum),
       spinMinimum_(minimum),
       spinMaximum_(maximum),
+      rangeMinimum_(minimum),
+      rangeMaximum_(maximum),
       scale_(scale) {
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -63,7 +65,14 @@ double SliderSpin::value() const { return spin_->value(); }
 void SliderSpin::setValue(double value) {
   if (!std::isfinite(value)) return;
   updating_ = true;
-  spin_->setRange(std::min(value, spinMinimum_), std::max(value, spinMaximum_));
+  // setRange always asks the layout to re-measure the spin box: only when the range changes.
+  const double lo = std::min(value, spinMinimum_);
+  const double hi = std::max(value, spinMaximum_);
+  if (lo != rangeMinimum_ || hi != rangeMaximum_) {
+    spin_->setRange(lo, hi);
+    rangeMinimum_ = lo;
+    rangeMaximum_ = hi;
+  }
   spin_->setValue(value);
   slider_->setValue(toSlider(value));
   updating_ = false;
@@ -74,6 +83,8 @@ void SliderSpin::setSpinRange(double minimum, double maximum) {
   spinMaximum_ = maximum;
   updating_ = true;
   spin_->setRange(minimum, maximum);
+  rangeMinimum_ = minimum;
+  rangeMaximum_ = maximum;
   updating_ = false;
 }
 

@@ -52,6 +52,8 @@ private:
   double maximum_;
   double spinMinimum_;  // of the spin box, as configured
   double spinMaximum_;
+  double rangeMinimum_;  // of the spin box now: widened to show an out-of-range value
+  double rangeMaximum_;
   Scale scale_;
   bool updating_ = false;
 };

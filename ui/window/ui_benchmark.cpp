@@ -117,9 +117,12 @@ UiLatency measureUiUpdateLatency(int moves) {
       const bool ok = waitFor(
           [&] { return armed && std::all_of(painted.begin(), painted.end(), [](char c) { return c != 0; }); }, 10000);
       if (ok) samples.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
-      if (ok && qEnvironmentVariableIsSet("RESETLAB_BENCH_TRACE"))
-        std::fprintf(stderr, "move %d: %.2f ms (compute %.2f ms, result on screen after %.2f ms, %d resizes so far)\n", i,
+      if (ok && qEnvironmentVariableIsSet("RESETLAB_BENCH_TRACE")) {
+        std::fprintf(stderr, "move %d: %.2f ms (compute %.2f ms, result on screen after %.2f ms, %d resizes so far; replots", i,
                      samples.back(), window.currentResult()->computeMs, shownAtMs, resizes.count);
+        for (PlotView* v : views) std::fprintf(stderr, " %.2f", v->plot()->replotTime());
+        std::fprintf(stderr, " ms)\n");
+      }
     }
     for (PlotView* v : views) v->plot()->removeEventFilter(&resizes);
     out.p50Ms = percentile(samples, 0.50);
