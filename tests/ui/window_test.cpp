@@ -442,9 +442,11 @@ void WindowTest::burstOfEditsEndsWithTheLastEdit() {
   // Once results stop, every figure is redrawn in full quality.
   for (PlotView* v : w.plotPane()->views()) QTRY_VERIFY_WITH_TIMEOUT(!v->isDraft(), 5000);
 
-  // The plots equal the figures built directly from the last design.
+  // The plots equal the figures built directly from the last design, with the points computed by
+  // the figures themselves (not kept from result to result as the window's are).
   std::shared_ptr<LiveResult> reference = computeFast(last);
   QVERIFY(reference && !reference->error);
+  reference->figures.curves.clear();
   for (const ControllerResult& c : reference->study.controllers) {
     if (!c.ok()) continue;
     const IdentificationResult id = identify(reference->study, c);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The open-loop describing function L_DF(jω) = C_DF(jω)·P(jω) of every shown controller, with its
 // crossover and phase margin marked.
+#include "figures/figure_curves.hpp"
 #include "figures/figure_helpers.hpp"
 #include "figures/figures.hpp"
 
@@ -13,13 +14,14 @@ void buildOpenLoopBode(QCustomPlot& plot, const FigureData& data) {
   const std::vector<ShownController> shown = shownControllers(data);
   const double f0 = figureStartHz();
   const double f1 = figureStopHz(study.design);
-  const std::vector<double> hz = hzGrid(f0, f1, 700);
-  std::vector<BodeCurve> curves;
+  std::vector<BodePoints> curves;
   for (const ShownController& s : shown) {
     if (!s.result->ok()) continue;
     const Controller& c = s.result->controller;
-    BodeCurve curve;
-    curve.data = bodeData([&](double w) { return controllerResponse(c, w) * study.plant.at(w); }, hz);
+    BodePoints curve;
+    const std::shared_ptr<const ControllerCurves> points = curvesOf(data, *s.result);
+    curve.magnitude = points->openLoopDb;
+    curve.phase = points->openLoopDeg;
     curve.pen = curvePen(s.color);
     const LoopMetrics& m = s.result->metrics;
     QString name = s.label + (c.resetElement ? QStringLiteral(" (DF)") : QString());

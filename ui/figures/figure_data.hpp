@@ -15,6 +15,8 @@
 
 namespace resetlab::ui {
 
+struct ControllerCurves;
+
 /// Closed-loop identification results of one controller (sine injected at the sensor).
 struct IdentifiedPoints {
   std::vector<double> hz;                   ///< frequencies of the points, Hz
@@ -31,6 +33,9 @@ struct FigureData {
   RunsByController tracking;                            ///< never null
   RunsByController noise;                               ///< never null
   std::map<std::string, IdentifiedPoints> identified;   ///< by controller name; may be partial (streaming)
+  /// By controller name: the points of its curves, computed ahead (figure_curves.hpp); a
+  /// controller without an entry has them computed when a figure draws it.
+  std::map<std::string, std::shared_ptr<const ControllerCurves>> curves;
   std::vector<std::string> shown;                       ///< controller names to draw; empty = all
   /// First sample of the tracking metrics (TimeDomainInputs::firstMoveEnd); empty: computed from
   /// the design's reference.

@@ -28,10 +28,14 @@ std::vector<ShownController> shownControllers(const FigureData& data) {
 }
 
 BodeData bodeData(const std::function<Complex(double omega)>& response, const std::vector<double>& hz) {
-  BodeData b;
-  b.hz = hz;
   std::vector<Complex> values(hz.size());
   for (std::size_t i = 0; i < hz.size(); ++i) values[i] = response(hzToRadPerSec(hz[i]));
+  return bodeData(hz, values);
+}
+
+BodeData bodeData(const std::vector<double>& hz, const std::vector<Complex>& values) {
+  BodeData b;
+  b.hz = hz;
   const std::vector<double> phase = unwrappedPhase(values);
   b.magnitudeDb.resize(hz.size());
   b.phaseDeg.resize(hz.size());
@@ -68,15 +72,23 @@ void noteFailures(QCPAxisRect* rect, const std::vector<ShownController>& shown, 
 
 void drawBode(const std::vector<QCPAxisRect*>& rects, const std::vector<BodeCurve>& curves, double fromHz,
               double toHz, double phaseStepDeg) {
+  std::vector<BodePoints> points;
+  for (const BodeCurve& c : curves)
+    points.push_back({curvePoints(c.data.hz, c.data.magnitudeDb), curvePoints(c.data.hz, c.data.phaseDeg), c.pen, c.name, c.legend});
+  drawBode(rects, points, fromHz, toHz, phaseStepDeg);
+}
+
+void drawBode(const std::vector<QCPAxisRect*>& rects, const std::vector<BodePoints>& curves, double fromHz,
+              double toHz, double phaseStepDeg) {
   QCPAxisRect* mag = rects.at(0);
   QCPAxisRect* phase = rects.at(1);
   setupFrequencyAxis(mag->axis(QCPAxis::atBottom), fromHz, toHz, false);
   setupFrequencyAxis(phase->axis(QCPAxis::atBottom), fromHz, toHz, true);
   setupLinearAxis(mag->axis(QCPAxis::atLeft), QStringLiteral("Magnitude [dB]"));
   setupPhaseAxis(phase->axis(QCPAxis::atLeft), QStringLiteral("Phase [°]"), phaseStepDeg);
-  for (const BodeCurve& c : curves) {
-    addCurve(mag, c.data.hz, c.data.magnitudeDb, c.pen, c.name, c.legend);
-    addCurve(phase, c.data.hz, c.data.phaseDeg, c.pen, c.name, false);
+  for (const BodePoints& c : curves) {
+    addCurve(mag, c.magnitude, c.pen, c.name, c.legend);
+    addCurve(phase, c.phase, c.pen, c.name, false);
   }
   fitValueAxis(mag, 20.0, 40.0, -200.0);
   fitValueAxis(phase, phaseStepDeg, 2.0 * phaseStepDeg);

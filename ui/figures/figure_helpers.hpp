@@ -34,6 +34,8 @@ struct BodeData {
   std::vector<double> phaseDeg;
 };
 BodeData bodeData(const std::function<Complex(double omega)>& response, const std::vector<double>& hz);
+/// The same from the response's values at `hz` (values.size() == hz.size()).
+BodeData bodeData(const std::vector<double>& hz, const std::vector<Complex>& values);
 
 /// The frequency range of the frequency-domain figures: 1 Hz to min(10 kHz, f_s/2).
 double figureStartHz();
@@ -52,6 +54,15 @@ struct BodeCurve {
   bool legend = true;
 };
 void drawBode(const std::vector<QCPAxisRect*>& rects, const std::vector<BodeCurve>& curves, double fromHz,
+              double toHz, double phaseStepDeg = 45.0);
+/// The same with the points made before (ControllerCurves).
+struct BodePoints {
+  CurvePoints magnitude, phase;
+  QPen pen;
+  QString name;
+  bool legend = true;
+};
+void drawBode(const std::vector<QCPAxisRect*>& rects, const std::vector<BodePoints>& curves, double fromHz,
               double toHz, double phaseStepDeg = 45.0);
 
 }  // namespace resetlab::ui

@@ -33,6 +33,7 @@ FigureData only(const FigureData& data, std::vector<std::string> names) {
     if (auto it = data.tracking.find(n); it != data.tracking.end()) out.tracking.insert(*it);
     if (auto it = data.noise.find(n); it != data.noise.end()) out.noise.insert(*it);
     if (auto it = data.identified.find(n); it != data.identified.end()) out.identified.insert(*it);
+    if (auto it = data.curves.find(n); it != data.curves.end()) out.curves.insert(*it);
   }
   out.shown = std::move(names);
   return out;

@@ -228,24 +228,36 @@ QPen curvePen(const QColor& color, double width, Qt::PenStyle style) {
   return pen;
 }
 
+CurvePoints curvePoints(std::span<const double> x, std::span<const double> y, double yScale) {
+  const std::size_t n = std::min(x.size(), y.size());
+  QVector<QCPGraphData> points(static_cast<qsizetype>(n));
+  QCPGraphData* out0 = points.data();
+  QCPGraphData* end = out0;
+  bool sorted = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double v = yScale * y[i];
+    if (!std::isfinite(x[i]) || !std::isfinite(v)) continue;
+    sorted = sorted && (end == out0 || end[-1].key <= x[i]);
+    *end++ = QCPGraphData(x[i], v);
+  }
+  points.resize(end - out0);
+  auto out = CurvePoints::create();
+  out->set(points, sorted);
+  return out;
+}
+
 QCPGraph* addCurve(QCPAxisRect* rect, std::span<const double> x, std::span<const double> y, const QPen& pen,
                    const QString& name, bool legend) {
+  return addCurve(rect, curvePoints(x, y), pen, name, legend);
+}
+
+QCPGraph* addCurve(QCPAxisRect* rect, const CurvePoints& points, const QPen& pen, const QString& name, bool legend) {
   QCustomPlot& plot = *rect->parentPlot();
   QCPAxis* keyAxis = rect->axis(QCPAxis::atBottom);
   QCPAxis* valueAxis = rect->axis(QCPAxis::atLeft);
   // A graph registers itself with the plot (and its legend), as addGraph's do.
   QCPGraph* g = pen.style() == Qt::SolidLine ? plot.addGraph(keyAxis, valueAxis) : new DashedGraph(keyAxis, valueAxis);
-  const std::size_t n = std::min(x.size(), y.size());
-  QVector<QCPGraphData> points(static_cast<qsizetype>(n));
-  qsizetype kept = 0;
-  bool sorted = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) continue;
-    sorted = sorted && (kept == 0 || points[kept - 1].key <= x[i]);
-    points[kept++] = QCPGraphData(x[i], y[i]);
-  }
-  points.resize(kept);
-  g->data()->set(points, sorted);
+  if (points) g->setData(points);
   g->setPen(pen);
   g->setName(name);
   g->setAdaptiveSampling(true);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "figures/figure_curves.hpp"
 #include "figures/figure_helpers.hpp"
 #include "figures/figures.hpp"
 
@@ -16,44 +17,38 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
   const std::vector<ShownController> shown = shownControllers(data);
   const double f0 = figureStartHz();
   const double f1 = figureStopHz(data.study->design);
-  const std::vector<double> hz = hzGrid(f0, f1, 600);
-  std::vector<BodeCurve> curves;
+  std::vector<BodePoints> curves;
   std::vector<std::pair<double, QColor>> crossovers;
-  std::vector<std::pair<std::vector<double>, QColor>> harmonics;
+  std::vector<std::pair<CurvePoints, QColor>> harmonics;
   bool anyReset = false;
   for (const ShownController& s : shown) {
     if (!s.result->ok()) continue;
+    const std::shared_ptr<const ControllerCurves> points = curvesOf(data, *s.result);
     if (s.result->resetPid) {
       anyReset = true;
       const ResetPidParameters& p = *s.result->resetPid;
-      const ResetElement sigmaR = gfore(p.alpha * p.derivativeCorner, p.gamma);
-      const TransferFunction zeroPart = zero(p.derivativeCorner);
-      BodeCurve df;
-      df.data = bodeData([&](double w) { return describingFunction(sigmaR, w) * zeroPart.at(w); }, hz);
+      BodePoints df;
+      df.magnitude = points->leadDb;
+      df.phase = points->leadDeg;
       df.pen = curvePen(s.color);
       df.name = data.compact ? QStringLiteral("%1: reset lead (DF)").arg(s.label)
                              : QStringLiteral("%1: reset lead, DF (γ = %2, α = %3)")
                                    .arg(s.label, formatNumber(p.gamma, 3), formatNumber(p.alpha, 2));
       curves.push_back(std::move(df));
-      BodeCurve linear;
-      const TransferFunction base = lowPass(p.alpha * p.derivativeCorner) * zeroPart;
-      linear.data = bodeData([&](double w) { return base.at(w); }, hz);
+      BodePoints linear;
+      linear.magnitude = points->withoutResetDb;
+      linear.phase = points->withoutResetDeg;
       linear.pen = curvePen(s.color, 1.3, Qt::DashLine);
       linear.name = (data.compact ? QStringLiteral("%1: without reset (γ = 1)")
                                   : QStringLiteral("%1: same network without reset (γ = 1)"))
                         .arg(s.label);
       curves.push_back(std::move(linear));
-      std::vector<double> h3(hz.size());
-      for (std::size_t i = 0; i < hz.size(); ++i) {
-        const double w = hzToRadPerSec(hz[i]);
-        h3[i] = toDb(std::abs(sidf(sigmaR, w, 3) * zeroPart.at(3.0 * w)));
-      }
-      harmonics.emplace_back(std::move(h3), s.color);
+      harmonics.emplace_back(points->thirdHarmonicDb, s.color);
     } else if (s.result->pid) {
       const PidParameters& p = *s.result->pid;
-      const TransferFunction l = lead(p.derivativeCorner, p.tamingCorner);
-      BodeCurve c;
-      c.data = bodeData([&](double w) { return l.at(w); }, hz);
+      BodePoints c;
+      c.magnitude = points->leadDb;
+      c.phase = points->leadDeg;
       c.pen = curvePen(s.color);
       c.name = data.compact ? QStringLiteral("%1: linear lead").arg(s.label)
                             : QStringLiteral("%1: linear lead (s/ω_d + 1)/(s/ω_t + 1), ω_t/ω_d = %2")
@@ -71,7 +66,7 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
   drawBode(rects, curves, f0, f1, 30.0);
   for (const auto& [h3, color] : harmonics) {
     QPen pen = curvePen(color, 1.1, Qt::DotLine);
-    addCurve(rects[0], hz, h3, pen, QString(), false);
+    addCurve(rects[0], h3, pen, QString(), false);
   }
   addLegendEntry(plot, curvePen(Qt::black, 1.1, Qt::DotLine), QCPScatterStyle(),
                  data.compact ? QStringLiteral("dotted: third harmonic |H₃|")

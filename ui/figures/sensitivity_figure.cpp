@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "figures/figure_curves.hpp"
 #include "figures/figure_helpers.hpp"
 #include "figures/figures.hpp"
 
@@ -17,25 +18,18 @@ int drawClosedLoopPanel(QCPAxisRect* rect, const FigureData& data, ClosedLoopPan
   const double f1 = figureStopHz(study.design);
   setupFrequencyAxis(rect->axis(QCPAxis::atBottom), f0, f1, frequencyTitle);
   setupLinearAxis(rect->axis(QCPAxis::atLeft), isS ? QStringLiteral("|S| [dB]") : QStringLiteral("|T| [dB]"));
-  const std::vector<double> hz = hzGrid(f0, f1, 700);
   int drawn = 0;
   for (const ShownController& s : shownControllers(data)) {
     if (!s.result->ok()) continue;
     ++drawn;
-    const Controller& c = s.result->controller;
-    std::vector<double> db(hz.size());
-    for (std::size_t i = 0; i < hz.size(); ++i) {
-      const double w = hzToRadPerSec(hz[i]);
-      const Complex l = controllerResponse(c, w) * study.plant.at(w);
-      db[i] = toDb(std::abs(isS ? 1.0 / (1.0 + l) : l / (1.0 + l)));
-    }
+    const std::shared_ptr<const ControllerCurves> points = curvesOf(data, *s.result);
     const LoopMetrics& m = s.result->metrics;
     QString name = s.label;
     if (!data.compact) {
       name += QStringLiteral(": peak |S| %1 dB").arg(formatNumber(m.peakSensitivityDb, 2));
       if (m.bandwidth) name += QStringLiteral(", BW %1 Hz").arg(formatNumber(radPerSecToHz(*m.bandwidth), 0));
     }
-    addCurve(rect, hz, db, curvePen(s.color), name, legend);
+    addCurve(rect, isS ? points->sensitivityDb : points->complementaryDb, curvePen(s.color), name, legend);
     if (isS) addPointMarker(rect, radPerSecToHz(m.peakSensitivityFrequency), m.peakSensitivityDb, s.color);
     else if (m.bandwidth) addPointMarker(rect, radPerSecToHz(*m.bandwidth), -3.0, s.color);
 

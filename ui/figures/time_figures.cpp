@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "figures/figure_curves.hpp"
 #include "figures/figure_helpers.hpp"
 #include "figures/figures.hpp"
 #include "resetlab/time_domain.hpp"
@@ -11,17 +12,6 @@
 namespace resetlab::ui {
 
 namespace {
-
-std::vector<double> nanometres(const std::vector<double>& metres) {
-  std::vector<double> v(metres.size());
-  std::transform(metres.begin(), metres.end(), v.begin(), [](double m) { return m * 1e9; });
-  return v;
-}
-
-const SimulationResult* runOf(const RunsByController& runs, const std::string& name) {
-  const auto it = runs.find(name);
-  return it == runs.end() || !it->second || it->second->t.empty() ? nullptr : it->second.get();
-}
 
 // Why a controller has no run to show; the window, short of room, points to its notes instead.
 QString missingRunNote(const ShownController& s, bool compact) {
@@ -59,10 +49,11 @@ void buildTracking(QCustomPlot& plot, const FigureData& data) {
       if (s.result->ok() && s.result->timeDomainError) notes << missingRunNote(s, data.compact);
       continue;
     }
+    const std::shared_ptr<const ControllerCurves> points = curvesOf(data, *s.result);
     if (!first) {
       first = r;
       // The reference, behind the errors, on the right axis.
-      QCPGraph* g = addCurve(rect, r->t, nanometres(r->r), curvePen(referenceSignalColor(), 1.0, Qt::DashLine),
+      QCPGraph* g = addCurve(rect, points->referenceNm, curvePen(referenceSignalColor(), 1.0, Qt::DashLine),
                              QStringLiteral("reference r (right axis)"));
       g->setValueAxis(refAxis);
     }
@@ -71,7 +62,7 @@ void buildTracking(QCustomPlot& plot, const FigureData& data) {
     if (s.result->tracking && !data.compact)
       name += QStringLiteral(": RMS %1 nm, max %2 nm")
                   .arg(formatNumber(s.result->tracking->rms * 1e9, 1), formatNumber(s.result->tracking->max * 1e9, 1));
-    addCurve(rect, r->t, nanometres(r->e), curvePen(s.color, 1.3), name);
+    addCurve(rect, points->trackingErrorNm, curvePen(s.color, 1.3), name);
     if (r->diverged) notes << divergedNote(s, *r);
   }
   if (!first) {
@@ -107,11 +98,16 @@ void buildNoise(QCustomPlot& plot, const FigureData& data) {
   if (!data.study) return buildFigure(FigureKind::Noise, plot, data);
   const StudyResult& study = *data.study;
   const std::vector<ShownController> all = shownControllers(data);
-  std::vector<std::pair<ShownController, const SimulationResult*>> runs;
+  struct Shown {
+    ShownController controller;
+    const SimulationResult* run;
+    std::shared_ptr<const ControllerCurves> points;
+  };
+  std::vector<Shown> runs;
   QStringList notes;
   for (const ShownController& s : all) {
     const SimulationResult* r = s.result->ok() ? runOf(data.noise, s.result->spec.name) : nullptr;
-    if (r) runs.emplace_back(s, r);
+    if (r) runs.push_back({s, r, curvesOf(data, *s.result)});
     else if (s.result->ok() && s.result->timeDomainError) notes << missingRunNote(s, data.compact);
   }
   const std::vector<QCPAxisRect*> rects = resetPlot(plot, std::max<int>(1, static_cast<int>(runs.size())));
@@ -125,15 +121,16 @@ void buildNoise(QCustomPlot& plot, const FigureData& data) {
   }
   double peak = 0.0;
   double tEnd = 0.0;
-  for (const auto& [s, r] : runs) {
-    for (double e : r->e) peak = std::max(peak, std::abs(e) * 1e9);
-    tEnd = std::max(tEnd, r->t.back());
+  for (const Shown& run : runs) {
+    peak = std::max(peak, run.points->noisePeakNm);
+    tEnd = std::max(tEnd, run.run->t.back());
   }
   const double step = peak > 40.0 ? 20.0 : (peak > 10.0 ? 5.0 : 2.0);
   const double lim = std::max(step, std::ceil(1.1 * peak / step) * step);
   const double window = study.design.scenario.noise.window;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const auto& [s, r] = runs[i];
+    const ShownController& s = runs[i].controller;
+    const SimulationResult* r = runs[i].run;
     QCPAxisRect* rect = rects[i];
     const bool last = i + 1 == runs.size();
     setupLinearAxis(rect->axis(QCPAxis::atBottom), last ? QStringLiteral("Time [s]") : QString());
@@ -141,7 +138,7 @@ void buildNoise(QCustomPlot& plot, const FigureData& data) {
     rect->axis(QCPAxis::atBottom)->setRange(0.0, tEnd);
     rect->axis(QCPAxis::atLeft)->setRange(-lim, lim);
     addBand(rect, std::max(0.0, r->t.back() - window), r->t.back(), QColor(235, 235, 235));
-    addCurve(rect, r->t, nanometres(r->e), curvePen(s.color, 0.9), s.label);
+    addCurve(rect, runs[i].points->noiseErrorNm, curvePen(s.color, 0.9), s.label);
     addHorizontalLine(rect, 0.0, referenceLineColor());
     QString text = s.label;
     if (s.result->noise)

@@ -7,6 +7,7 @@
 #include <optional>
 #include <thread>
 
+#include "figures/figure_curves.hpp"
 #include "report/report_landscape.hpp"
 #include "resetlab/time_domain.hpp"
 
@@ -128,6 +129,7 @@ std::unique_ptr<ReportData> computeReportData(const ReportSource& source, const 
       data->figures.identified[name] = std::move(p);
     }
     if (landscapes[i]) data->landscapes[name] = landscapes[i];
+    data->figures.curves[name] = computeCurves(study, c, runOf(data->figures.tracking, name), runOf(data->figures.noise, name));
   }
   if (options.landscape) data->landscapeImages = renderLandscapeImages(*data);
   return data;
