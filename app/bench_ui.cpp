@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The benchmarks that need Qt: report_paper_ms (the full --paper PDF of the built-in design, from
 // tuning to the written file, with nothing cached) and
-// the window's slider-to-repaint latency, on the offscreen platform unless a display is chosen.
+// the window's slider-to-repaint latency (p50 and p95 of 300 moves, the median of up to three
+// runs), on the offscreen platform unless a display is chosen.
 #include "bench_ui.hpp"
 
 #include <QApplication>
@@ -9,6 +10,7 @@
 #include <QTemporaryDir>
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 
@@ -41,9 +43,26 @@ std::vector<std::pair<std::string, double>> measureUiBenchmarks(int argc, char**
     std::sort(ms.begin(), ms.end());
     out.emplace_back("report_paper_ms", ms[ms.size() / 2]);
   }
-  const ui::UiLatency latency = ui::measureUiUpdateLatency(300);
-  out.emplace_back("ui_update_p50_ms", latency.p50Ms);
-  out.emplace_back("ui_update_p95_ms", latency.p95Ms);
+  // Each run opens a window and moves its sliders 300 times; the median over the runs keeps one
+  // run that a busy machine slowed down from deciding the result.
+  std::vector<double> p50, p95;
+  for (int i = 0; i < std::clamp(repeats, 1, 3); ++i) {
+    const ui::UiLatency latency = ui::measureUiUpdateLatency(300);
+    if (latency.samples == 0) continue;
+    p50.push_back(latency.p50Ms);
+    p95.push_back(latency.p95Ms);
+  }
+  if (p50.empty()) {
+    std::fprintf(stderr, "resetlab: warning: the window did not show its results in time; "
+                         "ui_update_p50_ms and ui_update_p95_ms are not measured\n");
+    return out;
+  }
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  out.emplace_back("ui_update_p50_ms", median(p50));
+  out.emplace_back("ui_update_p95_ms", median(p95));
   return out;
 }
 
