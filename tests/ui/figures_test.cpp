@@ -7,7 +7,6 @@
 #include <cmath>
 #include <complex>
 #include <limits>
-#include <numbers>
 #include <set>
 
 #include "figures/dashed_graph.hpp"
@@ -15,15 +14,13 @@
 #include "figures/paper_figures.hpp"
 #include "figures/plot_style.hpp"
 #include "resetlab/time_domain.hpp"
+#include "test_helpers.hpp"
 
 using namespace resetlab;
 using namespace resetlab::ui;
+using namespace resetlab::ui::testing;
 
 namespace {
-
-using cd = std::complex<double>;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kPiValue = std::numbers::pi;
 
 // Every point of every graph is finite.
 bool allFinite(const QCustomPlot& plot) {
@@ -261,7 +258,7 @@ void FiguresTest::paperFigureTwoFollowsTheClosedForm() {
   const QCPGraph* line = graphNamed(plot, QStringLiteral("closed form"));
   const QCPGraph* df = graphNamed(plot, QStringLiteral("DF of the GFORE"));
   QVERIFY(line && df);
-  auto closedForm = [](double g) { return -90.0 + std::atan(4.0 * (1.0 - g) / (kPiValue * (1.0 + g))) * 180.0 / kPiValue; };
+  auto closedForm = [](double g) { return -90.0 + std::atan(4.0 * (1.0 - g) / (kPi * (1.0 + g))) * 180.0 / kPi; };
   for (auto it = df->data()->constBegin(); it != df->data()->constEnd(); ++it)
     QVERIFY2(std::abs(it->value - closedForm(it->key)) < 1e-3, qPrintable(QString::number(it->key)));
   // DESIGN §3.4 table: γ = 0.5 → −67.00°, γ = −0.5 → −14.67°.

@@ -16,7 +16,6 @@
 #include <QtTest>
 #include <cmath>
 #include <complex>
-#include <numbers>
 #include <set>
 
 #include "report/report.hpp"
@@ -24,15 +23,13 @@
 #include "resetlab/design_landscape.hpp"
 #include "resetlab/errors.hpp"
 #include "resetlab/study.hpp"
+#include "test_helpers.hpp"
 
 using namespace resetlab;
 using namespace resetlab::ui;
+using namespace resetlab::ui::testing;
 
 namespace {
-
-using cd = std::complex<double>;
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr double kPiValue = std::numbers::pi;
 
 QString goldenDir() {
   const QByteArray root = qgetenv("RESETLAB_SOURCE_DIR");
@@ -91,8 +88,8 @@ double inkFraction(const QImage& image) {
 // Θ = (2ω²/π)(1 − γ)(1 + e)/((1 + γe)(ω² + ω_r²)), e = exp(−πω_r/ω), ω_r = αω_d.
 cd resetLoopUnitGain(double w, double wc, double gamma, double alpha, const MassSpringDamper& m) {
   const double wi = wc / 10.0, wd = wc / 5.0, wl = 7.0 * wc, wr = alpha * wd;
-  const double e = std::exp(-kPiValue * wr / w);
-  const double theta = (2.0 * w * w / kPiValue) * (1.0 - gamma) * (1.0 + e) / ((1.0 + gamma * e) * (w * w + wr * wr));
+  const double e = std::exp(-kPi * wr / w);
+  const double theta = (2.0 * w * w / kPi) * (1.0 - gamma) * (1.0 + e) / ((1.0 + gamma * e) * (w * w + wr * wr));
   const cd s(0.0, w);
   const cd h1 = wr / (s + wr) * cd(1.0, theta);
   return h1 * (1.0 + wi / s) * (1.0 + s / wd) / (s / wl + 1.0) / (m.mass * s * s + m.damping * s + m.stiffness);
@@ -330,7 +327,7 @@ void ReportTest::landscapeMatchesTheHandWrittenLoop() {
       bool first = true;
       for (double f = 0.1; f < 149.0; f *= 1.02) first = first && kp * std::abs(resetLoopUnitGain(kTwoPi * f, wc, g, a, m)) > 1.0;
       if (!first) continue;
-      const double pm = 180.0 + std::arg(resetLoopUnitGain(wc, wc, g, a, m)) * 180.0 / kPiValue;
+      const double pm = 180.0 + std::arg(resetLoopUnitGain(wc, wc, g, a, m)) * 180.0 / kPi;
       QVERIFY2(std::abs(l.at(l.phaseMarginDeg, ig, ia) - pm) < 1e-3,
                qPrintable(QStringLiteral("γ %1 α %2: %3 vs %4").arg(g).arg(a).arg(l.at(l.phaseMarginDeg, ig, ia)).arg(pm)));
       ++checked;

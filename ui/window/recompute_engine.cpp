@@ -22,7 +22,6 @@ struct RecomputeEngine::Request {
   std::shared_ptr<const LiveResult> base;  // landscape only: the result it belongs to
   std::shared_ptr<std::atomic<bool>> cancel;
   std::shared_ptr<std::atomic<bool>> landscapeCancel;
-  std::shared_ptr<std::atomic<quint64>> painted;
 };
 
 RecomputeEngine::RecomputeEngine(QObject* parent)
@@ -30,8 +29,7 @@ RecomputeEngine::RecomputeEngine(QObject* parent)
       thread_(new QThread(this)),
       worker_(new QObject),
       cancel_(std::make_shared<std::atomic<bool>>(false)),
-      landscapeCancel_(std::make_shared<std::atomic<bool>>(false)),
-      painted_(std::make_shared<std::atomic<quint64>>(0)) {
+      landscapeCancel_(std::make_shared<std::atomic<bool>>(false)) {
   timer_.setSingleShot(true);
   timer_.setInterval(0);
   connect(&timer_, &QTimer::timeout, this, &RecomputeEngine::start);
@@ -67,7 +65,6 @@ std::shared_ptr<RecomputeEngine::Request> RecomputeEngine::makeRequest() {
   request->landscapeController = landscapeController_;
   request->cancel = cancel_;
   request->landscapeCancel = landscapeCancel_;
-  request->painted = painted_;
   return request;
 }
 
@@ -77,7 +74,7 @@ void RecomputeEngine::wake() {
 }
 
 void RecomputeEngine::markPainted(quint64 generation) {
-  painted_->store(generation);
+  painted_.store(generation);
   wake();
 }
 
@@ -143,10 +140,9 @@ void RecomputeEngine::runOnWorker(const std::shared_ptr<Request>& request) {
       // The UI thread builds and paints the fast result first; the sweeps would take both cores
       // from it. Then a short quiet time: during a drag the next edit comes and cancels them.
       // Waits that a newer edit ends at once (wake()), so the worker is free for it.
-      const auto painted = request->painted;
       std::unique_lock<std::mutex> lock(wakeMutex_);
       wake_.wait_for(lock, std::chrono::milliseconds(kPaintWaitMs),
-                     [&] { return stale() || painted->load() >= request->generation; });
+                     [&] { return stale() || painted_.load() >= request->generation; });
       wake_.wait_for(lock, std::chrono::milliseconds(kStreamQuietMs), stale);
       lock.unlock();
       if (stale()) return;

@@ -100,7 +100,7 @@ private:
   std::shared_ptr<const LiveResult> lastComputed_;  // used on the worker thread only: runs to reuse
   std::shared_ptr<std::atomic<bool>> cancel_;
   std::shared_ptr<std::atomic<bool>> landscapeCancel_;
-  std::shared_ptr<std::atomic<quint64>> painted_;  // shared with the worker
+  std::atomic<quint64> painted_{0};  // the last generation painted; read by the worker (it ends before the engine)
   std::mutex wakeMutex_;
   std::condition_variable wake_;
   quint64 generation_ = 0;
