@@ -48,6 +48,8 @@ constexpr Target kTargets[] = {
     {"df_points_per_s", "points/s", 2e7, true},    {"sim_samples_per_s", "samples/s", 1e7, true},
     {"analyze_ms", "ms", 150.0, false},            {"report_paper_ms", "ms", 2000.0, false},
     {"ui_update_p50_ms", "ms", 16.0, false},       {"ui_update_p95_ms", "ms", 16.0, false},
+    {"ui_sweep_ms", "ms", 500.0, false},           {"ui_landscape_ms", "ms", 500.0, false},
+    {"cold_start_ms", "ms", 1000.0, false},
 };
 
 }  // namespace

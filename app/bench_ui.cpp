@@ -7,18 +7,56 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QProcess>
 #include <QTemporaryDir>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 
 #include "report/report.hpp"
 #include "resetlab/design_landscape.hpp"
 #include "window/ui_benchmark.hpp"
 
 namespace resetlab::app {
+
+namespace {
+
+// This binary started as `resetlab` with no design, on the offscreen platform, with settings and
+// autosave in a fresh folder, until the first result is painted in every plot; the median of the
+// runs' wall times, or nothing if no run finished.
+std::optional<double> measureColdStartMs(int runs) {
+  QTemporaryDir home;
+  if (!home.isValid()) return std::nullopt;
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+  env.insert(QStringLiteral("RESETLAB_EXIT_AFTER_FIRST_PAINT"), QStringLiteral("1"));
+  for (const char* var : {"XDG_CONFIG_HOME", "XDG_DATA_HOME", "XDG_STATE_HOME", "XDG_CACHE_HOME"})
+    env.insert(QString::fromLatin1(var), home.path());
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    QProcess child;
+    child.setProcessEnvironment(env);
+    child.setProcessChannelMode(QProcess::MergedChannels);  // Qt's notes; shown only if the run fails
+    const auto t0 = std::chrono::steady_clock::now();
+    child.start(QCoreApplication::applicationFilePath(), {});
+    if (!child.waitForFinished(30000) || child.exitStatus() != QProcess::NormalExit || child.exitCode() != 0) {
+      child.kill();
+      child.waitForFinished(1000);
+      std::fprintf(stderr, "resetlab: warning: the cold-start run did not finish: %s\n",
+                   child.readAll().trimmed().constData());
+      continue;
+    }
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  if (ms.empty()) return std::nullopt;
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+}  // namespace
 
 std::vector<std::pair<std::string, double>> measureUiBenchmarks(int argc, char** argv, int repeats) {
   const char* platform = std::getenv("QT_QPA_PLATFORM");
@@ -52,6 +90,12 @@ std::vector<std::pair<std::string, double>> measureUiBenchmarks(int argc, char**
     p50.push_back(latency.p50Ms);
     p95.push_back(latency.p95Ms);
   }
+  const ui::StreamLatency stream = ui::measureStreamLatency(10);
+  if (stream.samples > 0) {
+    out.emplace_back("ui_sweep_ms", stream.sweepMs);
+    out.emplace_back("ui_landscape_ms", stream.landscapeMs);
+  }
+  if (const std::optional<double> cold = measureColdStartMs(std::clamp(repeats, 1, 3))) out.emplace_back("cold_start_ms", *cold);
   if (p50.empty()) {
     std::fprintf(stderr, "resetlab: warning: the window did not show its results in time; "
                          "ui_update_p50_ms and ui_update_p95_ms are not measured\n");

@@ -5,5 +5,5 @@ target_link_libraries(cli_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_
 target_compile_definitions(cli_tests PRIVATE RESETLAB_BINARY="$<TARGET_FILE:resetlab>"
   RESETLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 add_dependencies(cli_tests resetlab)
-gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 120
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

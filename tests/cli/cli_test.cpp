@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -175,6 +176,22 @@ TEST(Cli, UncomputableDesignExitsThree) {
   EXPECT_EQ(f.exitCode, 3);
   EXPECT_NE(nlohmann::json::parse(f.out)["controllers"]["reset_a"]["error"].get<std::string>().find("f_s/10"),
             std::string::npos);
+}
+
+// bench --json names every measurement with a positive, finite value. It measures on this
+// machine; nothing here compares a time with a target.
+TEST(Cli, BenchJsonNamesEveryMeasurement) {
+  const CommandRun r = resetlab("bench --json --repeats 1");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* key : {"df_points_per_s", "sim_samples_per_s", "analyze_ms", "report_paper_ms", "ui_update_p50_ms",
+                          "ui_update_p95_ms", "ui_sweep_ms", "ui_landscape_ms", "cold_start_ms"}) {
+    ASSERT_TRUE(j.contains(key) && j[key].is_number()) << key << " in " << r.out;
+    const double v = j[key].get<double>();
+    EXPECT_TRUE(std::isfinite(v) && v > 0.0) << key << " = " << v;
+  }
+  EXPECT_LE(j["ui_update_p50_ms"].get<double>(), j["ui_update_p95_ms"].get<double>());
+  EXPECT_EQ(j["repeats"], 1);
 }
 
 TEST(Cli, HelpOnEveryCommand) {

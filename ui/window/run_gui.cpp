@@ -9,6 +9,7 @@
 
 #include "window/autosave.hpp"
 #include "window/main_window.hpp"
+#include "window/plot_pane.hpp"
 
 // The window icon and the paper design are compiled into the ui library as a Qt resource.
 static void initResources() { Q_INIT_RESOURCE(resetlab); }
@@ -48,6 +49,11 @@ int runGui(int& argc, char** argv, const std::string& designPath) {
     else Autosave::discard();
   }
   if (!restored && !designPath.empty()) window.openFile(QString::fromStdString(designPath));
+  // `resetlab bench` times a cold start: to the first result painted in every plot.
+  if (qEnvironmentVariableIsSet("RESETLAB_EXIT_AFTER_FIRST_PAINT"))
+    QObject::connect(window.plotPane(), &PlotPane::allPainted, &app, [&window] {
+      if (window.isUpToDate()) QMetaObject::invokeMethod(qApp, &QCoreApplication::quit, Qt::QueuedConnection);
+    });
   window.show();
   return app.exec();
 }

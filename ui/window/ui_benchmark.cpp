@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QElapsedTimer>
 #include <QSlider>
+#include <QTabWidget>
 #include <QTimer>
 #include <algorithm>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "window/autosave.hpp"
+#include "window/landscape_pane.hpp"
 #include "window/main_window.hpp"
 #include "window/parameter_panel.hpp"
 #include "window/plot_pane.hpp"
@@ -47,32 +49,39 @@ double percentile(std::vector<double> v, double p) {
   return v[std::min(k, v.size() - 1)];
 }
 
-}  // namespace
-
-UiLatency measureUiUpdateLatency(int moves) {
-  std::unique_ptr<QApplication> ownApp;
+// The application the measurements run in: the existing one, or one made here.
+std::unique_ptr<QApplication> ensureApplication() {
   static int argc = 1;
   static char name[] = "resetlab";
   static char* argv[] = {name, nullptr};
-  if (!QCoreApplication::instance()) {
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
-        qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
-      qputenv("QT_QPA_PLATFORM", "offscreen");
-    ownApp = std::make_unique<QApplication>(argc, argv);
-  }
+  if (QCoreApplication::instance()) return nullptr;
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+      qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+  return std::make_unique<QApplication>(argc, argv);
+}
 
+// A window on the paper design with A selected and its γ fixed (its slider live), up to date.
+void prepareWindow(MainWindow& window) {
+  window.autosave()->setEnabled(false);
+  window.setSavePrompt([] { return QMessageBox::Discard; });
+  window.show();
+  waitFor([&] { return window.isUpToDate(); }, 30000);
+  window.parameterPanel()->selectController("reset_a");
+  window.parameterPanel()->gammaAutoBox()->setChecked(false);
+  waitFor([&] { return window.isUpToDate(); }, 30000);
+}
+
+}  // namespace
+
+UiLatency measureUiUpdateLatency(int moves) {
+  const std::unique_ptr<QApplication> ownApp = ensureApplication();
   UiLatency out{0.0, 0.0, 0};
   {
     MainWindow window;
-    window.autosave()->setEnabled(false);
-    window.setSavePrompt([] { return QMessageBox::Discard; });
-    window.show();
-    if (!waitFor([&] { return window.isUpToDate(); }, 30000)) return out;
-
+    prepareWindow(window);
+    if (!window.isUpToDate()) return out;
     ParameterPanel* panel = window.parameterPanel();
-    panel->selectController("reset_a");
-    panel->gammaAutoBox()->setChecked(false);
-    waitFor([&] { return window.isUpToDate(); }, 30000);
     const std::vector<QSlider*> sliders = {panel->gammaControl()->slider(), panel->alphaControl()->slider(),
                                            panel->crossoverControl("reset_a")->slider()};
 
@@ -130,6 +139,48 @@ UiLatency measureUiUpdateLatency(int moves) {
     out.samples = static_cast<int>(samples.size());
     // Destroyed without close(): a clean-exit mark would remove the user's own autosave.
   }
+  return out;
+}
+
+StreamLatency measureStreamLatency(int moves) {
+  const std::unique_ptr<QApplication> ownApp = ensureApplication();
+  StreamLatency out{0.0, 0.0, 0};
+  MainWindow window;
+  prepareWindow(window);
+  if (!window.isUpToDate()) return out;
+  RecomputeEngine* engine = window.engine();
+  if (!waitFor([&] { return !engine->busy(); }, 30000)) return out;
+  QSlider* slider = nullptr;
+  quint64 awaited = 0;
+  double finishedAtMs = -1.0;
+  QElapsedTimer clock;
+  QObject::connect(engine, &RecomputeEngine::finished, &window, [&](quint64 generation) {
+    if (generation == awaited) finishedAtMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+  });
+  const auto timeMoves = [&] {
+    std::vector<double> ms;
+    for (int i = 0; i < moves; ++i) {
+      finishedAtMs = -1.0;
+      clock.start();
+      slider->setValue(slider->value() + 3);  // never back to a value seen, which a cache could answer
+      awaited = engine->latestGeneration();
+      if (waitFor([&] { return finishedAtMs >= 0.0; }, 10000)) ms.push_back(finishedAtMs);
+    }
+    return ms;
+  };
+  // γ changes the sweep; the landscape over (γ, α) is cached by the rest of the design, so its
+  // moves are of A's crossover, which changes it.
+  slider = window.parameterPanel()->gammaControl()->slider();
+  const std::vector<double> sweep = timeMoves();
+  auto* tabs = window.findChild<QTabWidget*>();
+  if (!tabs) return out;
+  tabs->setCurrentWidget(window.landscapePane());
+  waitFor([&] { return !engine->busy(); }, 30000);
+  slider = window.parameterPanel()->crossoverControl("reset_a")->slider();
+  const std::vector<double> landscape = timeMoves();
+  out.sweepMs = percentile(sweep, 0.5);
+  out.landscapeMs = percentile(landscape, 0.5);
+  out.samples = static_cast<int>(std::min(sweep.size(), landscape.size()));
   return out;
 }
 

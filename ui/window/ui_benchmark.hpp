@@ -19,4 +19,17 @@ struct UiLatency {
 /// Uses the existing QApplication or creates one. Autosave and recent files are not touched.
 UiLatency measureUiUpdateLatency(int moves);
 
+/// The streamed parts (DESIGN §7: finished within 500 ms of the slider move): medians over the
+/// moves of the time from the value change to the engine's `finished` signal, with the Plots tab
+/// shown (identification sweep of S and T) and with the Design landscape tab shown (the sweep and
+/// the landscape of Reset PID A). The moves are of A's γ, then of A's crossover (the landscape
+/// over (γ, α) does not change with γ and would come from its cache). Each move waits for the
+/// last one's streamed parts to finish.
+struct StreamLatency {
+  double sweepMs;
+  double landscapeMs;
+  int samples;
+};
+StreamLatency measureStreamLatency(int moves);
+
 }  // namespace resetlab::ui
