@@ -90,23 +90,23 @@ std::vector<std::pair<std::string, double>> measureUiBenchmarks(int argc, char**
     p50.push_back(latency.p50Ms);
     p95.push_back(latency.p95Ms);
   }
+  if (p50.empty()) {
+    std::fprintf(stderr, "resetlab: warning: the window did not show its results in time; "
+                         "ui_update_p50_ms and ui_update_p95_ms are not measured\n");
+  } else {
+    const auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
+    out.emplace_back("ui_update_p50_ms", median(p50));
+    out.emplace_back("ui_update_p95_ms", median(p95));
+  }
   const ui::StreamLatency stream = ui::measureStreamLatency(10);
   if (stream.samples > 0) {
     out.emplace_back("ui_sweep_ms", stream.sweepMs);
     out.emplace_back("ui_landscape_ms", stream.landscapeMs);
   }
   if (const std::optional<double> cold = measureColdStartMs(std::clamp(repeats, 1, 3))) out.emplace_back("cold_start_ms", *cold);
-  if (p50.empty()) {
-    std::fprintf(stderr, "resetlab: warning: the window did not show its results in time; "
-                         "ui_update_p50_ms and ui_update_p95_ms are not measured\n");
-    return out;
-  }
-  const auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-  };
-  out.emplace_back("ui_update_p50_ms", median(p50));
-  out.emplace_back("ui_update_p95_ms", median(p95));
   return out;
 }
 
