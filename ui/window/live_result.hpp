@@ -28,19 +28,21 @@ struct LiveResult {
   std::uint64_t editSerial = 0;        ///< the document's edit step it was computed for
   std::optional<std::string> error;    ///< the design as a whole cannot be computed (InputError)
   StudyResult study;                   ///< every controller tuned and analysed, with its summaries
-  FigureData figures;                  ///< study, runs and identified points for the figure builders
+  FigureData figures;                  ///< study, runs, curve points and identified points for the figures
   std::shared_ptr<const TimeDomainInputs> inputs;  ///< what the runs were driven with (shared by results)
   double computeMs = 0.0;              ///< wall time of the fast part
 };
 
-/// The fast part: tuneAndAnalyse, then the tracking and noise runs of every controller that could
-/// be tuned (in parallel), summarised by resetlab::summariseRuns as addTimeDomain does. A run that diverges sets the
-/// controller's timeDomainError and is not kept. Never throws: an invalid design sets `error`.
-/// Returns nullptr if `cancel` became true. From `previous` it reuses what an edit left unchanged,
+/// The fast part: tuneAndAnalyse, then the tracking and noise runs and the figure points of every
+/// controller that could be tuned (in parallel), the runs summarised by resetlab::summariseRuns as
+/// addTimeDomain does. A run that diverges sets the controller's timeDomainError and is not kept.
+/// Never throws: an invalid design sets `error`. Returns nullptr if `cancel` became true.
+/// From `previous` it reuses what an edit left unchanged,
 /// all of it pure functions of their inputs: the tuning of every controller whose spec is the same
 /// (tuneAndAnalyse(design, previous)), the run inputs if the stage and scenario are the same, and
-/// the runs of a controller whose tuned parameters are the same. An edit of one controller so
-/// tunes and simulates only that one.
+/// the runs and the figure points (figures.curves) of a controller whose tuned parameters are the
+/// same. An edit of one controller so tunes, simulates and computes the curves of only that one;
+/// the others' points are shared with `previous`, never copied.
 std::shared_ptr<LiveResult> computeFast(const Design& design, const std::atomic<bool>* cancel = nullptr,
                                         const LiveResult* previous = nullptr);
 
