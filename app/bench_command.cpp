@@ -18,12 +18,6 @@ namespace resetlab::app {
 
 namespace {
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 /// analyze_ms: tune, analyse and simulate the built-in design, as `resetlab analyze` does.
 double measureAnalyzeMs(int repeats) {
   const Design design = paperDesign();

@@ -17,6 +17,7 @@
 #include <optional>
 
 #include "report/report.hpp"
+#include "resetlab/benchmarks.hpp"
 #include "resetlab/design_landscape.hpp"
 #include "window/ui_benchmark.hpp"
 
@@ -52,8 +53,7 @@ std::optional<double> measureColdStartMs(int runs) {
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   if (ms.empty()) return std::nullopt;
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  return median(std::move(ms));
 }
 
 }  // namespace
@@ -78,8 +78,7 @@ std::vector<std::pair<std::string, double>> measureUiBenchmarks(int argc, char**
       ui::writeReport(source, QDir(dir.path()).filePath(QStringLiteral("paper.pdf")).toStdString(), options);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
-    std::sort(ms.begin(), ms.end());
-    out.emplace_back("report_paper_ms", ms[ms.size() / 2]);
+    out.emplace_back("report_paper_ms", median(std::move(ms)));
   }
   // Each run opens a window and moves its sliders 300 times; the median over the runs keeps one
   // run that a busy machine slowed down from deciding the result.
@@ -94,10 +93,6 @@ std::vector<std::pair<std::string, double>> measureUiBenchmarks(int argc, char**
     std::fprintf(stderr, "resetlab: warning: the window did not show its results in time; "
                          "ui_update_p50_ms and ui_update_p95_ms are not measured\n");
   } else {
-    const auto median = [](std::vector<double> v) {
-      std::sort(v.begin(), v.end());
-      return v[v.size() / 2];
-    };
     out.emplace_back("ui_update_p50_ms", median(p50));
     out.emplace_back("ui_update_p95_ms", median(p95));
   }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "resetlab/design.hpp"
@@ -33,12 +34,16 @@ double medianRate(int repeats, double itemsPerRun, F&& body) {
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
     rates.push_back(itemsPerRun / std::max(elapsed.count(), 1e-12));
   }
-  std::sort(rates.begin(), rates.end());
-  const std::size_t mid = rates.size() / 2;
-  return rates.size() % 2 ? rates[mid] : 0.5 * (rates[mid - 1] + rates[mid]);
+  return median(std::move(rates));
 }
 
 }  // namespace
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t mid = values.size() / 2;
+  return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+}
 
 double measureSimulationSamplesPerSecond(int repeats, std::size_t samples) {
   requireRepeats(repeats);

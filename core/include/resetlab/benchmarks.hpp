@@ -5,8 +5,12 @@
 /// Each returns the median over `repeats` runs of the rate on the calling thread (one core),
 /// measured with std::chrono::steady_clock. These are measurements, not checks.
 #include <cstddef>
+#include <vector>
 
 namespace resetlab {
+
+/// The median of `values` (not empty): the middle value, or the mean of the two middle ones.
+double median(std::vector<double> values);
 
 /// sim_samples_per_s: simulateClosedLoop (full recording of t, r, y, e, u, reset) of the paper's
 /// Reset PID A, tuned on the default stage at 20 kHz, over `samples` samples of a 400 nm, 50 Hz

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The statistics `resetlab bench` reports (the measurements themselves are not tested: they time).
+#include "resetlab/benchmarks.hpp"
+
+#include <gtest/gtest.h>
+
+namespace resetlab {
+namespace {
+
+TEST(Benchmarks, MedianIsTheMiddleValueOrTheMeanOfTheTwoMiddleOnes) {
+  EXPECT_DOUBLE_EQ(median({7.0}), 7.0);
+  EXPECT_DOUBLE_EQ(median({3.0, 1.0, 2.0}), 2.0);
+  EXPECT_DOUBLE_EQ(median({4.0, 1.0, 3.0, 2.0}), 2.5);
+  EXPECT_DOUBLE_EQ(median({9.0, 9.0, 1.0, 100.0, 5.0}), 9.0);
+}
+
+}  // namespace
+}  // namespace resetlab
