@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // resetlab analyze [DESIGN] [--json]: tuned gains, metrics, stability and time-domain results.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
-#include <algorithm>
-
 #include "resetlab/analysis_json.hpp"
 #include "resetlab/closed_loop_harmonics.hpp"
 #include "resetlab/errors.hpp"
 #include "resetlab/format.hpp"
+#include "resetlab/stage_description.hpp"
 #include "text_table.hpp"
 
 namespace resetlab::app {
@@ -32,10 +32,7 @@ std::string nm(const std::optional<ErrorSummary>& e, bool rms) {
 void printHuman(const StudyResult& study, std::ostream& out) {
   const Design& d = study.design;
   out << "ResetLab " RESETLAB_VERSION " — " << d.name << "\n";
-  out << "Plant: mass-spring-damper m = " << formatNumber(d.plant.mass, 4) << " kg, c = " << formatNumber(d.plant.damping, 4)
-      << " N·s/m, k = " << formatNumber(d.plant.stiffness, 4) << " N/m (resonance "
-      << formatFixed(radPerSecToHz(d.plant.naturalFrequency()), 1) << " Hz, ζ = " << formatFixed(d.plant.dampingRatio(), 3)
-      << ")\n";
+  for (const std::string& line : describeStage(study)) out << line << "\n";
   out << "Sampling " << formatNumber(d.samplingHz / 1000.0, 4) << " kHz; gains probed at " << formatNumber(d.probes.lowHz, 4)
       << " Hz and " << formatNumber(d.probes.highHz, 4) << " Hz\n\n";
 
@@ -94,6 +91,7 @@ void printHuman(const StudyResult& study, std::ostream& out) {
             << " Hz; the describing function (two resets per period) does not hold there\n";
     }
   }
+  if (study.stageError) out << "\n" << *study.stageError << "\n";
   if (isDefaultStage(d.plant))
     out << "\nThe stage is a fitted stand-in for the paper's (unpublished) model; see the report.\n";
 }
@@ -114,11 +112,11 @@ void addAnalyzeCommand(CLI::App& app, Action& action) {
     action = [o] {
       const std::shared_ptr<const StudyResult> result = runStudy(designFromArgument(o->design), analyzeRequest());
       const StudyResult& study = *result;
-      if (study.inputsError) throw InputError(*study.inputsError);
+      if (study.inputsError && !study.stageError) throw InputError(*study.inputsError);
       if (o->json) std::cout << analysisJson(study);
       else printHuman(study, std::cout);
       // Exit 3 when any controller cannot be computed or its simulation diverged (all are still printed).
-      bool anyFailed = false;
+      bool anyFailed = study.stageError.has_value();  // a measured stage without a model to simulate
       for (const ControllerResult& c : study.controllers) anyFailed = anyFailed || !c.ok() || c.timeDomainError;
       return anyFailed ? kExitCannotCompute : kExitOk;
     };

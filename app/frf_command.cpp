@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // resetlab frf [DESIGN] --controller NAME --response KIND (--hz F,… | --range START:STOP:N)
 //              [--order N] [--identified]
-// CSV hz,re,im,mag_db,phase_deg (the phase unwrapped along the listed frequencies), with
+// CSV hz,re,im,mag_db,phase_deg (the phase unwrapped along the listed frequencies; --response
+// plant needs no controller and prints the stage, delay included), with
 // peak_db,resets_per_period appended for --identified; for --response pseudo_sensitivity CSV
 // hz,mag_db,sigma2,resets_per_period (DESIGN §6.1).
 #include <cmath>
@@ -112,9 +113,11 @@ void addFrfCommand(CLI::App& app, Action& action) {
              "SIDF, or the simulated closed-loop identification), or the pseudo-sensitivity of the closed-loop "
              "harmonics as hz,mag_db,sigma2,resets_per_period");
   cmd->add_option("design", o->design, "Design file (default: the built-in paper design)");
-  cmd->add_option("--controller", o->controller, "Controller name, e.g. pid, reset_a, reset_b")->required();
-  cmd->add_option("--response", o->response, "controller | loop | sensitivity | complementary | pseudo_sensitivity")
-      ->check(CLI::IsMember({"controller", "loop", "sensitivity", "complementary", "pseudo_sensitivity"}))
+  cmd->add_option("--controller", o->controller, "Controller name, e.g. pid, reset_a, reset_b (not for the plant)");
+  cmd->add_option("--response", o->response,
+                  "controller | loop | sensitivity | complementary | pseudo_sensitivity | plant (the stage, its delay "
+                  "included: reads back as a measured FRF)")
+      ->check(CLI::IsMember({"controller", "loop", "sensitivity", "complementary", "pseudo_sensitivity", "plant"}))
       ->capture_default_str();
   auto* hzOption = cmd->add_option("--hz", o->hz, "Comma-separated frequencies in Hz, e.g. 10,150,1000");
   auto* rangeOption = cmd->add_option("--range", o->range, "START:STOP:N — N log-spaced frequencies in Hz, ends included");
@@ -131,6 +134,17 @@ void addFrfCommand(CLI::App& app, Action& action) {
     action = [o] {
       if (o->hz.empty() && o->range.empty()) throw InputError("frf needs --hz F1,F2,… or --range START:STOP:N");
       const std::vector<double> hz = o->hz.empty() ? parseRange(o->range) : parseHzList(o->hz);
+      if (o->response == "plant") {
+        if (o->identified || o->order)
+          throw InputError("--response plant prints the stage as the design gives it; drop --identified and --order");
+        const std::shared_ptr<const StudyResult> study = runStudy(designFromArgument(o->design));
+        std::vector<Complex> values(hz.size());
+        for (std::size_t i = 0; i < hz.size(); ++i) values[i] = study->plant.at(hzToRadPerSec(hz[i]));
+        std::printf("hz,re,im,mag_db,phase_deg\n");
+        printResponse(hz, values);
+        return kExitOk;
+      }
+      if (o->controller.empty()) throw InputError("frf --response " + o->response + " needs --controller NAME");
       const bool pseudo = o->response == "pseudo_sensitivity";
       if (pseudo && o->identified)
         throw InputError("--identified measures the sampled loop; the pseudo-sensitivity is the harmonics' prediction: "
@@ -164,7 +178,8 @@ void addFrfCommand(CLI::App& app, Action& action) {
         if (!c.identification) throw DesignError(c.identificationError.value_or(o->controller + ": not identified"));
         std::printf("hz,re,im,mag_db,phase_deg,peak_db,resets_per_period\n");
         const IdentificationResult& id = *c.identification;
-        printResponse(hz, identifiedResponse(id, kind, study->plant), [&id](std::size_t i) { return identifiedColumns(id, i); });
+        printResponse(hz, identifiedResponse(id, kind, plantResponse(*study->simulated)),
+                      [&id](std::size_t i) { return identifiedColumns(id, i); });
         return kExitOk;
       }
       std::vector<Complex> values(hz.size());

@@ -68,6 +68,7 @@ json harmonicsJson(const ControllerResult& c) {
   o["max_resets_per_period"] = counted;
   o["df_unreliable_bands_hz"] = bands;
   o["df_unreliable_bands_max_resets"] = bandResets;
+  o["error"] = c.harmonicsError ? json(*c.harmonicsError) : json(nullptr);
   return o;
 }
 
@@ -124,6 +125,50 @@ json controllerJson(const ControllerResult& c) {
   return o;
 }
 
+// The stage: its kind and delay, the data's file and range for a measured FRF, and the model the
+// time domain simulates (for data: the fit, with its worst error over the crossover band).
+json plantJson(const StudyResult& study) {
+  const PlantSpec& spec = study.design.plant;
+  json o;
+  o["kind"] = toString(spec.kind);
+  o["delay_s"] = number(spec.delay);
+  if (spec.kind == PlantKind::MeasuredFrf && spec.frf) {
+    o["file"] = spec.frfFile;
+    o["points"] = spec.frf->omega.size();
+    o["range_hz"] = {number(radPerSecToHz(spec.frf->omega.front())), number(radPerSecToHz(spec.frf->omega.back()))};
+  }
+  json model = nullptr;
+  if (study.simulated) {
+    const MassSpringDamper& m = study.simulated->model;
+    model = {{"mass_kg", number(m.mass)},
+             {"damping_ns_per_m", number(m.damping)},
+             {"stiffness_n_per_m", number(m.stiffness)},
+             {"resonance_hz", number(radPerSecToHz(m.naturalFrequency()))},
+             {"damping_ratio", number(m.dampingRatio())},
+             {"delay_s", number(study.simulated->delay)}};
+  }
+  // The simulated model's parameters at the top level as well (they were the plant's only keys).
+  if (!model.is_null()) {
+    for (const char* k : {"mass_kg", "damping_ns_per_m", "stiffness_n_per_m", "resonance_hz", "damping_ratio"}) o[k] = model[k];
+  }
+  o["simulated_model"] = model;
+  if (study.fit) {
+    const MassSpringDamperFit& f = *study.fit;
+    o["fit"] = {{"band_hz", {number(f.fitBandLowHz), number(f.fitBandHighHz)}},
+                {"band_points", f.bandPoints},
+                {"delay_fitted", f.delayFitted},
+                {"delay_s", number(f.delay)},
+                {"worst_magnitude_error_db", number(f.worstMagnitudeErrorDb)},
+                {"worst_magnitude_error_hz", number(f.worstMagnitudeErrorHz)},
+                {"worst_phase_error_deg", number(f.worstPhaseErrorDeg)},
+                {"worst_phase_error_hz", number(f.worstPhaseErrorHz)}};
+  } else if (spec.kind == PlantKind::MeasuredFrf) {
+    o["fit"] = nullptr;
+  }
+  o["stage_error"] = study.stageError ? json(*study.stageError) : json(nullptr);
+  return o;
+}
+
 }  // namespace
 
 std::string analysisJson(const StudyResult& study) {
@@ -131,11 +176,7 @@ std::string analysisJson(const StudyResult& study) {
   doc["schema"] = kAnalysisSchema;
   doc["design"] = study.design.name;
   doc["sampling_hz"] = study.design.samplingHz;
-  doc["plant"] = {{"mass_kg", study.design.plant.mass},
-                  {"damping_ns_per_m", study.design.plant.damping},
-                  {"stiffness_n_per_m", study.design.plant.stiffness},
-                  {"resonance_hz", number(radPerSecToHz(study.design.plant.naturalFrequency()))},
-                  {"damping_ratio", number(study.design.plant.dampingRatio())}};
+  doc["plant"] = plantJson(study);
   json controllers = json::object();
   for (const ControllerResult& c : study.controllers) controllers[c.spec.name] = controllerJson(c);
   doc["controllers"] = controllers;

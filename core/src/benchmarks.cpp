@@ -68,10 +68,10 @@ double measureSimulationSamplesPerSecond(int repeats, std::size_t samples) {
   in.noise = uniformWhiteNoise(samples, 50e-9, 1);
   // One untimed run sizes (and touches) the recording buffers that the timed runs reuse.
   SimulationResult r;
-  simulateClosedLoop(a.controller, design.plant, design.samplingHz, in, {}, r);
+  simulateClosedLoop(a.controller, design.plant.model, design.samplingHz, in, {}, r);
   volatile double sink = 0.0;
   return medianRate(repeats, static_cast<double>(samples), [&] {
-    simulateClosedLoop(a.controller, design.plant, design.samplingHz, in, {}, r);
+    simulateClosedLoop(a.controller, design.plant.model, design.samplingHz, in, {}, r);
     sink = sink + (r.y.empty() ? 0.0 : r.y.back());
   });
 }
@@ -91,7 +91,7 @@ double measureDescribingFunctionPointsPerSecond(int repeats, std::size_t points)
 
 double measurePseudoSensitivityMs(int repeats) {
   requireRepeats(repeats);
-  const LureLoop loop = lureForm(paperResetA().controller, paperDesign().plant.transferFunction());
+  const LureLoop loop = lureForm(paperResetA().controller, PlantResponse(paperDesign().plant.model.transferFunction()));
   const std::vector<double> omega = logspace(hzToRadPerSec(1.0), hzToRadPerSec(2000.0), 200);
   std::vector<double> times;
   times.reserve(static_cast<std::size_t>(repeats));

@@ -189,10 +189,9 @@ class OddHarmonicSampler {
 
 }  // namespace
 
-LureLoop lureForm(const Controller& controller, FrequencyFunction plant) {
+LureLoop lureForm(const Controller& controller, const PlantResponse& plant) {
   if (!controller.resetElement)
     throw InputError("lureForm: the controller is linear (it has no reset element), so it has no higher harmonics");
-  if (!plant) throw InputError("lureForm: the plant frequency function is empty");
   ResetElement r = *controller.resetElement;
   const double feedThrough = r.D_R(0, 0);
   r.D_R.setZero();
@@ -201,12 +200,8 @@ LureLoop lureForm(const Controller& controller, FrequencyFunction plant) {
   loop.reset = std::move(r);
   loop.parallel = [feedThrough](double) { return Complex(feedThrough); };
   loop.post = [linear = controller.linearPart](double w) { return linear.at(w); };
-  loop.plant = std::move(plant);
+  loop.plant = [plant](double w) { return plant.at(w); };
   return loop;
-}
-
-LureLoop lureForm(const Controller& controller, const TransferFunction& plant) {
-  return lureForm(controller, [plant](double w) { return plant.at(w); });
 }
 
 namespace {

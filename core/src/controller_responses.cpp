@@ -11,10 +11,15 @@ double responseStartHz() { return 1.0; }
 
 double responseStopHz(const Design& design) { return std::min(1.0e4, 0.5 * design.samplingHz); }
 
-ControllerResponses controllerResponses(const ControllerResult& c, const Design& design, const TransferFunction& plant) {
+std::pair<double, double> responseRange(const Design& design, const PlantResponse& plant) {
+  return {std::max(hzToRadPerSec(responseStartHz()), plant.lowestOmega()),
+          std::min(hzToRadPerSec(responseStopHz(design)), plant.highestOmega())};
+}
+
+ControllerResponses controllerResponses(const ControllerResult& c, const Design& design, const PlantResponse& plant) {
   if (!c.ok()) throw DesignError(*c.error);
   ControllerResponses r;
-  const double w0 = hzToRadPerSec(responseStartHz()), w1 = hzToRadPerSec(responseStopHz(design));
+  const auto [w0, w1] = responseRange(design, plant);
   r.loopOmega = logspace(w0, w1, kLoopResponsePoints);
   r.loop.resize(r.loopOmega.size());
   r.sensitivity.resize(r.loopOmega.size());

@@ -70,6 +70,13 @@ public:
     return v.get<long long>();
   }
 
+  bool boolean(const std::string& k, bool fallback) {
+    if (!has(k)) return fallback;
+    const json& v = raw(k);
+    if (!v.is_boolean()) error(key(k), "true or false", typeName(v));
+    return v.get<bool>();
+  }
+
   std::string string(const std::string& k, const std::string& fallback) {
     if (!has(k)) return fallback;
     const json& v = raw(k);
@@ -114,6 +121,40 @@ private:
   std::set<std::string> used_;
 };
 
+/// The plant object (DESIGN §6.3). A measured FRF's file is read here, relative to `baseDir`.
+PlantSpec readPlant(ObjectReader& p, const std::filesystem::path& baseDir) {
+  PlantSpec plant;
+  const std::string kind = p.choice("kind", "mass_spring_damper", {"mass_spring_damper", "frf"});
+  plant.kind = kind == "frf" ? PlantKind::MeasuredFrf : PlantKind::MassSpringDamper;
+  p.string("note", "");
+  if (plant.kind == PlantKind::MassSpringDamper) {
+    plant.model.mass = p.number("mass_kg", plant.model.mass);
+    plant.model.damping = p.number("damping_ns_per_m", plant.model.damping);
+    plant.model.stiffness = p.number("stiffness_n_per_m", plant.model.stiffness);
+  } else {
+    plant.fitDelay = p.boolean("fit_delay", plant.fitDelay);
+  }
+  plant.delay = p.number("delay_s", plant.delay);
+  // A model may name the data it was fitted to (kept so that the window can switch back to them).
+  const std::string file = plant.kind == PlantKind::MeasuredFrf ? p.requiredString("file") : p.string("file", "");
+  if (!file.empty()) {
+    std::filesystem::path path(file);
+    if (path.is_relative() && !baseDir.empty()) path = baseDir / path;
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+    if (!ec) path = absolute;
+    path = path.lexically_normal();
+    try {
+      plant.frf = std::make_shared<const MeasuredFrf>(loadFrfCsv(path));
+    } catch (const InputError& e) {
+      p.error(p.key("file"), "a readable measured FRF (CSV hz,re,im or hz,mag_db,phase_deg)", e.what());
+    }
+    plant.frfFile = path.string();
+  }
+  p.finish();
+  return plant;
+}
+
 ControllerSpec readController(ObjectReader& r) {
   ControllerSpec c;
   c.name = r.requiredString("name");
@@ -147,7 +188,7 @@ ControllerSpec readController(ObjectReader& r) {
 
 }  // namespace
 
-Design parseDesign(const std::string& text, const std::string& source) {
+Design parseDesign(const std::string& text, const std::string& source, const std::filesystem::path& baseDir) {
   json j;
   try {
     j = json::parse(text);
@@ -162,12 +203,7 @@ Design parseDesign(const std::string& text, const std::string& source) {
   d.name = root.string("name", "Untitled design");
   {
     ObjectReader p = root.child("plant");
-    p.choice("kind", "mass_spring_damper", {"mass_spring_damper"});
-    p.string("note", "");
-    d.plant.mass = p.number("mass_kg", d.plant.mass);
-    d.plant.damping = p.number("damping_ns_per_m", d.plant.damping);
-    d.plant.stiffness = p.number("stiffness_n_per_m", d.plant.stiffness);
-    p.finish();
+    d.plant = readPlant(p, baseDir);
   }
   d.samplingHz = root.number("sampling_hz", d.samplingHz);
   if (root.has("controllers")) {
@@ -246,7 +282,7 @@ Design parseDesign(const std::string& text, const std::string& source) {
 DesignSource readDesignFile(const std::filesystem::path& path) {
   DesignSource source;
   source.text = readTextFile(path, "the design file");
-  source.design = parseDesign(source.text, path.string());
+  source.design = parseDesign(source.text, path.string(), path.parent_path());
   source.origin = path.string();
   return source;
 }
@@ -269,17 +305,36 @@ double nanometres(double metres) {
   return std::strtod(buf, nullptr);
 }
 
+/// `file` as the design file names it: relative to the design's directory when it has one.
+std::string fileReference(const std::filesystem::path& file, const std::filesystem::path& relativeTo) {
+  if (relativeTo.empty()) return file.generic_string();
+  std::error_code ec;
+  const std::filesystem::path base = std::filesystem::absolute(relativeTo, ec);
+  if (ec) return file.generic_string();
+  const std::filesystem::path absolute = std::filesystem::absolute(file, ec);
+  if (ec) return file.generic_string();
+  const std::filesystem::path relative = absolute.lexically_normal().lexically_relative(base.lexically_normal());
+  return relative.empty() ? file.generic_string() : relative.generic_string();
+}
+
 }  // namespace
 
-std::string serializeDesign(const Design& d) {
+std::string serializeDesign(const Design& d, const std::filesystem::path& relativeTo) {
   using ordered = nlohmann::ordered_json;
   ordered j = ordered::object();
   j["schema"] = kDesignSchema;
   j["name"] = d.name;
-  j["plant"] = {{"kind", "mass_spring_damper"},
-                {"mass_kg", d.plant.mass},
-                {"damping_ns_per_m", d.plant.damping},
-                {"stiffness_n_per_m", d.plant.stiffness}};
+  ordered plant = {{"kind", toString(d.plant.kind)}};
+  if (d.plant.kind == PlantKind::MassSpringDamper) {
+    plant["mass_kg"] = d.plant.model.mass;
+    plant["damping_ns_per_m"] = d.plant.model.damping;
+    plant["stiffness_n_per_m"] = d.plant.model.stiffness;
+  } else {
+    plant["fit_delay"] = d.plant.fitDelay;
+  }
+  if (!d.plant.frfFile.empty()) plant["file"] = fileReference(d.plant.frfFile, relativeTo);
+  plant["delay_s"] = d.plant.delay;
+  j["plant"] = plant;
   j["sampling_hz"] = d.samplingHz;
   ordered list = ordered::array();
   for (const ControllerSpec& c : d.controllers) {
@@ -330,7 +385,7 @@ std::string serializeDesign(const Design& d) {
 
 void saveDesign(const Design& design, const std::filesystem::path& path) {
   validate(design);
-  writeFileAtomically(path, serializeDesign(design));
+  writeFileAtomically(path, serializeDesign(design, path.parent_path().empty() ? std::filesystem::path(".") : path.parent_path()));
 }
 
 }  // namespace resetlab

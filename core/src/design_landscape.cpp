@@ -53,7 +53,7 @@ struct PointResult {
 
 PointResult computePoint(const SweepContext& ctx, double gamma, double alpha) {
   PointResult out;
-  const TransferFunction& plant = ctx.study->plant;
+  const PlantResponse& plant = ctx.study->plant;
   ResetPidParameters p;
   try {
     p = tuneResetPid(plant, ctx.crossover, ctx.spec->phaseMarginDeg, gamma, alpha, ctx.spec->ratios).parameters;
@@ -101,7 +101,7 @@ DesignLandscape computeDesignLandscape(const StudyResult& study, const std::stri
   ctx.study = &study;
   ctx.spec = &target->spec;
   ctx.crossover = target->crossover;
-  ctx.probes = probesOf(study.design);
+  ctx.probes = probesOf(study.design, study.plant);
   ctx.probes.gridPoints = kLandscapeGridPoints;
   if (target->spec.gainRule == GainRule::MatchHighFrequencyGain) {
     const ControllerResult* ref = study.find(target->spec.reference);

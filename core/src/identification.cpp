@@ -173,7 +173,7 @@ IdentificationResult identifyClosedLoop(const Controller& controller, const Mass
   result.computed.assign(count, 0);
   result.peak.assign(count, nan);
   result.resetsPerPeriod.assign(count, -1);
-  const TransferFunction p = plant.transferFunction();
+  const PlantResponse p = plantResponse(SimulatedStage{plant, options.plantDelay});
   result.sensitivityDf.resize(count);
   result.complementaryDf.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -226,7 +226,7 @@ IdentificationResult identifyClosedLoop(const Controller& controller, const Mass
 }
 
 std::vector<Complex> identifiedResponse(const IdentificationResult& identified, ResponseKind kind,
-                                        const TransferFunction& plant) {
+                                        const PlantResponse& plant) {
   const Complex nan(std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN());
   std::vector<Complex> out(identified.omega.size(), nan);
   for (std::size_t i = 0; i < out.size(); ++i) {

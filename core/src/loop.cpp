@@ -23,7 +23,7 @@ ResponseKind parseResponseKind(const std::string& name) {
   throw InputError("response must be one of controller, loop, sensitivity, complementary; got '" + name + "'");
 }
 
-Complex response(ResponseKind kind, const Controller& c, const TransferFunction& plant, double omega, int order) {
+Complex response(ResponseKind kind, const Controller& c, const PlantResponse& plant, double omega, int order) {
   if (order != 1 && (kind == ResponseKind::Sensitivity || kind == ResponseKind::Complementary))
     throw InputError(std::string("--order applies to the controller and loop responses, not to ") + toString(kind));
   const Complex controller = controllerResponse(c, omega, order);

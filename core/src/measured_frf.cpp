@@ -241,23 +241,34 @@ FrfInterpolant::FrfInterpolant(const MeasuredFrf& frf)
   phase_ = unwrappedPhase(unit);
 }
 
-Complex FrfInterpolant::operator()(double omega) const {
+FrfInterpolant::Bracket FrfInterpolant::bracket(double omega) const {
   if (!covers(omega)) {
     throw DesignError("the measured FRF " + source_ + " covers " + formatHz(omega_.front()) + "–" +
                       formatHz(omega_.back()) + " Hz; " + formatHz(omega) + " Hz is outside it");
   }
-  if (omega <= omega_.front()) return response_.front();
-  if (omega >= omega_.back()) return response_.back();
+  const std::size_t last = omega_.size() - 1;
+  if (omega <= omega_.front()) return {0, 0, 0.0};
+  if (omega >= omega_.back()) return {last, last, 0.0};
   // First point above ω.
   const auto above = std::upper_bound(omega_.begin(), omega_.end() - 1, omega);
   const std::size_t hi = static_cast<std::size_t>(above - omega_.begin()), lo = hi - 1;
-  if (omega == omega_[lo]) return response_[lo];
-  if (omega == omega_[hi]) return response_[hi];
+  if (omega == omega_[lo]) return {lo, lo, 0.0};
   const double span = logOmega_[hi] - logOmega_[lo];
-  const double t = span > 0.0 ? (std::log(omega) - logOmega_[lo]) / span : 0.0;
-  const double logMagnitude = logMagnitude_[lo] + t * (logMagnitude_[hi] - logMagnitude_[lo]);
-  const double phase = phase_[lo] + t * (phase_[hi] - phase_[lo]);
+  return {lo, hi, span > 0.0 ? (std::log(omega) - logOmega_[lo]) / span : 0.0};
+}
+
+Complex FrfInterpolant::operator()(double omega) const {
+  const Bracket b = bracket(omega);
+  if (b.lo == b.hi) return response_[b.lo];
+  if (omega == omega_[b.hi]) return response_[b.hi];
+  const double logMagnitude = logMagnitude_[b.lo] + b.t * (logMagnitude_[b.hi] - logMagnitude_[b.lo]);
+  const double phase = phase_[b.lo] + b.t * (phase_[b.hi] - phase_[b.lo]);
   return std::polar(std::exp(logMagnitude), phase);
+}
+
+double FrfInterpolant::unwrappedPhaseAt(double omega) const {
+  const Bracket b = bracket(omega);
+  return phase_[b.lo] + b.t * (phase_[b.hi] - phase_[b.lo]);
 }
 
 }  // namespace resetlab

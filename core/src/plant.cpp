@@ -16,6 +16,28 @@ MassSpringDamper defaultStage() { return {1.759, 24.52, 2.137e5}; }
 
 bool isDefaultStage(const MassSpringDamper& plant) { return plant == defaultStage(); }
 
+const char* toString(PlantKind kind) {
+  switch (kind) {
+    case PlantKind::MassSpringDamper: return "mass_spring_damper";
+    case PlantKind::MeasuredFrf: return "frf";
+  }
+  return "?";
+}
+
+bool PlantSpec::operator==(const PlantSpec& o) const {
+  const bool sameData = frf == o.frf || (frf && o.frf && frf->omega == o.frf->omega && frf->response == o.frf->response);
+  return kind == o.kind && model == o.model && frfFile == o.frfFile && sameData && delay == o.delay &&
+         fitDelay == o.fitDelay;
+}
+
+void validate(const PlantSpec& plant) {
+  validate(plant.model);
+  if (!std::isfinite(plant.delay) || plant.delay < 0.0 || plant.delay > 1.0)
+    throw InputError("plant.delay_s must be in [0, 1] s, got " + formatNumber(plant.delay));
+  if (plant.kind == PlantKind::MeasuredFrf && (!plant.frf || plant.frf->omega.empty()))
+    throw InputError("plant.file must name the measured FRF of a plant of kind \"frf\"");
+}
+
 void validate(const MassSpringDamper& plant) {
   auto fail = [](const char* key, const char* expected, double got) {
     throw InputError(std::string("plant.") + key + " must be " + expected + ", got " + formatNumber(got));

@@ -41,7 +41,6 @@ std::shared_ptr<const StudyResult> runStudy(const Design& design, const StudyReq
   validateRequest(design, request);
   auto study = std::make_shared<StudyResult>();
   study->design = design;
-  study->plant = design.plant.transferFunction();
 
   // After each step: stop if cancelled, else show the result so far to whoever listens.
   const auto finished = [&](StudyPart part) {
@@ -53,6 +52,7 @@ std::shared_ptr<const StudyResult> runStudy(const Design& design, const StudyReq
     return true;
   };
 
+  steps::prepareStage(*study, request);
   steps::tuneControllers(*study, request);
   if (!finished(StudyPart::Tuning)) return study;
   if (request.responses) {

@@ -5,15 +5,21 @@
 /// figures' range (or the frequencies asked for). Fast enough to follow the sliders.
 #include "resetlab/closed_loop_harmonics.hpp"
 #include "resetlab/controller_responses.hpp"
+#include "resetlab/errors.hpp"
 #include "study_steps.hpp"
 
 namespace resetlab::steps {
 
 namespace {
 
+// The default grid: the figures' range, and for a measured stage only where the data hold every
+// harmonic nω up to N (DESIGN §3.12: never extrapolated).
 std::vector<double> frequencies(const StudyResult& study, const StudyRequest& request) {
-  if (!request.harmonicsHz)
-    return logspace(hzToRadPerSec(responseStartHz()), hzToRadPerSec(responseStopHz(study.design)), kHarmonicPoints);
+  if (!request.harmonicsHz) {
+    auto [w0, w1] = responseRange(study.design, study.plant);
+    if (study.plant.isMeasured()) w1 = std::min(w1, study.plant.highestOmega() / request.harmonicOrder);
+    return logspace(w0, w1, kHarmonicPoints);
+  }
   std::vector<double> omega;
   for (double hz : *request.harmonicsHz) omega.push_back(hzToRadPerSec(hz));
   return omega;
@@ -25,6 +31,14 @@ void addHarmonics(StudyResult& study, const StudyRequest& request) {
   const std::vector<double> omega = frequencies(study, request);
   const StudyResult* previous = request.previous;
   const bool sameSetup = previous && previous->design.plant == study.design.plant;
+  if (study.plant.isMeasured() && !request.harmonicsHz &&
+      !(study.plant.highestOmega() / request.harmonicOrder > responseRange(study.design, study.plant).first)) {
+    for (ControllerResult& c : study.controllers)
+      if (c.ok() && c.controller.resetElement && isRequested(request, c.spec.name))
+        c.harmonicsError = c.spec.name + ": the measured FRF ends too low for " + std::to_string(request.harmonicOrder) +
+                           " harmonics of any frequency of the figures";
+    return;
+  }
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < study.controllers.size(); ++i) {
     ControllerResult& c = study.controllers[i];
@@ -36,13 +50,17 @@ void addHarmonics(StudyResult& study, const StudyRequest& request) {
     else
       todo.push_back(i);
   }
-  const TransferFunction& plant = study.plant;
+  const PlantResponse& plant = study.plant;
   parallelFor(
       todo.size(),
       [&](std::size_t k) {
         ControllerResult& c = study.controllers[todo[k]];
-        c.harmonics = std::make_shared<const ClosedLoopHarmonics>(
-            closedLoopHarmonics(lureForm(c.controller, plant), omega, request.harmonicOrder));
+        try {
+          c.harmonics = std::make_shared<const ClosedLoopHarmonics>(closedLoopHarmonics(
+              lureForm(c.controller, plant), omega, request.harmonicOrder));
+        } catch (const DesignError& e) {  // a harmonic beyond the measured data
+          c.harmonicsError = c.spec.name + ": " + e.what();
+        }
       },
       request.cancel);
 }

@@ -15,10 +15,10 @@ std::vector<double> frequencies(const StudyResult& study, const StudyRequest& re
   return omega;
 }
 
-bool sameSetup(const Design& a, const Design& b) {
-  const IdentificationSpec& x = a.scenario.identification;
-  const IdentificationSpec& y = b.scenario.identification;
-  return a.plant == b.plant && a.samplingHz == b.samplingHz && x.amplitude == y.amplitude &&
+bool sameSetup(const StudyResult& a, const StudyResult& b) {
+  const IdentificationSpec& x = a.design.scenario.identification;
+  const IdentificationSpec& y = b.design.scenario.identification;
+  return a.simulated == b.simulated && a.design.samplingHz == b.design.samplingHz && x.amplitude == y.amplitude &&
          x.settleTime == y.settleTime && x.settlePeriods == y.settlePeriods && x.measurePeriods == y.measurePeriods;
 }
 
@@ -53,7 +53,13 @@ void addIdentification(StudyResult& study, const StudyRequest& request) {
     return;
   }
   const StudyResult* previous = request.previous;
-  const bool setupKept = previous && sameSetup(previous->design, study.design);
+  if (!study.simulated) {
+    for (ControllerResult& c : study.controllers)
+      if (c.ok() && isRequested(request, c.spec.name))
+        c.identificationError = c.spec.name + ": " + study.stageError.value_or("there is no stage model to simulate");
+    return;
+  }
+  const bool setupKept = previous && sameSetup(*previous, study);
   const Design& d = study.design;
   for (ControllerResult& c : study.controllers) {
     if (!c.ok() || !isRequested(request, c.spec.name)) continue;
@@ -66,11 +72,12 @@ void addIdentification(StudyResult& study, const StudyRequest& request) {
     }
     IdentificationOptions options;
     options.cancel = request.cancel;
+    options.plantDelay = study.simulated->delay;
     if (request.identificationPoint)
       options.progress = [&request, &c](const IdentificationPoint& p) { request.identificationPoint(c.spec.name, p); };
     try {
       auto id = std::make_shared<IdentificationResult>(
-          identifyClosedLoop(c.controller, d.plant, d.samplingHz, omega, d.scenario.identification, options));
+          identifyClosedLoop(c.controller, study.simulated->model, d.samplingHz, omega, d.scenario.identification, options));
       if (id->cancelled) return;
       c.identification = std::move(id);
     } catch (const std::exception& e) {

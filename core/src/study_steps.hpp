@@ -10,6 +10,9 @@ namespace resetlab::steps {
 /// Whether `name` gets the request's responses, runs and identification (StudyRequest::only).
 bool isRequested(const StudyRequest& request, const std::string& name);
 
+/// The stage: P(jω) for the frequency analysis, and the model the time domain simulates (the fit
+/// of a measured FRF).
+void prepareStage(StudyResult& study, const StudyRequest& request);
 /// Tunes every controller and analyses it in the frequency domain (metrics, stability).
 void tuneControllers(StudyResult& study, const StudyRequest& request);
 /// The figures' frequency responses (controller_responses.hpp).

@@ -22,13 +22,17 @@ bool keepsRuns(const StudyResult& study, const StudyResult* previous, const Cont
 
 void addTimeDomainInputs(StudyResult& study, const StudyRequest& request) {
   if (study.inputs || study.inputsError) return;
+  if (!study.simulated) {
+    study.inputsError = study.stageError.value_or("there is no stage model to simulate");
+    return;
+  }
   const StudyResult* previous = request.previous;
-  if (previous && previous->inputs && previous->inputs->builtFor(study.design)) {
+  if (previous && previous->inputs && previous->inputs->builtFor(study.design, *study.simulated)) {
     study.inputs = previous->inputs;
     return;
   }
   try {
-    study.inputs = std::make_shared<const TimeDomainInputs>(timeDomainInputs(study.design));
+    study.inputs = std::make_shared<const TimeDomainInputs>(timeDomainInputs(study.design, *study.simulated));
   } catch (const std::exception& e) {
     study.inputsError = e.what();
   }

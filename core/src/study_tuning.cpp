@@ -6,6 +6,7 @@
 
 #include "resetlab/errors.hpp"
 #include "resetlab/format.hpp"
+#include "resetlab/stage_stability.hpp"
 #include "resetlab/tuning.hpp"
 #include "study_steps.hpp"
 
@@ -24,7 +25,7 @@ ControllerResult tuneController(const Design& design, const ControllerSpec& spec
                       formatNumber(design.samplingHz / 10.0) + " Hz; a " + formatNumber(design.samplingHz) +
                       " Hz loop cannot realise it");
   }
-  const TransferFunction& plant = study.plant;
+  const PlantResponse& plant = study.plant;
   if (spec.kind == ControllerKind::Pid) {
     const PidTuning t = tunePid(plant, r.crossover, spec.phaseMarginDeg, spec.ratios);
     r.pid = t.parameters;
@@ -46,7 +47,7 @@ ControllerResult tuneController(const Design& design, const ControllerSpec& spec
   }
   const Controller& c = r.controller;
   r.metrics = loopMetrics([&](double w) { return controllerResponse(c, w) * plant.at(w); },
-                          [&](double w) { return controllerResponse(c, w); }, probesOf(design));
+                          [&](double w) { return controllerResponse(c, w); }, probesOf(design, plant));
   r.stability = analyseStability(c, plant);
   return r;
 }

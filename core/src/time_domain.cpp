@@ -71,18 +71,19 @@ SimulationCase parseSimulationCase(const std::string& name) {
   throw InputError("case must be one of tracking, noise; got '" + name + "'");
 }
 
-bool TimeDomainInputs::builtFor(const Design& design) const {
+bool TimeDomainInputs::builtFor(const Design& design, const SimulatedStage& simulated) const {
   const ScenarioSpec& a = source.scenario;
   const ScenarioSpec& b = design.scenario;
-  return source.plant == design.plant && source.samplingHz == design.samplingHz && a.trajectory == b.trajectory &&
+  return stage == simulated && source.samplingHz == design.samplingHz && a.trajectory == b.trajectory &&
          a.feedforward == b.feedforward && a.noise.amplitude == b.noise.amplitude && a.noise.seed == b.noise.seed &&
          a.noise.duration == b.noise.duration;
 }
 
-TimeDomainInputs timeDomainInputs(const Design& design) {
+TimeDomainInputs timeDomainInputs(const Design& design, const SimulatedStage& stage) {
   TimeDomainInputs in;
+  in.stage = stage;
   const SampledTrajectory ref = triangleWave(design.scenario.trajectory, design.samplingHz);
-  in.tracking.feedforward = feedforwardForce(ref, design.plant, design.scenario.feedforward);
+  in.tracking.feedforward = feedforwardForce(ref, stage.model, design.scenario.feedforward);
   in.tracking.reference = ref.position;
   in.firstMoveEnd = ref.firstMoveEnd;
   in.lastMoveEnd = ref.lastMoveEnd;
@@ -94,10 +95,12 @@ TimeDomainInputs timeDomainInputs(const Design& design) {
 
 SimulationResult simulate(const Controller& controller, const Design& design, SimulationCase which,
                           const TimeDomainInputs& inputs) {
-  if (!inputs.builtFor(design))
-    throw InputError("the simulation inputs were built for another stage, sampling rate or scenario");
-  return simulateClosedLoop(controller, design.plant, design.samplingHz,
-                            which == SimulationCase::Tracking ? inputs.tracking : inputs.noise);
+  if (!inputs.builtFor(design, inputs.stage))
+    throw InputError("the simulation inputs were built for another sampling rate or scenario");
+  SimulationOptions options;
+  options.plantDelay = inputs.stage.delay;
+  return simulateClosedLoop(controller, inputs.stage.model, design.samplingHz,
+                            which == SimulationCase::Tracking ? inputs.tracking : inputs.noise, options);
 }
 
 RunOutcome trySimulate(const Controller& controller, const Design& design, SimulationCase which,

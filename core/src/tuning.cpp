@@ -27,12 +27,8 @@ void validateRatios(const TuningRatios& r) {
   requirePositive(r.lowPass, "lowpass_ratio (ω_l/ω_c)");
 }
 
-// Phase of the plant at ω in degrees, continuous from low frequency (unwrapped along a log grid).
-double plantPhaseDeg(const TransferFunction& plant, double omega) {
-  const std::vector<double> grid = logspace(omega * 1e-4, omega, 400);
-  const std::vector<Complex> g = frequencyResponse(plant, grid);
-  return radToDeg(unwrappedPhase(g).back());
-}
+// Phase of the plant at ω in degrees, continuous from low frequency.
+double plantPhaseDeg(const PlantResponse& plant, double omega) { return radToDeg(plant.continuousPhase(omega)); }
 
 // ∠L_DF(jω_c) of a Reset PID, as a sum of continuous phases.
 double resetPidPhaseDeg(double plantPhase, double crossover, const ResetPidParameters& p) {
@@ -52,7 +48,7 @@ ResetPidParameters resetPidShape(double crossover, double alpha, double gamma, c
 
 }  // namespace
 
-PidTuning tunePid(const TransferFunction& plant, double crossover, double phaseMarginDeg, const TuningRatios& ratios) {
+PidTuning tunePid(const PlantResponse& plant, double crossover, double phaseMarginDeg, const TuningRatios& ratios) {
   requirePositive(crossover, "crossover frequency");
   validateRatios(ratios);
   if (!std::isfinite(phaseMarginDeg)) throw InputError("phase margin must be finite");
@@ -80,7 +76,7 @@ PidTuning tunePid(const TransferFunction& plant, double crossover, double phaseM
   return t;
 }
 
-PhaseRange resetPidPhaseRange(const TransferFunction& plant, double crossover, double alpha,
+PhaseRange resetPidPhaseRange(const PlantResponse& plant, double crossover, double alpha,
                               const TuningRatios& ratios) {
   const double plantDeg = plantPhaseDeg(plant, crossover);
   // More reset (smaller γ) gives more phase lead: the minimum is at γ → 1, the maximum at γ → −1.
@@ -88,7 +84,7 @@ PhaseRange resetPidPhaseRange(const TransferFunction& plant, double crossover, d
           resetPidPhaseDeg(plantDeg, crossover, resetPidShape(crossover, alpha, kGammaLow, ratios))};
 }
 
-ResetPidTuning tuneResetPid(const TransferFunction& plant, double crossover, double phaseMarginDeg,
+ResetPidTuning tuneResetPid(const PlantResponse& plant, double crossover, double phaseMarginDeg,
                             std::optional<double> gamma, double alpha, const TuningRatios& ratios) {
   requirePositive(crossover, "crossover frequency");
   requirePositive(alpha, "alpha");

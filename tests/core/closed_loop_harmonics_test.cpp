@@ -93,7 +93,7 @@ TEST(ClosedLoopHarmonics, GammaOneHasNoHigherHarmonicsAndIsTheLinearSensitivity)
   ResetPidParameters p = *paperController("reset_a").resetPid;
   p.gamma = 1.0;
   const Controller c = makeResetPid(p);
-  const TransferFunction& plant = paperStudy().plant;
+  const TransferFunction plant = *paperStudy().plant.model();
   const TransferFunction linear = baseLinearTransferFunction(c);
   const std::vector<double> omega = logspace(hzToRadPerSec(1.0), hzToRadPerSec(2000.0), 25);
   const ClosedLoopHarmonics h = closedLoopHarmonics(lureForm(c, plant), omega, 15);
@@ -286,7 +286,7 @@ void expectAgreementWithTheSampledLoop(const Controller& c, const MassSpringDamp
 }
 
 TEST(ClosedLoopHarmonics, PseudoSensitivityMatchesTheSampledLoopAboveCrossoverOnResetPidA) {
-  expectAgreementWithTheSampledLoop(paperController("reset_a").controller, paperStudy().design.plant,
+  expectAgreementWithTheSampledLoop(paperController("reset_a").controller, paperStudy().design.plant.model,
                                     {300.0, 500.0, 1000.0, 1500.0});
 }
 

@@ -35,7 +35,7 @@ TEST(DesignIo, BuiltInPaperDesignHasTheThreeControllers) {
   EXPECT_EQ(d.controllers[2].name, "reset_b");
   EXPECT_EQ(d.controllers[2].crossoverHz, 200.0);
   EXPECT_FALSE(d.controllers[1].gamma.has_value());  // "auto"
-  EXPECT_DOUBLE_EQ(d.plant.mass, 1.759);
+  EXPECT_DOUBLE_EQ(d.plant.model.mass, 1.759);
   EXPECT_DOUBLE_EQ(d.scenario.trajectory.amplitude, 400e-9);
   EXPECT_DOUBLE_EQ(d.samplingHz, 20000.0);
 }
@@ -54,7 +54,7 @@ TEST(DesignIo, SaveLoadRoundTrip) {
   d.controllers[2].reference = "pid";
   d.scenario.feedforward.kind = FeedforwardKind::Inverse;
   d.scenario.noise.seed = 42;
-  d.plant.mass = 2.5;
+  d.plant.model.mass = 2.5;
   const auto path = std::filesystem::temp_directory_path() / "resetlab_roundtrip.resetlab.json";
   saveDesign(d, path);
   const Design back = loadDesign(path);
@@ -63,7 +63,7 @@ TEST(DesignIo, SaveLoadRoundTrip) {
   EXPECT_EQ(back.controllers[2].gainRule, GainRule::MatchHighFrequencyGain);
   EXPECT_EQ(back.scenario.feedforward.kind, FeedforwardKind::Inverse);
   EXPECT_EQ(back.scenario.noise.seed, 42u);
-  EXPECT_EQ(back.plant.mass, 2.5);
+  EXPECT_EQ(back.plant.model.mass, 2.5);
   std::filesystem::remove(path);
 }
 
@@ -197,7 +197,7 @@ TEST(DesignIo, ADesignWithoutControllersGetsThePapersThree) {
   const Design d = parseDesign(R"({"schema": "resetlab.design/1",
     "plant": {"mass_kg": 2.0, "damping_ns_per_m": 10.0, "stiffness_n_per_m": 10000.0}})", "stage-only.json");
   EXPECT_EQ(d.controllers, paperDesign().controllers);
-  EXPECT_EQ(d.plant.mass, 2.0);
+  EXPECT_EQ(d.plant.model.mass, 2.0);
 }
 
 TEST(DesignIo, ReadingAFileKeepsItsText) {

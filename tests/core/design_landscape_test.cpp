@@ -57,7 +57,7 @@ TEST(DesignLandscape, PhaseMarginsMatchTheHandWrittenLoop) {
   EXPECT_EQ(l.gamma[1], -0.25);
   EXPECT_NEAR(l.alpha[1], 0.7, 1e-12);
   const double wc = hzToRadPerSec(150.0);
-  const MassSpringDamper& m = study->design.plant;
+  const MassSpringDamper& m = study->design.plant.model;
   int checked = 0;
   for (std::size_t ia = 0; ia < l.alpha.size(); ++ia)
     for (std::size_t ig = 0; ig < l.gamma.size(); ++ig) {
@@ -181,7 +181,7 @@ TEST(DesignLandscape, CacheKeyFollowsWhatTheLandscapeDependsOn) {
   edited.controllers[1].alpha = 0.5;  // reset_a itself
   EXPECT_NE(key, landscapeCacheKey(edited, "reset_a", grid, true));
   Design stage = d;
-  stage.plant.mass *= 2.0;
+  stage.plant.model.mass *= 2.0;
   EXPECT_NE(key, landscapeCacheKey(stage, "reset_a", grid, true));
   Design trajectory = d;
   trajectory.scenario.trajectory.amplitude = 200e-9;

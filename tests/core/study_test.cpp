@@ -356,7 +356,7 @@ TEST(StudyReuse, RetunesAControllerWhoseReferenceChanged) {
 TEST(StudyReuse, RetunesEverythingForAnotherStageRateOrProbe) {
   const Design before = designWithBReferringToThePid();
   Design stage = before;
-  stage.plant.mass *= 1.1;
+  stage.plant.model.mass *= 1.1;
   Design rate = before;
   rate.samplingHz = 10000.0;
   Design probe = before;
@@ -408,7 +408,7 @@ TEST(StudyReuse, KeepsFailuresAndDropsNothingStale) {
 
 TEST(StudyReuse, ValidatesTheNewDesign) {
   Design bad = paperDesign();
-  bad.plant.mass = -1.0;
+  bad.plant.model.mass = -1.0;
   const auto good = runStudy(paperDesign());
   EXPECT_THROW(runStudy(bad, after(*good)), InputError);
 }

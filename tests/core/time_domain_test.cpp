@@ -126,30 +126,33 @@ TEST(SummariseRuns, TheFirstFailureInRunOrderIsReported) {
 
 TEST(TimeDomainInputs, AreBuiltForTheStageRateAndScenarioOnly) {
   const Design d = paperDesign();
-  const TimeDomainInputs inputs = timeDomainInputs(d);
+  const SimulatedStage stage{d.plant.model, 0.0};
+  const TimeDomainInputs inputs = timeDomainInputs(d, stage);
   EXPECT_TRUE(inputs.source.controllers.empty());
   Design controllers = d;
   controllers.controllers.front().crossoverHz = 120.0;
   controllers.scenario.noise.window = 0.25;  // summaries only
   controllers.scenario.identification.points = 7;
   controllers.probes.highHz = 1000.0;
-  EXPECT_TRUE(inputs.builtFor(controllers));
+  EXPECT_TRUE(inputs.builtFor(controllers, stage));
+  EXPECT_FALSE(inputs.builtFor(controllers, SimulatedStage{d.plant.model, 1e-4}));  // a delay is another stage
   std::vector<Design> others(7, d);
-  others[0].plant.damping *= 2.0;
+  others[0].plant.model.damping *= 2.0;
   others[1].samplingHz = 10000.0;
   others[2].scenario.trajectory.amplitude = 200e-9;
   others[3].scenario.feedforward.kind = FeedforwardKind::None;
   others[4].scenario.noise.seed = 2;
   others[5].scenario.noise.duration = 0.5;
   others[6].scenario.trajectory.settle = 0.1;
-  for (const Design& o : others) EXPECT_FALSE(inputs.builtFor(o));
+  for (const Design& o : others) EXPECT_FALSE(inputs.builtFor(o, SimulatedStage{o.plant.model, 0.0}));
   EXPECT_THROW(simulate(makePid({1.0, 1.0, 1.0, 1.0, 1.0}), others[1], SimulationCase::Noise, inputs), InputError);
 }
 
 // The paper's wave at 20 kHz (trajectory_test.cpp): the first move ends at sample 1090, the last
 // at 8650, and the 0.05 s settle adds 1000 samples: 9651 in all. The noise run is 1 s: 20001.
 TEST(TimeDomainInputs, HoldTheWaveTheWindowAndTheNoise) {
-  const TimeDomainInputs in = timeDomainInputs(paperDesign());
+  const Design d = paperDesign();
+  const TimeDomainInputs in = timeDomainInputs(d, SimulatedStage{d.plant.model, 0.0});
   EXPECT_EQ(in.firstMoveEnd, 1090u);
   EXPECT_EQ(in.lastMoveEnd, 8650u);
   EXPECT_EQ(in.tracking.reference.size(), 9651u);

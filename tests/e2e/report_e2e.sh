@@ -60,6 +60,7 @@ open_loop_bode.png
 report.pdf
 reset_element_df.png
 sensitivity.png
+stage.png
 tracking.png"
 actual=$(ls -A "$work/folder" | sort)
 [ "$actual" = "$expected" ] || fail "folder holds: $actual"

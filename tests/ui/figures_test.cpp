@@ -136,7 +136,7 @@ void FiguresTest::sensitivityShowsTheHarmonicsOfTheResetControllers() {
 
 void FiguresTest::everyWindowFigureBuildsWithFiniteData() {
   QCustomPlot plot;
-  for (FigureKind kind : kAllFigures) {
+  for (FigureKind kind : kPlotGridFigures) {
     buildFigure(kind, plot, data_);
     QVERIFY2(plot.graphCount() > 0, qPrintable(figureTitle(kind)));
     QVERIFY2(pointCount(plot) > 100, qPrintable(figureTitle(kind)));
@@ -202,13 +202,13 @@ void FiguresTest::openLoopMagnitudeMatchesTheHandWrittenLoop() {
   QVERIFY(g && pid && pid->pid);
   int checked = 0;
   for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
-    const double expected = 20.0 * std::log10(std::abs(pidLoop(*pid->pid, study_->design.plant, kTwoPi * it->key)));
+    const double expected = 20.0 * std::log10(std::abs(pidLoop(*pid->pid, study_->design.plant.model, kTwoPi * it->key)));
     QVERIFY2(std::abs(it->value - expected) < 1e-9, qPrintable(QString::number(it->key)));
     ++checked;
   }
   QVERIFY(checked > 100);
   // At the design crossover the loop gain is 0 dB (the tuning rule |L(jω_c)| = 1).
-  QVERIFY(std::abs(20.0 * std::log10(std::abs(pidLoop(*pid->pid, study_->design.plant, kTwoPi * 150.0)))) < 1e-9);
+  QVERIFY(std::abs(20.0 * std::log10(std::abs(pidLoop(*pid->pid, study_->design.plant.model, kTwoPi * 150.0)))) < 1e-9);
 }
 
 void FiguresTest::shownFilterDrawsOnlyTheChosenControllers() {
@@ -230,7 +230,7 @@ void FiguresTest::failedControllerIsExplainedInThePlot() {
   FigureData fd;
   fd.study = s.get();
   QCustomPlot plot;
-  for (FigureKind kind : kAllFigures) {
+  for (FigureKind kind : kPlotGridFigures) {
     buildFigure(kind, plot, fd);
     QVERIFY2(hasText(plot, QStringLiteral("could not be computed")), qPrintable(figureTitle(kind)));
     QVERIFY(allFinite(plot));
@@ -240,7 +240,7 @@ void FiguresTest::failedControllerIsExplainedInThePlot() {
 void FiguresTest::noStudyGivesAMessage() {
   QCustomPlot plot;
   FigureData empty;
-  for (FigureKind kind : kAllFigures) {
+  for (FigureKind kind : kPlotGridFigures) {
     buildFigure(kind, plot, empty);
     QCOMPARE(plot.graphCount(), 0);
     QVERIFY(hasText(plot, QStringLiteral("No design")));
@@ -435,7 +435,7 @@ void FiguresTest::reusedLayoutBuildsWhatAFreshPlotBuilds() {
 void FiguresTest::compactLegendsNameTheCurvesAndFitThePlot() {
   FigureData compact = data_;
   compact.compact = true;
-  for (FigureKind kind : kAllFigures) {
+  for (FigureKind kind : kPlotGridFigures) {
     QCustomPlot full;
     buildFigure(kind, full, data_);
     QCustomPlot small;

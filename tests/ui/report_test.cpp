@@ -128,10 +128,10 @@ void ReportTest::goldenMetricsOfThePaperDesign() {
   const StudyResult study = *runStudy(source_.design);
 
   const QJsonObject plant = golden[QStringLiteral("plant")].toObject();
-  const double fn = radPerSecToHz(study.design.plant.naturalFrequency());
+  const double fn = radPerSecToHz(study.design.plant.model.naturalFrequency());
   QVERIFY(std::abs(fn / plant[QStringLiteral("resonance_hz")].toDouble() - 1.0) <
           plant[QStringLiteral("resonance_rel_tol")].toDouble());
-  QVERIFY(std::abs(study.design.plant.dampingRatio() - plant[QStringLiteral("damping_ratio")].toDouble()) <
+  QVERIFY(std::abs(study.design.plant.model.dampingRatio() - plant[QStringLiteral("damping_ratio")].toDouble()) <
           plant[QStringLiteral("damping_ratio_abs_tol")].toDouble());
 
   const QJsonObject controllers = golden[QStringLiteral("controllers")].toObject();
@@ -223,6 +223,7 @@ void ReportTest::folderReportHasOnePngPerFigure() {
   const ReportResult r = writeReport(source_, fsPath(folder), {});
   const std::set<QString> expected = {QStringLiteral("open_loop_bode.png"),
                                       QStringLiteral("sensitivity.png"),
+                                      QStringLiteral("stage.png"),
                                       QStringLiteral("tracking.png"),
                                       QStringLiteral("noise.png"),
                                       QStringLiteral("reset_element_df.png"),

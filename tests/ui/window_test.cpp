@@ -299,12 +299,12 @@ void WindowTest::saveOpenRoundTrip() {
   QVERIFY(w.openFile(path));
   QCOMPARE(serializeDesign(w.document()->design()), saved);
   QCOMPARE(w.document()->design().find("reset_a")->alpha, 0.85);
-  QCOMPARE(w.document()->design().plant.mass, 2.5);
+  QCOMPARE(w.document()->design().plant.model.mass, 2.5);
   QVERIFY(!w.document()->isModified());
   QCOMPARE(w.document()->undoStack()->count(), 0);
   QVERIFY(waitUpToDate(w));
   QCOMPARE(w.parameterPanel()->alphaControl()->value(), 0.85);
-  QCOMPARE(w.currentResult()->study->design.plant.mass, 2.5);
+  QCOMPARE(w.currentResult()->study->design.plant.model.mass, 2.5);
 }
 
 void WindowTest::malformedFileIsReportedAndChangesNothing() {
@@ -367,7 +367,7 @@ void WindowTest::unreachablePhaseMarginShowsAMessage() {
   QVERIFY(!w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a").has_value());
   QVERIFY(w.problemsText().contains(QString::fromStdString(*a->error)));
   // No curve of A anywhere, and no NaN in any curve.
-  for (FigureKind kind : kAllFigures) {
+  for (FigureKind kind : kPlotGridFigures) {
     const Curves curves = curvesOf(plotOf(w, kind));
     for (const auto& [name, points] : curves) {
       QVERIFY2(!name.startsWith(QStringLiteral("Reset PID A")) || points.empty(), qPrintable(name));
@@ -478,7 +478,7 @@ void WindowTest::burstOfEditsEndsWithTheLastEdit() {
   expectedData.study = reference.get();
   expectedData.identified = identifiedPoints(*reference);
   expectedData.compact = true;
-  for (FigureKind kind : kAllFigures) {
+  for (FigureKind kind : kPlotGridFigures) {
     QCustomPlot expected;
     expected.resize(plotOf(w, kind).size());
     buildFigure(kind, expected, expectedData);

@@ -15,6 +15,7 @@ QString figureTitle(FigureKind kind) {
     case FigureKind::Tracking: return QStringLiteral("Tracking error on the triangular reference");
     case FigureKind::Noise: return QStringLiteral("Steady-state error under measurement noise");
     case FigureKind::ResetElementDf: return QStringLiteral("Reset lead versus linear lead");
+    case FigureKind::Stage: return QStringLiteral("The stage P(jω)");
   }
   return {};
 }
@@ -26,6 +27,7 @@ QString figureFileStem(FigureKind kind) {
     case FigureKind::Tracking: return QStringLiteral("tracking");
     case FigureKind::Noise: return QStringLiteral("noise");
     case FigureKind::ResetElementDf: return QStringLiteral("reset_element_df");
+    case FigureKind::Stage: return QStringLiteral("stage");
   }
   return {};
 }
@@ -55,6 +57,7 @@ void buildFigure(FigureKind kind, QCustomPlot& plot, const FigureData& data) {
     case FigureKind::Tracking: buildTracking(plot, data); return;
     case FigureKind::Noise: buildNoise(plot, data); return;
     case FigureKind::ResetElementDf: buildResetElementDf(plot, data); return;
+    case FigureKind::Stage: buildStage(plot, data); return;
   }
 }
 

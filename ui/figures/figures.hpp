@@ -20,11 +20,13 @@ enum class FigureKind {
   Tracking,        ///< tracking error vs time, reference on a second axis
   Noise,           ///< steady-state error under measurement noise
   ResetElementDf,  ///< the reset element's DF vs its linear counterpart (paper Fig. 6)
+  Stage,           ///< the stage: model, or measured points with the fitted model (DESIGN §3.12)
 };
 
-/// All figure kinds in display order.
-inline constexpr FigureKind kAllFigures[] = {FigureKind::OpenLoopBode, FigureKind::Sensitivity, FigureKind::Tracking,
-                                            FigureKind::Noise, FigureKind::ResetElementDf};
+/// The figures of the window's plot grid and the report's figure section, in display order (the
+/// stage has a tab and a report section of its own).
+inline constexpr FigureKind kPlotGridFigures[] = {FigureKind::OpenLoopBode, FigureKind::Sensitivity, FigureKind::Tracking,
+                                                 FigureKind::Noise, FigureKind::ResetElementDf};
 
 QString figureTitle(FigureKind kind);  ///< e.g. "Open-loop describing function"
 QString figureFileStem(FigureKind kind);  ///< e.g. "open_loop_bode" (for exported file names)
@@ -40,5 +42,9 @@ void buildSensitivity(QCustomPlot& plot, const FigureData& data);
 void buildTracking(QCustomPlot& plot, const FigureData& data);
 void buildNoise(QCustomPlot& plot, const FigureData& data);
 void buildResetElementDf(QCustomPlot& plot, const FigureData& data);
+void buildStage(QCustomPlot& plot, const FigureData& data);
+
+/// "m = 1.759 kg, c = 24.52 N·s/m, k = 2.137·10⁵ N/m" for legends and captions.
+QString stageModelLabel(const MassSpringDamper& model);
 
 }  // namespace resetlab::ui

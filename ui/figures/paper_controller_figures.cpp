@@ -2,6 +2,7 @@
 // The paper's Figs. 7a/b (Reset PID A and B against the PID, from the describing function) and
 // Fig. 8b (the stage).
 #include <cmath>
+#include <filesystem>
 
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
@@ -13,6 +14,7 @@
 #include "figures/plot_style.hpp"
 #include "resetlab/controller_responses.hpp"
 #include "resetlab/loop_metrics.hpp"
+#include "resetlab/stage_description.hpp"
 #include "resetlab/tuning.hpp"
 
 namespace resetlab::ui::paper {
@@ -116,8 +118,8 @@ PaperFigure fig7b(const FigureData& data) {
   if (!pid || !a || !a->resetPid)
     return notAvailable(f, QStringLiteral("the design needs computed controllers \"pid\" and \"reset_a\""));
   const Design& design = data.study->design;
-  const TransferFunction& plant = data.study->plant;
-  const MetricProbes probes = probesOf(design);
+  const PlantResponse& plant = data.study->plant;
+  const MetricProbes probes = probesOf(design, plant);
   // The paper's theoretical rule: Reset PID A with Kp raised to the PID's gain at the HF probe.
   const ResetPidParameters pTheory = matchHighFrequencyGain(*a->resetPid, pid->controller, probes.highFrequency);
   const Controller theory = makeResetPid(pTheory);
@@ -189,30 +191,66 @@ PaperFigure fig8b(const FigureData& data) {
   PaperFigure f;
   f.id = QStringLiteral("Fig. 8b");
   f.fileStem = QStringLiteral("paper_fig08b_stage");
+  const StudyResult& study = *data.study;
+  const PlantSpec& spec = study.design.plant;
+  const QString paperClaim = QStringLiteral("The measured FRF of the Lorentz stage behaves as a second-order mass-spring-damper.");
+  if (spec.kind == PlantKind::MeasuredFrf) {
+    // The design's own measurement in place of the paper's: its points and the model fitted to them.
+    f.title = QStringLiteral("Frequency response of the stage: the design's measured FRF and the fitted model");
+    const QString file = QString::fromStdString(std::filesystem::path(spec.frfFile).filename().string());
+    QString computedText;
+    if (study.fit) {
+      const MassSpringDamperFit& fit = *study.fit;
+      computedText = QStringLiteral("the paper's FRF is not available; on this design's measured FRF (%1) a mass-spring-damper "
+                                    "(%2, delay %3 ms) fits within %4 dB and %5° over %6–%7 Hz.")
+                         .arg(file, stageModelLabel(fit.model), displayFixed(fit.delay * 1e3, 3),
+                              displayFixed(fit.worstMagnitudeErrorDb, 2), displayFixed(fit.worstPhaseErrorDeg, 2),
+                              displayFixed(fit.fitBandLowHz, 0), displayFixed(fit.fitBandHighHz, 0));
+    } else {
+      computedText = QStringLiteral("the paper's FRF is not available; this design's measured FRF (%1) could not be fitted: %2")
+                         .arg(file, QString::fromStdString(study.stageError.value_or("")));
+    }
+    f.claims.push_back(claim(f.id, paperClaim, computedText, ClaimVerdict::NotAvailable));
+    f.caption = caption(QStringLiteral("the measured frequency response of the stage and the identified second-order "
+                                       "mass-spring-damper model."),
+                        QStringLiteral("drawn from this design's measured FRF, not the paper's: ") + computedText +
+                            QStringLiteral(" The frequency analysis uses the points; the time domain the fitted model."));
+    const FigureData shown = data;
+    f.build = [shown](QCustomPlot& plot) { buildStage(plot, shown); };
+    return f;
+  }
   f.title = QStringLiteral("Frequency response of the stage model (fitted stand-in)");
-  const MassSpringDamper& m = data.study->design.plant;
+  const MassSpringDamper& m = spec.model;
   const double fn = radPerSecToHz(m.naturalFrequency());
   const double zeta = m.dampingRatio();
-  const TransferFunction p = data.study->plant;
-  const double stop = responseStopHz(data.study->design);
+  const PlantResponse p = study.plant;
+  const double stop = responseStopHz(study.design);
   const std::vector<double> hz = logspace(responseStartHz(), stop, 800);
   std::vector<BodeCurve> curves{{bodeData([&](double w) { return p.at(w); }, hz), curvePen(QColor(45, 45, 45)),
-                                 QStringLiteral("model 1/(m s² + c s + k)"), true}};
+                                 spec.delay > 0.0 ? QStringLiteral("model e^(−sτ)/(m s² + c s + k)")
+                                                  : QStringLiteral("model 1/(m s² + c s + k)"),
+                                 true}};
   const double peakDb = toDb(std::abs(p.at(m.naturalFrequency())));
-  f.claims.push_back(claim(f.id, QStringLiteral("The measured FRF of the Lorentz stage behaves as a second-order mass-spring-damper."),
-                           QStringLiteral("the measured FRF is not available; ResetLab uses a fitted stand-in (m = %1 kg, c = %2 N·s/m, "
-                                          "k = %3 N/m: resonance %4 Hz, ζ = %5) chosen so that the paper's tuning rules return "
-                                          "its gains.")
-                               .arg(displayFixed(m.mass, 3), displayFixed(m.damping, 2), displayScientific(m.stiffness, 4),
-                                    displayFixed(fn, 1), displayFixed(zeta, 3)),
+  const bool standIn = isDefaultStage(spec);
+  f.claims.push_back(claim(f.id, paperClaim,
+                           QStringLiteral("the measured FRF is not available; ResetLab uses %1 (m = %2 kg, c = %3 N·s/m, "
+                                          "k = %4 N/m: resonance %5 Hz, ζ = %6)%7.")
+                               .arg(standIn ? QStringLiteral("a fitted stand-in") : QStringLiteral("the design's model"),
+                                    displayFixed(m.mass, 3), displayFixed(m.damping, 2), displayScientific(m.stiffness, 4),
+                                    displayFixed(fn, 1), displayFixed(zeta, 3),
+                                    standIn ? QStringLiteral(" chosen so that the paper's tuning rules return its gains")
+                                            : QString()),
                            ClaimVerdict::NotAvailable));
   f.caption = caption(QStringLiteral("the measured frequency response of the stage and the identified second-order "
                                      "mass-spring-damper model."),
                       QStringLiteral("the paper's measured FRF and model parameters are not available, so only the model is "
-                                     "shown: a fitted stand-in with m = %1 kg, c = %2 N·s/m, k = %3 N/m (resonance %4 Hz, "
-                                     "ζ = %5, peak %6 dB), chosen so that the paper's tuning rules return its Kp values.")
+                                     "shown: %7 with m = %1 kg, c = %2 N·s/m, k = %3 N/m (resonance %4 Hz, "
+                                     "ζ = %5, peak %6 dB)%8.")
                           .arg(displayFixed(m.mass, 3), displayFixed(m.damping, 2), displayScientific(m.stiffness, 4),
-                               displayFixed(fn, 1), displayFixed(zeta, 3), displayFixed(peakDb, 1)));
+                               displayFixed(fn, 1), displayFixed(zeta, 3), displayFixed(peakDb, 1),
+                               standIn ? QStringLiteral("a fitted stand-in") : QStringLiteral("the design's model"),
+                               standIn ? QStringLiteral(", chosen so that the paper's tuning rules return its Kp values")
+                                       : QString()));
   f.build = [=](QCustomPlot& plot) {
     const std::vector<QCPAxisRect*> rects = resetPlot(plot, 2);
     drawBode(rects, curves, responseStartHz(), stop);
@@ -221,7 +259,9 @@ PaperFigure fig8b(const FigureData& data) {
     addPointMarker(rects[0], fn, peakDb, QColor(224, 82, 28),
                    QStringLiteral("resonance %1 Hz, ζ = %2").arg(displayFixed(fn, 1), displayFixed(zeta, 3)),
                    Qt::AlignLeft | Qt::AlignVCenter);
-    addNote(rects[0], 0.01, 0.97, QStringLiteral("fitted stand-in: the paper's measured FRF is not available"),
+    addNote(rects[0], 0.01, 0.97,
+            standIn ? QStringLiteral("fitted stand-in: the paper's measured FRF is not available")
+                    : QStringLiteral("the design's model: the paper's measured FRF is not available"),
             Qt::AlignLeft | Qt::AlignBottom, QColor(150, 30, 30));
     placeLegendBelow(plot, 1);
   };

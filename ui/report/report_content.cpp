@@ -11,6 +11,7 @@
 #include "figures/figures.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
+#include "resetlab/stage_description.hpp"
 
 namespace resetlab::ui {
 
@@ -41,6 +42,18 @@ QString failures(const StudyResult& study) {
     else if (c.timeDomainError) parts << esc(*c.timeDomainError) + QStringLiteral(".");
   }
   return parts.isEmpty() ? QString() : QStringLiteral(" ") + parts.join(QLatin1Char(' '));
+}
+
+// Where the time-domain results come from, when it is not the stage the frequency analysis uses.
+QString simulatedOn(const StudyResult& study) {
+  QString text;
+  if (study.design.plant.kind == PlantKind::MeasuredFrf && study.simulated)
+    text += QStringLiteral(" Simulated on the fitted model of the measured FRF (%1, delay %2 ms), not on the data.")
+                .arg(stageModelLabel(study.simulated->model), displayFixed(study.simulated->delay * 1e3, 3));
+  if (study.simulated && study.simulated->delay > 0.0)
+    text += QStringLiteral(" The loop's delay is %1.")
+                .arg(esc(describeDelayRealisation(study.simulated->delay, study.design.samplingHz)));
+  return text;
 }
 
 QString figureCaption(FigureKind kind, const ReportData& data) {
@@ -81,7 +94,7 @@ QString figureCaption(FigureKind kind, const ReportData& data) {
                  .arg(displayFixed(study.design.samplingHz / 1e3, 0), displayFixed(is.amplitude * 1e9, 0),
                       QString::number(is.points), displayFixed(is.startHz, 0), displayFixed(is.stopHz, 0),
                       items.join(QStringLiteral("; "))) +
-             failures(study);
+             simulatedOn(study) + failures(study);
     }
     case FigureKind::Tracking: {
       for (const ControllerResult& c : study.controllers) {
@@ -93,7 +106,7 @@ QString figureCaption(FigureKind kind, const ReportData& data) {
                             "built from fourth-order point-to-point moves, with %1 feedforward. RMS and max from the end of the "
                             "first move to the end of the last (dotted lines); the rest after it is in neither. %2.")
                  .arg(QString::fromLatin1(toString(study.design.scenario.feedforward.kind)), items.join(QStringLiteral("; "))) +
-             failures(study);
+             simulatedOn(study) + failures(study);
     }
     case FigureKind::Noise: {
       for (const ControllerResult& c : study.controllers) {
@@ -106,7 +119,7 @@ QString figureCaption(FigureKind kind, const ReportData& data) {
                             "over the last %4 s (shaded). %5.")
                  .arg(displayFixed(n.amplitude * 1e9, 0), QString::number(n.seed), displayFixed(n.duration, 2),
                       displayFixed(n.window, 2), items.join(QStringLiteral("; "))) +
-             failures(study);
+             simulatedOn(study) + failures(study);
     }
     case FigureKind::ResetElementDf: {
       for (const ControllerResult& c : study.controllers) {
@@ -133,6 +146,7 @@ QString figureCaption(FigureKind kind, const ReportData& data) {
                  .arg(items.join(QStringLiteral("; "))) +
              failures(study);
     }
+    case FigureKind::Stage: return {};  // the stage section has its own caption
   }
   return {};
 }
@@ -147,7 +161,7 @@ void figures(std::vector<ReportBlock>& out, const ReportData& data, int& figureN
   out.push_back(html::paragraph(QStringLiteral("<p>The figures of the ResetLab window, drawn by the same code. Colours: PID dark "
                                                "grey, Reset PID A blue, Reset PID B red-orange.</p>")));
   const FigureData* fd = &data.figures;
-  for (FigureKind kind : kAllFigures) {
+  for (FigureKind kind : kPlotGridFigures) {
     ReportBlock b;
     b.kind = ReportBlock::Kind::Figure;
     b.aspect = kind == FigureKind::Tracking ? 0.52 : (kind == FigureKind::Noise ? 0.55 : 0.6);
@@ -199,7 +213,10 @@ void paper(std::vector<ReportBlock>& out, const ReportData& data, const std::vec
       "and β here).</p>")
                .arg(isDefaultStage(data.study->design.plant)
                         ? QStringLiteral("the fitted stand-in stage (the paper gives no plant numbers)")
-                        : QStringLiteral("the design's stage model"));
+                        : data.study->design.plant.kind == PlantKind::MeasuredFrf
+                              ? QStringLiteral("the model fitted to the design's measured FRF (the frequency analysis uses "
+                                               "the data)")
+                              : QStringLiteral("the design's stage model"));
   out.push_back(html::paragraph(intro));
   for (const PaperFigure& f : figures) {
     ReportBlock b;
@@ -272,6 +289,7 @@ std::vector<ReportBlock> reportBlocks(const ReportData& data, const std::vector<
   std::vector<ReportBlock> out;
   int figureNumber = 1;
   sections::summary(out, data);
+  sections::stage(out, data, figureNumber);
   sections::figures(out, data, figureNumber);
   sections::harmonics(out, data, figureNumber);
   sections::landscapes(out, data, figureNumber);

@@ -10,6 +10,8 @@ namespace resetlab::ui::sections {
 
 /// Title, provenance, the plant, the parameter and metrics tables, the stability verdicts.
 void summary(std::vector<ReportBlock>& out, const ReportData& data);
+/// The stage: model or measured FRF, the fitted model of the time domain, the delay, its figure.
+void stage(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
 /// Every window figure (FigureKind) with a caption of computed numbers.
 void figures(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
 /// Where the describing function holds: for each reset controller its pseudo-sensitivity, the

@@ -8,6 +8,7 @@
 #include "report/report_data.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
+#include "resetlab/stage_description.hpp"
 
 namespace resetlab::ui::sections {
 
@@ -45,12 +46,17 @@ QString poles(const std::vector<std::complex<double>>& p) {
 
 QString provenance(const ReportData& data) {
   const Design& d = data.study->design;
-  const MassSpringDamper& m = d.plant;
+  const MassSpringDamper& m = d.plant.model;
   QString plant = QStringLiteral("mass-spring-damper 1/(m s² + c s + k): m = %1 kg, c = %2 N·s/m, k = %3 N/m (resonance %4 Hz, "
                                  "ζ = %5)")
                       .arg(displayFixed(m.mass, 3), displayFixed(m.damping, 2), displayScientific(m.stiffness, 4),
                            displayFixed(radPerSecToHz(m.naturalFrequency()), 1), displayFixed(m.dampingRatio(), 3));
-  if (isDefaultStage(m))
+  if (d.plant.delay > 0.0) plant += QStringLiteral(" with a delay of %1 ms").arg(displayFixed(d.plant.delay * 1e3, 3));
+  if (d.plant.kind == PlantKind::MeasuredFrf) {
+    QStringList lines;
+    for (const std::string& line : describeStage(*data.study)) lines << esc(line);
+    plant = lines.join(QStringLiteral("<br/>")) + QStringLiteral("<br/>A user-supplied measurement (see the stage section).");
+  } else if (isDefaultStage(d.plant))
     plant += QStringLiteral("<br/><b>A fitted stand-in:</b> the paper names a second-order mass-spring-damper but gives no "
                             "numbers; these were chosen so that the paper's tuning rules return its gains. Results about the "
                             "stage are about this model, not the paper's hardware.");

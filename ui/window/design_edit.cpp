@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "window/design_edit.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -36,6 +37,7 @@ const char* parameterName(Parameter p) {
     case Parameter::Mass: return "stage mass";
     case Parameter::Damping: return "stage damping";
     case Parameter::Stiffness: return "stage stiffness";
+    case Parameter::DelayMs: return "stage delay";
     case Parameter::SettleTime: return "settle time";
   }
   return "parameter";
@@ -44,14 +46,16 @@ const char* parameterName(Parameter p) {
 }  // namespace
 
 bool isDesignParameter(Parameter p) {
-  return p == Parameter::Mass || p == Parameter::Damping || p == Parameter::Stiffness || p == Parameter::SettleTime;
+  return p == Parameter::Mass || p == Parameter::Damping || p == Parameter::Stiffness || p == Parameter::DelayMs ||
+         p == Parameter::SettleTime;
 }
 
 double parameterValue(const Design& design, const ParameterKey& key) {
   switch (key.parameter) {
-    case Parameter::Mass: return design.plant.mass;
-    case Parameter::Damping: return design.plant.damping;
-    case Parameter::Stiffness: return design.plant.stiffness;
+    case Parameter::Mass: return design.plant.model.mass;
+    case Parameter::Damping: return design.plant.model.damping;
+    case Parameter::Stiffness: return design.plant.model.stiffness;
+    case Parameter::DelayMs: return design.plant.delay * 1e3;
     case Parameter::SettleTime: return design.scenario.trajectory.settle;
     default: break;
   }
@@ -72,9 +76,10 @@ double parameterValue(const Design& design, const ParameterKey& key) {
 
 void applyEdit(Design& design, const ParameterKey& key, double value, double solvedGamma) {
   switch (key.parameter) {
-    case Parameter::Mass: design.plant.mass = value; return;
-    case Parameter::Damping: design.plant.damping = value; return;
-    case Parameter::Stiffness: design.plant.stiffness = value; return;
+    case Parameter::Mass: design.plant.model.mass = value; return;
+    case Parameter::Damping: design.plant.model.damping = value; return;
+    case Parameter::Stiffness: design.plant.model.stiffness = value; return;
+    case Parameter::DelayMs: design.plant.delay = value * 1e-3; return;
     case Parameter::SettleTime: design.scenario.trajectory.settle = value; return;
     default: break;
   }
@@ -125,6 +130,34 @@ int mergeId(const Design& design, const ParameterKey& key) {
     for (std::size_t i = 0; i < design.controllers.size(); ++i)
       if (design.controllers[i].name == key.controller) index = static_cast<int>(i) + 1;
   return 1 + static_cast<int>(key.parameter) * 1000 + index;
+}
+
+Design withMeasuredStage(const Design& design, std::shared_ptr<const MeasuredFrf> frf, const std::string& file) {
+  if (!frf) throw InputError("no measured FRF to use as the stage");
+  Design out = design;
+  out.plant.kind = PlantKind::MeasuredFrf;
+  out.plant.frf = std::move(frf);
+  out.plant.frfFile = file;
+  out.plant.delay = 0.0;
+  out.plant.fitDelay = true;
+  return out;
+}
+
+Design withStageOn(const Design& design, bool measured, const MassSpringDamperFit* fit) {
+  const PlantSpec& plant = design.plant;
+  if (!plant.frf) throw InputError("the design has no measured FRF to switch to; import one first");
+  if ((plant.kind == PlantKind::MeasuredFrf) == measured) return design;
+  if (!fit) throw InputError("switching the stage needs the fit of its measured FRF");
+  Design out = design;
+  if (measured) {
+    out.plant.kind = PlantKind::MeasuredFrf;
+    out.plant.delay = std::max(0.0, plant.delay - fit->delay);
+  } else {
+    out.plant.kind = PlantKind::MassSpringDamper;
+    out.plant.model = fit->model;
+    out.plant.delay = plant.delay + fit->delay;
+  }
+  return out;
 }
 
 }  // namespace resetlab::ui

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "resetlab/design.hpp"
+#include "resetlab/frf_fit.hpp"
 
 namespace resetlab::ui {
 
@@ -25,6 +26,7 @@ enum class Parameter {
   Mass,             ///< stage m, kg
   Damping,          ///< stage c, N·s/m
   Stiffness,        ///< stage k, N/m
+  DelayMs,          ///< stage delay τ, ms (the design file's delay_s × 1000)
   SettleTime,       ///< scenario: rest after the last move of the tracking reference, s
 };
 
@@ -37,7 +39,7 @@ struct ParameterKey {
 };
 
 /// True for the parameters of the whole design rather than of one controller: the stage (Mass,
-/// Damping, Stiffness) and the scenario (SettleTime).
+/// Damping, Stiffness, DelayMs) and the scenario (SettleTime).
 bool isDesignParameter(Parameter p);
 
 /// The current value of a parameter in `design` (γ "auto" reads as NaN for Gamma, and as 1/0 for
@@ -54,5 +56,16 @@ std::string editDescription(const Design& design, const ParameterKey& key);
 
 /// A stable id for merging consecutive edits of the same control (≥ 1).
 int mergeId(const Design& design, const ParameterKey& key);
+
+/// The design with the measured FRF read from `file` as its stage: the frequency analysis on the
+/// data, the time domain on a fitted model; no extra delay, the data's own fitted.
+Design withMeasuredStage(const Design& design, std::shared_ptr<const MeasuredFrf> frf, const std::string& file);
+
+/// The design analysed on its model (`measured` false) or on its measured FRF (true), keeping the
+/// data either way so that the user can switch back. To the model: the mass-spring-damper fitted
+/// to the data (`fit`, required) with its delay added to the design's. To the data: the delay the
+/// data's fit does not explain stays (design delay − the fit's delay, ≥ 0). Throws InputError if
+/// the design has no data, or no fit is given when one is needed.
+Design withStageOn(const Design& design, bool measured, const MassSpringDamperFit* fit);
 
 }  // namespace resetlab::ui

@@ -29,6 +29,14 @@ void Document::edit(const ParameterKey& key, double value, double solvedGamma) {
   pushing_ = false;
 }
 
+void Document::replace(const Design& after, const QString& text) {
+  ++editSerial_;
+  ++mergeEpoch_;
+  pushing_ = true;
+  undoStack_.push(new DesignEditCommand(this, design_, after, text, -1, mergeEpoch_));  // id −1: never merges
+  pushing_ = false;
+}
+
 void Document::apply(const Design& design) {
   if (!pushing_) ++editSerial_;  // undo or redo
   design_ = design;

@@ -34,6 +34,9 @@ public:
   /// step until endEditGroup() (slider released, spin box done). `solvedGamma` is the γ the last
   /// study found, used when automatic γ is switched off.
   void edit(const ParameterKey& key, double value, double solvedGamma = 0.0);
+  /// Replaces the design by `after` as one undo step named `text` (an import, a switch of the
+  /// stage): undo restores the design before it exactly.
+  void replace(const Design& after, const QString& text);
   /// Ends the current merge group: the next edit starts a new undo step.
   void endEditGroup() { ++mergeEpoch_; }
 

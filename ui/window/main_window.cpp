@@ -23,6 +23,7 @@
 #include "window/parameter_panel.hpp"
 #include "window/plot_pane.hpp"
 #include "window/plot_view.hpp"
+#include "window/plot_view.hpp"
 #include "window/recompute_engine.hpp"
 
 namespace resetlab::ui {
@@ -39,6 +40,7 @@ MainWindow::MainWindow(QWidget* parent)
       panel_(new ParameterPanel),
       plots_(new PlotPane),
       landscape_(new LandscapePane),
+      stageView_(new PlotView(FigureKind::Stage)),
       tabs_(new QTabWidget(this)),
       metrics_(new MetricsModel(this)),
       status_(new StatusText(this)),
@@ -52,8 +54,11 @@ MainWindow::MainWindow(QWidget* parent)
   };
 
   tabs_->addTab(plots_, tr("Plots"));
+  tabs_->addTab(stageView_, tr("Stage"));
+  tabs_->setTabToolTip(1, tr("The stage the design is analysed on: the model, or the measured FRF's points with the "
+                             "mass-spring-damper fitted to them for the time domain, and the band the fit weighs."));
   tabs_->addTab(landscape_, tr("Design landscape"));
-  tabs_->setTabToolTip(1, tr("Phase margin or RMS tracking error of a Reset PID over (γ, α), as a 3-D surface."));
+  tabs_->setTabToolTip(2, tr("Phase margin or RMS tracking error of a Reset PID over (γ, α), as a 3-D surface."));
   setCentralWidget(tabs_);
 
   auto* scroll = new QScrollArea;
@@ -110,7 +115,15 @@ MainWindow::MainWindow(QWidget* parent)
     landscapeRequestedFor_ = 0;
     requestLandscapeIfVisible();
   });
-  connect(tabs_, &QTabWidget::currentChanged, this, [this] { requestLandscapeIfVisible(); });
+  connect(tabs_, &QTabWidget::currentChanged, this, [this] {
+    requestLandscapeIfVisible();
+    showStageIfVisible();
+  });
+  connect(panel_, &ParameterPanel::stageBasisChosen, this, [this](bool measured) {
+    if (!useMeasuredStage(measured)) panel_->setDesign(document_->design());  // back to what the design says
+  });
+  connect(panel_, &ParameterPanel::importFrfRequested, this, &MainWindow::importFrf);
+  stageView_->setErrorReporter([this](const QString& text) { reportError(tr("Export failed"), text); });
 
   const QRect screenArea = screen() ? screen()->availableGeometry() : QRect(0, 0, 1600, 1000);
   resize(std::min(1600, screenArea.width()), std::min(1000, screenArea.height()));
@@ -227,8 +240,14 @@ void MainWindow::onFastResult(const std::shared_ptr<const LiveResult>& result) {
     metrics_->clear();
     problems << message;
     landscape_->setLandscape(nullptr, nullptr, tr("This design cannot be computed."));
+    stageView_->showMessage(tr("This design cannot be computed:\n%1").arg(message));
+    stageShownFor_ = nullptr;
   } else {
     plots_->showData(&figures_);
+    stageShownFor_ = nullptr;
+    showStageIfVisible();
+    panel_->setStageResult(*result->study);
+    if (result->study->stageError) problems << QString::fromStdString(*result->study->stageError);
     metrics_->setStudy(*result->study, newStep);
     std::map<std::string, double> gammas;
     for (const ControllerResult& c : result->study->controllers) {
@@ -268,7 +287,18 @@ void MainWindow::onShownChanged() {
   if (shown.empty()) shown.push_back(kNoController);
   metrics_->setShown(shown);
   figures_.shown = shown;
-  if (!current_->error) plots_->showData(&figures_);
+  if (!current_->error) {
+    plots_->showData(&figures_);
+    stageShownFor_ = nullptr;
+    showStageIfVisible();
+  }
+}
+
+void MainWindow::showStageIfVisible() {
+  if (tabs_->currentWidget() != stageView_ || !current_ || current_->error) return;
+  if (stageShownFor_ == current_->study.get()) return;
+  stageShownFor_ = current_->study.get();
+  stageView_->showData(figures_);
 }
 
 void MainWindow::requestLandscapeIfVisible() {

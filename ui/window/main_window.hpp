@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file main_window.hpp
-/// The design window: parameter panel (left dock), figures with the metrics table next to them
-/// and the design landscape (centre tabs). Edits go through the Document's undo stack; every change schedules a recompute
+/// The design window: parameter panel (left dock), figures with the metrics table next to them,
+/// the stage and the design landscape (centre tabs). Edits go through the Document's undo stack; every change schedules a recompute
 /// on the RecomputeEngine, whose results replace what is shown only if they answer the latest
 /// request. File handling (New, Open, Save, Save As, recent files, autosave, close prompt) is in
 /// main_window_file.cpp.
@@ -29,6 +29,7 @@ class LandscapePane;
 class MetricsModel;
 class ParameterPanel;
 class PlotPane;
+class PlotView;
 class StatusText;
 class RecentFiles;
 class RecomputeEngine;
@@ -44,6 +45,9 @@ public:
   ParameterPanel* parameterPanel() const { return panel_; }
   PlotPane* plotPane() const { return plots_; }
   LandscapePane* landscapePane() const { return landscape_; }
+  /// The Stage tab's figure (model, or measured points with the fitted model).
+  PlotView* stageView() const { return stageView_; }
+  QTabWidget* tabs() const { return tabs_; }
   MetricsModel* metricsModel() const { return metrics_; }
   RecomputeEngine* engine() const { return engine_; }
   Autosave* autosave() const { return autosave_; }
@@ -76,6 +80,12 @@ public:
   bool saveFile(const QString& path);
   /// Writes the report of the current design (ui/report) to `path`; reports a failure.
   bool exportReportTo(const QString& path);
+  /// Reads a measured FRF (CSV) and makes it the design's stage, as one undo step; on failure
+  /// reports the reader's message (file, line, what was expected) and keeps the design.
+  bool importFrfFile(const QString& path);
+  /// Analyses the design on its measured FRF (true) or on its model (false, taking the fit), as
+  /// one undo step; reports why not when the design has no data or no fit.
+  bool useMeasuredStage(bool measured);
   /// Restores the window geometry and dock layout saved by the last clean exit.
   void restoreLayout();
   /// Restores an autosaved design (marked unsaved, belonging to `sourcePath`).
@@ -87,6 +97,7 @@ public Q_SLOTS:
   bool save();
   bool saveAs();
   void exportReport();
+  void importFrf();
 
 Q_SIGNALS:
   /// A fast result was put on screen.
@@ -106,6 +117,8 @@ private:
   void onIdentificationPoint(quint64 generation, const QString& controller, const IdentificationPoint& point);
   void onShownChanged();
   void requestLandscapeIfVisible();
+  /// Redraws the Stage tab if it is visible (it is drawn when shown, not on every edit).
+  void showStageIfVisible();
   void updateTitle();
   bool maybeSave();
   void reportError(const QString& title, const QString& text);
@@ -115,7 +128,9 @@ private:
   ParameterPanel* panel_;
   PlotPane* plots_;
   LandscapePane* landscape_;
+  PlotView* stageView_;
   QTabWidget* tabs_;
+  const StudyResult* stageShownFor_ = nullptr;  // the study the Stage tab last drew
   MetricsModel* metrics_;
   QTableView* metricsView_ = nullptr;
   QLabel* problems_ = nullptr;

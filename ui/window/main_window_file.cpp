@@ -16,8 +16,11 @@
 
 #include "report/report.hpp"
 #include "resetlab/design_io.hpp"
+#include "resetlab/measured_frf.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
+#include "window/parameter_panel.hpp"
+#include "window/plot_view.hpp"
 #include "window/main_window.hpp"
 #include "window/plot_pane.hpp"
 #include "window/recent_files.hpp"
@@ -41,6 +44,10 @@ void MainWindow::buildMenus() {
   });
   file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
   file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+  file->addSeparator();
+  file->addAction(tr("&Import measured FRF…"), this, &MainWindow::importFrf)
+      ->setStatusTip(tr("Analyse the design on a measured stage FRF (CSV hz,re,im or hz,mag_db,phase_deg); the time "
+                        "domain simulates a mass-spring-damper fitted to it."));
   file->addSeparator();
   file->addAction(tr("Export &report…"), this, &MainWindow::exportReport)
       ->setStatusTip(tr("Write the report of the current design (every figure, the metrics, stability and the "
@@ -97,6 +104,46 @@ bool MainWindow::openFile(const QString& path) {
   }
   recent_->add(path);
   updateTitle();
+  return true;
+}
+
+void MainWindow::importFrf() {
+  const QString start = document_->filePath().isEmpty() ? QString() : QFileInfo(document_->filePath()).absolutePath();
+  const QString path = QFileDialog::getOpenFileName(this, tr("Import measured FRF"), start,
+                                                    tr("Frequency responses (*.csv *.txt);;All files (*)"));
+  if (!path.isEmpty()) importFrfFile(path);
+}
+
+bool MainWindow::importFrfFile(const QString& path) {
+  std::shared_ptr<const MeasuredFrf> frf;
+  const std::string file = QFileInfo(path).absoluteFilePath().toStdString();
+  try {
+    frf = std::make_shared<const MeasuredFrf>(loadFrfCsv(file));
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot import FRF"), tr("%1 was not imported; the design is unchanged.\n\n%2")
+                                             .arg(QFileInfo(path).fileName(), QString::fromStdString(e.what())));
+    return false;
+  }
+  document_->replace(withMeasuredStage(document_->design(), std::move(frf), file),
+                     tr("Import measured FRF %1").arg(QFileInfo(path).fileName()));
+  tabs_->setCurrentWidget(stageView_);
+  return true;
+}
+
+bool MainWindow::useMeasuredStage(bool measured) {
+  const Design& design = document_->design();
+  if ((design.plant.kind == PlantKind::MeasuredFrf) == measured) return true;
+  const MassSpringDamperFit* fit = current_ && current_->study && current_->study->design.plant.frf == design.plant.frf &&
+                                           current_->study->fit
+                                       ? &*current_->study->fit
+                                       : nullptr;
+  try {
+    const Design after = withStageOn(design, measured, fit);
+    document_->replace(after, measured ? tr("Analyse on the measured FRF") : tr("Analyse on the fitted model"));
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot switch the stage"), QString::fromStdString(e.what()));
+    return false;
+  }
   return true;
 }
 

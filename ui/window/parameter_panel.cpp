@@ -4,12 +4,16 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QPushButton>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
+#include "resetlab/stage_description.hpp"
 #include "window/slider_spin.hpp"
 
 namespace resetlab::ui {
@@ -109,7 +113,7 @@ QWidget* ParameterPanel::buildStageGroup() {
   auto* outer = new QVBoxLayout(frame);
   outer->setContentsMargins(0, 0, 0, 0);
   auto* toggle = new QToolButton(frame);
-  toggle->setText(tr("Stage P(s) = 1/(m s² + c s + k)"));
+  toggle->setText(tr("Stage P(s) = e^(−sτ)/(m s² + c s + k) or measured"));
   toggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   toggle->setArrowType(Qt::DownArrow);
   toggle->setCheckable(true);
@@ -123,6 +127,25 @@ QWidget* ParameterPanel::buildStageGroup() {
   stageNote_->setWordWrap(true);
   stageNote_->setStyleSheet(QStringLiteral("color: #555;"));
   layout->addWidget(stageNote_);
+  auto* basisRow = new QHBoxLayout;
+  basisRow->addWidget(new QLabel(tr("Analyse on"), body));
+  stageBasis_ = new QComboBox(body);
+  stageBasis_->addItem(tr("the model"));
+  stageBasis_->addItem(tr("the measured FRF"));
+  stageBasis_->setToolTip(tr("What tuning, loop metrics, stability and harmonics use: the mass-spring-damper model, "
+                             "or the measured FRF interpolated between its points (no extrapolation). The time domain "
+                             "always simulates a model: for data, the one fitted to them. Switching to the model "
+                             "takes the fitted values."));
+  basisRow->addWidget(stageBasis_, 1);
+  layout->addLayout(basisRow);
+  connect(stageBasis_, &QComboBox::currentIndexChanged, this, [this](int index) {
+    if (!updating_) Q_EMIT stageBasisChosen(index == 1);
+  });
+  auto* import = new QPushButton(tr("Import measured FRF…"), body);
+  import->setToolTip(tr("Read a measured stage FRF (CSV hz,re,im or hz,mag_db,phase_deg, as `resetlab frf` writes "
+                        "it) and analyse the design on it."));
+  connect(import, &QPushButton::clicked, this, &ParameterPanel::importFrfRequested);
+  layout->addWidget(import);
   designControls_[Parameter::Mass] = addControl(layout, tr("m"), 0.05, 50.0, true, 3, tr(" kg"), Parameter::Mass,
                                        tr("Moving mass m of the Lorentz-actuated stage (kg)."));
   designControls_[Parameter::Damping] = addControl(layout, tr("c"), 0.1, 5000.0, true, 2, tr(" N·s/m"), Parameter::Damping,
@@ -132,8 +155,17 @@ QWidget* ParameterPanel::buildStageGroup() {
                                             tr("Stiffness k of the flexure guiding the stage (N/m); the resonance "
                                                "is √(k/m)/2π. 0 is a free mass."));
   designControls_[Parameter::Stiffness]->setSpinRange(0.0, 1.0e7);
+  designControls_[Parameter::DelayMs] =
+      addControl(layout, tr("τ"), 0.0, 2.0, false, 3, tr(" ms"), Parameter::DelayMs,
+                 tr("Transport delay τ of the stage, P(s)·e^(−sτ): on a measured FRF it adds to the delay the data "
+                    "hold. The sampled loop realises it as whole samples plus a first-order fractional-delay "
+                    "interpolation."));
   stageSummary_ = new QLabel(body);
   layout->addWidget(stageSummary_);
+  stageFit_ = new QLabel(body);
+  stageFit_->setWordWrap(true);
+  stageFit_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(stageFit_);
   outer->addWidget(body);
   connect(toggle, &QToolButton::toggled, body, [toggle, body](bool open) {
     body->setVisible(open);
@@ -201,25 +233,72 @@ void ParameterPanel::setDesign(const Design& design) {
     const int i = controllerCombo_->findData(QString::fromStdString(c.name));
     if (i >= 0) controllerCombo_->setItemText(i, labelOf(c));
   }
-  designControls_[Parameter::Mass]->setValue(design.plant.mass);
-  designControls_[Parameter::Damping]->setValue(design.plant.damping);
-  designControls_[Parameter::Stiffness]->setValue(design.plant.stiffness);
+  const PlantSpec& stage = design.plant;
+  const bool measured = stage.kind == PlantKind::MeasuredFrf;
+  designControls_[Parameter::Mass]->setValue(stage.model.mass);
+  designControls_[Parameter::Damping]->setValue(stage.model.damping);
+  designControls_[Parameter::Stiffness]->setValue(stage.model.stiffness);
+  designControls_[Parameter::DelayMs]->setValue(stage.delay * 1e3);
   designControls_[Parameter::SettleTime]->setValue(design.scenario.trajectory.settle);
-  const MassSpringDamper& p = design.plant;
+  for (Parameter p : {Parameter::Mass, Parameter::Damping, Parameter::Stiffness}) {
+    designControls_[p]->setEnabled(!measured);
+    designControls_[p]->setToolTip(measured ? tr("The fitted model of the measured FRF (the time domain simulates it); "
+                                                 "analyse on the model to edit it.")
+                                            : QString());
+  }
+  stageBasis_->setCurrentIndex(measured ? 1 : 0);
+  stageBasis_->setEnabled(stage.frf != nullptr);
+  const MassSpringDamper& p = stage.model;
   const MassSpringDamper fitted = defaultStage();
-  const bool isDefault = isDefaultStage(p);
-  stageNote_->setText(isDefault ? tr("Default stage: a fitted stand-in. The paper gives no numbers; these are chosen "
-                                     "so that its tuning rules return its gains (Kp ≈ 9.24e5 for A, 1.74e6 for B).")
-                                : tr("Stage of this design (the fitted stand-in is m = %1 kg, c = %2 N·s/m, k = %3 N/m).")
-                                      .arg(fitted.mass)
-                                      .arg(fitted.damping)
-                                      .arg(fitted.stiffness));
-  if (p.mass > 0 && p.stiffness >= 0 && p.damping >= 0)
+  if (measured)
+    stageNote_->setText(tr("Measured FRF %1: %2 points, %3–%4 Hz.")
+                            .arg(QString::fromStdString(std::filesystem::path(stage.frfFile).filename().string()))
+                            .arg(stage.frf->omega.size())
+                            .arg(radPerSecToHz(stage.frf->omega.front()), 0, 'g', 4)
+                            .arg(radPerSecToHz(stage.frf->omega.back()), 0, 'g', 4));
+  else if (isDefaultStage(stage))
+    stageNote_->setText(tr("Default stage: a fitted stand-in. The paper gives no numbers; these are chosen "
+                           "so that its tuning rules return its gains (Kp ≈ 9.24e5 for A, 1.74e6 for B)."));
+  else
+    stageNote_->setText(tr("Stage model of this design (the fitted stand-in is m = %1 kg, c = %2 N·s/m, k = %3 N/m).")
+                            .arg(fitted.mass)
+                            .arg(fitted.damping)
+                            .arg(fitted.stiffness));
+  if (!measured && p.mass > 0 && p.stiffness >= 0 && p.damping >= 0)
     stageSummary_->setText(tr("Resonance %1 Hz, ζ = %2")
                                .arg(radPerSecToHz(p.naturalFrequency()), 0, 'f', 1)
                                .arg(p.stiffness > 0 ? p.dampingRatio() : 0.0, 0, 'g', 3));
+  else if (measured)
+    stageSummary_->clear();
   updating_ = false;
   showSelected();
+}
+
+void ParameterPanel::setStageResult(const StudyResult& study) {
+  const PlantSpec& stage = study.design.plant;
+  if (stage.kind == PlantKind::MeasuredFrf && study.fit) {
+    updating_ = true;
+    designControls_[Parameter::Mass]->setValue(study.fit->model.mass);
+    designControls_[Parameter::Damping]->setValue(study.fit->model.damping);
+    designControls_[Parameter::Stiffness]->setValue(study.fit->model.stiffness);
+    updating_ = false;
+  }
+  QStringList lines;
+  if (stage.frf) {
+    for (const std::string& line : describeStage(study)) {
+      if (line.rfind("Plant: ", 0) != 0) lines << QString::fromStdString(line);
+    }
+    if (stage.kind == PlantKind::MassSpringDamper && study.fit)
+      lines << tr("The model was taken from the measured FRF; its fit there: %1 kg, %2 N·s/m, %3 N/m, delay %4 ms.")
+                   .arg(study.fit->model.mass, 0, 'g', 4)
+                   .arg(study.fit->model.damping, 0, 'g', 4)
+                   .arg(study.fit->model.stiffness, 0, 'g', 4)
+                   .arg(study.fit->delay * 1e3, 0, 'g', 3);
+  } else if (study.simulated && study.simulated->delay > 0.0) {
+    lines << QString::fromStdString(describeDelayRealisation(study.simulated->delay, study.design.samplingHz));
+  }
+  stageFit_->setText(lines.join(QLatin1Char('\n')));
+  stageFit_->setVisible(!lines.isEmpty());
 }
 
 void ParameterPanel::showSelected() {

@@ -2,8 +2,10 @@
 #pragma once
 /// @file parameter_panel.hpp
 /// The parameter panel: the controller being edited (γ with its "auto" toggle, α, target phase
-/// margin, frequency ratios, Kp rule), the crossover of every controller, the stage parameters
-/// (collapsible), the scenario's rest after the last move, and which controllers the plots show. It emits edits; the document applies them.
+/// margin, frequency ratios, Kp rule), the crossover of every controller, the stage (collapsible:
+/// the model's m, c, k or a measured FRF with its fitted model, the delay, and which of the two the
+/// analysis uses), the scenario's rest after the last move, and which controllers the plots show.
+/// It emits edits; the document applies them.
 #include <QStringList>
 #include <QWidget>
 #include <map>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "resetlab/design.hpp"
+#include "resetlab/study.hpp"
 #include "window/design_edit.hpp"
 
 class QCheckBox;
@@ -37,6 +40,12 @@ public:
   void setSolvedGammas(const std::map<std::string, double>& gammas);
   /// The last solved γ of a controller (NaN if unknown).
   double solvedGamma(const std::string& controller) const;
+  /// What the last study found about the stage: the fit of a measured FRF (shown, and its values
+  /// put in the model's disabled controls while the data are used) and the stage's description.
+  void setStageResult(const StudyResult& study);
+
+  /// The "analyse on" choice: 0 the model, 1 the measured FRF.
+  QComboBox* stageBasisBox() const { return stageBasis_; }
 
   /// Controllers whose curves are shown (names); all by default.
   std::vector<std::string> shownControllers() const;
@@ -58,6 +67,10 @@ Q_SIGNALS:
   void edited(const resetlab::ui::ParameterKey& key, double value);
   void editFinished();
   void shownChanged();
+  /// The user chose to analyse on the measured FRF (true) or on the model (false).
+  void stageBasisChosen(bool measured);
+  /// The user asked to import a measured FRF.
+  void importFrfRequested();
 
 private:
   QWidget* buildControllerGroup();
@@ -89,6 +102,8 @@ private:
   std::map<Parameter, SliderSpin*> designControls_;
   QLabel* stageSummary_ = nullptr;
   QLabel* stageNote_ = nullptr;
+  QComboBox* stageBasis_ = nullptr;
+  QLabel* stageFit_ = nullptr;
 };
 
 }  // namespace resetlab::ui

@@ -12,7 +12,7 @@ PlotPane::PlotPane(QWidget* parent) : QWidget(parent) {
   auto* grid = new QGridLayout(this);
   grid->setContentsMargins(0, 0, 0, 0);
   grid->setSpacing(4);
-  for (std::size_t i = 0; i < views_.size(); ++i) views_[i] = new PlotView(kAllFigures[i], this);
+  for (std::size_t i = 0; i < views_.size(); ++i) views_[i] = new PlotView(kPlotGridFigures[i], this);
   // Frequency domain on top (Bode, S/T, then the metrics), time domain and Fig. 6 below.
   grid->addWidget(view(FigureKind::OpenLoopBode), 0, 0);
   grid->addWidget(view(FigureKind::Sensitivity), 0, 1);

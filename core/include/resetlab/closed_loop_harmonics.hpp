@@ -12,6 +12,7 @@
 
 #include "resetlab/controller.hpp"
 #include "resetlab/loop_metrics.hpp"
+#include "resetlab/plant_response.hpp"
 #include "resetlab/reset_element.hpp"
 
 namespace resetlab {
@@ -37,10 +38,9 @@ struct LureLoop {
 
 /// The Lur'e form of a controller made of a reset element followed by its linear part (the
 /// paper's Reset PID, eq. rpid1): C_pre = 1, R = Σ_r with D_R = 0, C_par = D_R of Σ_r (0 for a
-/// GFORE), C_pos = Σ_nr. Throws InputError for a linear controller (no reset element).
-LureLoop lureForm(const Controller& controller, FrequencyFunction plant);
-/// The same with a plant transfer function P(s), evaluated at s = jω.
-LureLoop lureForm(const Controller& controller, const TransferFunction& plant);
+/// GFORE), C_pos = Σ_nr, on the stage P (a model or measured data with its delay; a copy is
+/// kept). Throws InputError for a linear controller (no reset element).
+LureLoop lureForm(const Controller& controller, const PlantResponse& plant);
 
 /// The HOSISFs of a loop at frequencies ω_i for the odd orders n = 1, 3, …, N, with the
 /// pseudo-sensitivity and the predicted resets per period derived from them.

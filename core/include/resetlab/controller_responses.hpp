@@ -19,7 +19,7 @@ namespace resetlab {
 inline constexpr int kLoopResponsePoints = 700;
 inline constexpr int kLeadResponsePoints = 600;
 
-/// The figures' frequency range: 1 Hz to min(10 kHz, f_s/2).
+/// The figures' frequency range: 1 Hz to min(10 kHz, f_s/2) (for a measured stage, inside its data).
 double responseStartHz();
 double responseStopHz(const Design& design);
 
@@ -37,6 +37,9 @@ struct ControllerResponses {
 /// The responses of `controller` (which must be ok()) on the design's stage. Throws DesignError
 /// for a controller that could not be tuned.
 ControllerResponses controllerResponses(const ControllerResult& controller, const Design& design,
-                                        const TransferFunction& plant);
+                                        const PlantResponse& plant);
+
+/// The figures' range inside the frequencies the stage is known at (rad/s).
+std::pair<double, double> responseRange(const Design& design, const PlantResponse& plant);
 
 }  // namespace resetlab

@@ -97,7 +97,7 @@ struct ProbeSpec {
 
 struct Design {
   std::string name = "Paper design";
-  MassSpringDamper plant;
+  PlantSpec plant;
   double samplingHz = 20000.0;
   std::vector<ControllerSpec> controllers;
   ScenarioSpec scenario;

@@ -22,8 +22,11 @@ struct DesignSource {
 };
 
 /// Parses a design from JSON text. `source` names the text in messages (a file name). A design
-/// without `controllers` gets the paper's three (PID, Reset PID A and B). Throws InputError.
-Design parseDesign(const std::string& text, const std::string& source = "design");
+/// without `controllers` gets the paper's three (PID, Reset PID A and B). A plant's FRF file
+/// (`plant.file`) is read relative to `baseDir` (the design file's directory; empty: the working
+/// directory); the design keeps its absolute path. Throws InputError.
+Design parseDesign(const std::string& text, const std::string& source = "design",
+                   const std::filesystem::path& baseDir = {});
 /// Reads a design file once and parses it. Throws InputError (also when the file cannot be read).
 DesignSource readDesignFile(const std::filesystem::path& path);
 /// readDesignFile(path).design.
@@ -35,10 +38,11 @@ const char* paperDesignJson();
 Design paperDesign();
 /// The paper's design with its text, origin "built-in paper design".
 DesignSource paperDesignSource();
-/// The JSON text of a design (pretty-printed, stable key order).
-std::string serializeDesign(const Design& design);
-/// Writes a design atomically (writeFileAtomically, text_file.hpp): on failure the previous file
-/// is untouched and InputError is thrown.
+/// The JSON text of a design (pretty-printed, stable key order). A plant's FRF file is written
+/// relative to `relativeTo` (the directory the design is saved in), or as stored if empty.
+std::string serializeDesign(const Design& design, const std::filesystem::path& relativeTo = {});
+/// Writes a design atomically (writeFileAtomically, text_file.hpp), its FRF file named relative
+/// to the design's directory: on failure the previous file is untouched and InputError is thrown.
 void saveDesign(const Design& design, const std::filesystem::path& path);
 
 }  // namespace resetlab

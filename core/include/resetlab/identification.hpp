@@ -56,6 +56,7 @@ struct IdentificationOptions {
   /// unfinished points keep computed = 0 and the result says cancelled.
   const CancelFlag* cancel = nullptr;
   double divergenceBound = 1.0;  ///< m, as SimulationOptions::divergenceBound
+  double plantDelay = 0.0;       ///< s, as SimulationOptions::plantDelay
 };
 
 struct IdentificationResult {
@@ -88,9 +89,10 @@ IdentificationResult identifyClosedLoop(const Controller& controller, const Mass
 std::vector<double> identificationGrid(const IdentificationSpec& spec);
 
 /// The response of the kind from an identification: S and T as identified, the loop as
-/// L = T/S and the controller as C = L/P(jω). NaN where a point diverged or was not computed.
+/// L = T/S and the controller as C = L/P(jω), P the stage the sweep simulated. NaN where a point
+/// diverged or was not computed.
 std::vector<Complex> identifiedResponse(const IdentificationResult& identified, ResponseKind kind,
-                                        const TransferFunction& plant);
+                                        const PlantResponse& plant);
 
 /// The bands of the sweep where the sampled loop reset more than twice in a period
 /// (dfUnreliableBands over its computed points): there neither the DF nor the HOSIDF holds.

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "resetlab/controller.hpp"
+#include "resetlab/plant_response.hpp"
 
 namespace resetlab {
 
@@ -15,9 +16,10 @@ const char* toString(ResponseKind k);
 /// Parses the names above; throws InputError otherwise.
 ResponseKind parseResponseKind(const std::string& name);
 
-/// The response of the kind at ω (rad/s). Orders above 1 are defined for Controller and Loop
-/// only (throws InputError otherwise).
-Complex response(ResponseKind kind, const Controller& c, const TransferFunction& plant, double omega,
+/// The response of the kind at ω (rad/s) on the stage P (a model or measured data, with its
+/// delay). Orders above 1 are defined for Controller and Loop only (throws InputError otherwise);
+/// throws DesignError where a measured stage has no data (at nω for order n).
+Complex response(ResponseKind kind, const Controller& c, const PlantResponse& plant, double omega,
                  int order = 1);
 
 }  // namespace resetlab

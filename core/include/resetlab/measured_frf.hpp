@@ -72,6 +72,9 @@ public:
   /// are inside, and so is ω within a relative 10⁻¹² of an end (it takes the end's value), so that
   /// a grid computed in floating point from the data's range does not fall off it by rounding.
   Complex operator()(double omega) const;
+  /// The phase of P(jω), rad, continuous from the first data point (the unwrapped phase of the
+  /// points, interpolated as operator() does). Throws as operator().
+  double unwrappedPhaseAt(double omega) const;
   /// P(jω)·e^{−jωτ}: the measured plant with an extra transport delay τ (s).
   Complex at(double omega, double delaySeconds = 0.0) const {
     return (*this)(omega) * delayFactor(omega, delaySeconds);
@@ -89,6 +92,12 @@ public:
 
 private:
   static constexpr double kEndTolerance = 1e-12;
+  /// The points around ω and where ω lies between them in log ω (lo == hi at a point or an end).
+  struct Bracket {
+    std::size_t lo, hi;
+    double t;
+  };
+  Bracket bracket(double omega) const;
   std::vector<double> omega_;
   std::vector<Complex> response_;
   std::vector<double> logOmega_;

@@ -38,6 +38,7 @@ struct SimulationInput {
 
 struct SimulationOptions {
   double divergenceBound = 1.0;  ///< |y| (m) or any state beyond this stops the run as diverged
+  double plantDelay = 0.0;       ///< s: the force reaches the stage this much later (DESIGN §3.12)
   bool record = true;            ///< store t, r, y, e, u, reset; otherwise only y
 };
 

@@ -4,7 +4,8 @@
 /// The one study pipeline of ResetLab. runStudy takes a design and a request and runs, in order,
 /// the steps the request asks for:
 ///
-///   tune and analyse (DF, margins, stability)  — always
+///   the stage: P(jω), and the model the time domain simulates (a fit for measured data) — always
+///   → tune and analyse (DF, margins, stability)  — always
 ///   → frequency responses on the figures' grid  — StudyRequest::responses
 ///   → closed-loop harmonics, pseudo-sensitivity — StudyRequest::harmonics
 ///   → time domain: tracking and noise runs      — StudyRequest::timeDomain
@@ -22,10 +23,12 @@
 #include <vector>
 
 #include "resetlab/design.hpp"
+#include "resetlab/frf_fit.hpp"
 #include "resetlab/identification.hpp"
 #include "resetlab/landscape_grid.hpp"
 #include "resetlab/loop_metrics.hpp"
 #include "resetlab/parallel.hpp"
+#include "resetlab/plant_response.hpp"
 #include "resetlab/stability.hpp"
 #include "resetlab/time_domain.hpp"
 
@@ -56,6 +59,7 @@ struct ControllerResult {
 
   // Closed-loop harmonics (StudyRequest::harmonics), for a controller with a reset element.
   std::shared_ptr<const ClosedLoopHarmonics> harmonics;
+  std::optional<std::string> harmonicsError;  ///< e.g. a harmonic beyond a measured stage's data
 
   // Time domain (StudyRequest::timeDomain): the runs (diverged ones up to the divergence) and
   // their summaries, or why there are none.
@@ -76,7 +80,12 @@ struct ControllerResult {
 
 struct StudyResult {
   Design design;
-  TransferFunction plant;
+  PlantResponse plant;  ///< the stage the frequency analysis designs on: model or measured data, delay included
+  /// What the sampled loop simulates: the model, or for measured data the fit below (absent when
+  /// the fit failed: see stageError).
+  std::optional<SimulatedStage> simulated;
+  std::optional<MassSpringDamperFit> fit;   ///< a measured stage's mass-spring-damper fit
+  std::optional<std::string> stageError;    ///< why there is no model to simulate
   std::vector<ControllerResult> controllers;  ///< in the design's order
   /// The inputs the runs were driven with (null when no run was asked for, or they could not be
   /// built: see inputsError).
@@ -149,7 +158,12 @@ struct StudyRequest {
 /// design does not have.
 std::shared_ptr<const StudyResult> runStudy(const Design& design, const StudyRequest& request = {});
 
-/// The metric probes of a design (grid and gain probes), rad/s.
-MetricProbes probesOf(const Design& design);
+/// The metric probes of a design (grid and gain probes), rad/s, the grid inside the frequencies the
+/// stage is known at (a measured stage's data).
+MetricProbes probesOf(const Design& design, const PlantResponse& plant);
+
+/// The band a measured stage's fit is weighted towards: from half the lowest design crossover to
+/// twice the highest (Hz).
+std::pair<double, double> fitBandHz(const Design& design);
 
 }  // namespace resetlab

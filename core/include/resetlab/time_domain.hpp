@@ -35,24 +35,26 @@ struct ErrorSummary {
 /// The inputs of the tracking and the noise run. They depend on the stage, f_s and the scenario,
 /// not on the controllers: one set serves every controller, and every edit of a controller.
 struct TimeDomainInputs {
+  SimulatedStage stage;          ///< the stage the runs simulate (the design's model, or a fit)
   SimulationInput tracking;      ///< triangleWave(trajectory, f_s) with the design's feedforward
   std::size_t firstMoveEnd = 0;  ///< first sample of the tracking metrics (end of the first move)
   std::size_t lastMoveEnd = 0;   ///< last sample of the tracking metrics (end of the last move)
   SimulationInput noise;         ///< r = 0 with the seeded measurement noise
   Design source;                 ///< the design they were built from (its controllers are dropped)
 
-  /// True if `design` has the same stage, f_s, trajectory, feedforward and noise (amplitude, seed,
-  /// duration) as `source`, so that these are its inputs too.
-  bool builtFor(const Design& design) const;
+  /// True if `design` on `stage` has the same stage, f_s, trajectory, feedforward and noise
+  /// (amplitude, seed, duration) as `source`, so that these are its inputs too.
+  bool builtFor(const Design& design, const SimulatedStage& stage) const;
 };
 
-/// The inputs of `design`'s runs. Throws InputError for a scenario that cannot be sampled (see
-/// triangleWave, feedforwardForce; a noise run of more than 5·10⁷ samples).
-TimeDomainInputs timeDomainInputs(const Design& design);
+/// The inputs of `design`'s runs on `stage` (whose model the feedforward inverts). Throws
+/// InputError for a scenario that cannot be sampled (see triangleWave, feedforwardForce; a noise
+/// run of more than 5·10⁷ samples).
+TimeDomainInputs timeDomainInputs(const Design& design, const SimulatedStage& stage);
 
-/// The run `which` of `controller` on the sampled loop of `design`, driven by `inputs` (built for
-/// `design`: builtFor). A diverged run is returned as such (diverged, truncated). Throws InputError
-/// if the inputs were built for another setup, or as simulateClosedLoop.
+/// The run `which` of `controller` on the sampled loop of `design` and the inputs' stage. A
+/// diverged run is returned as such (diverged, truncated). Throws InputError if the inputs were
+/// built for another f_s or scenario, or as simulateClosedLoop.
 SimulationResult simulate(const Controller& controller, const Design& design, SimulationCase which,
                           const TimeDomainInputs& inputs);
 

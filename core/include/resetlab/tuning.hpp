@@ -2,10 +2,12 @@
 #pragma once
 /// @file tuning.hpp
 /// The loop-shaping rules of the paper (§V.A) for the PID baseline and Reset PID controllers A
-/// and B. Frequencies in rad/s, phases in degrees where the name says `Deg`.
+/// and B, on a model or on measured data (plant_response.hpp). Frequencies in rad/s, phases in
+/// degrees where the name says `Deg`.
 #include <optional>
 
 #include "resetlab/controller.hpp"
+#include "resetlab/plant_response.hpp"
 
 namespace resetlab {
 
@@ -27,7 +29,7 @@ struct PidTuning {
   double leadPhaseDeg = 0.0;  ///< φ
   double leadRatio = 0.0;     ///< a
 };
-PidTuning tunePid(const TransferFunction& plant, double crossover, double phaseMarginDeg,
+PidTuning tunePid(const PlantResponse& plant, double crossover, double phaseMarginDeg,
                   const TuningRatios& ratios = {});
 
 /// Reset PID tuning at crossover ω_c. With `gamma` empty, γ ∈ (−1, 1) is solved so that
@@ -37,7 +39,7 @@ struct ResetPidTuning {
   ResetPidParameters parameters;
   double phaseAtCrossoverDeg = 0.0;  ///< ∠L_DF(jω_c)
 };
-ResetPidTuning tuneResetPid(const TransferFunction& plant, double crossover, double phaseMarginDeg,
+ResetPidTuning tuneResetPid(const PlantResponse& plant, double crossover, double phaseMarginDeg,
                             std::optional<double> gamma, double alpha,
                             const TuningRatios& ratios = {});
 
@@ -52,7 +54,7 @@ struct PhaseRange {
   double minDeg = 0.0;
   double maxDeg = 0.0;
 };
-PhaseRange resetPidPhaseRange(const TransferFunction& plant, double crossover, double alpha,
+PhaseRange resetPidPhaseRange(const PlantResponse& plant, double crossover, double alpha,
                               const TuningRatios& ratios);
 
 }  // namespace resetlab

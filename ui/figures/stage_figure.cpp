@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The stage P(jω) the design is analysed on (DESIGN §3.12): the model, or the measured points with
+// the mass-spring-damper fitted to them for the time domain, its delay included, and the band the
+// fit is weighted towards with each controller's crossover.
+#include <cmath>
+
+#include "figures/display_format.hpp"
+#include "figures/figure_helpers.hpp"
+#include "figures/figures.hpp"
+#include "figures/plot_annotations.hpp"
+#include "figures/plot_curves.hpp"
+#include "figures/plot_layout.hpp"
+#include "figures/plot_style.hpp"
+#include "resetlab/controller_responses.hpp"
+
+namespace resetlab::ui {
+
+namespace {
+
+const QColor kDataColor(70, 70, 70);
+const QColor kModelColor(46, 139, 60);
+const QColor kBandColor(46, 139, 60, 28);
+
+// The measured points as magnitude (dB) and phase (°, unwrapped from the first point), with the
+// design's extra delay.
+BodeData measuredPoints(const MeasuredFrf& frf, double delay) {
+  const FrfInterpolant data(frf);
+  BodeData b;
+  b.hz.reserve(frf.omega.size());
+  for (std::size_t i = 0; i < frf.omega.size(); ++i) {
+    b.hz.push_back(radPerSecToHz(frf.omega[i]));
+    b.magnitudeDb.push_back(toDb(std::abs(frf.response[i])));
+    b.phaseDeg.push_back(radToDeg(data.phase()[i] - frf.omega[i] * delay));
+  }
+  return b;
+}
+
+}  // namespace
+
+QString stageModelLabel(const MassSpringDamper& m) {
+  return QStringLiteral("m = %1 kg, c = %2 N·s/m, k = %3 N/m")
+      .arg(displayFixed(m.mass, 3), displayFixed(m.damping, 2), displayScientific(m.stiffness, 4));
+}
+
+void buildStage(QCustomPlot& plot, const FigureData& data) {
+  if (!data.study) return buildFigure(FigureKind::Stage, plot, data);
+  const StudyResult& study = *data.study;
+  const PlantSpec& spec = study.design.plant;
+  const std::vector<QCPAxisRect*> rects = resetPlot(plot, 2);
+  const bool measured = spec.kind == PlantKind::MeasuredFrf;
+  const double f0 = spec.frf ? std::min(responseStartHz(), radPerSecToHz(spec.frf->omega.front())) : responseStartHz();
+  const double f1 = spec.frf ? std::max(responseStopHz(study.design), radPerSecToHz(spec.frf->omega.back()))
+                             : responseStopHz(study.design);
+  const QString delay = spec.delay > 0.0 ? QStringLiteral(", delay %1 ms").arg(displayFixed(spec.delay * 1e3, 3)) : QString();
+
+  std::vector<BodeCurve> curves;
+  const std::vector<double> grid = logspace(f0, f1, 800);
+  if (study.simulated) {
+    const PlantResponse model = plantResponse(*study.simulated);
+    const QString name = measured ? QStringLiteral("fitted model, for the time domain: %1, delay %2 ms")
+                                        .arg(stageModelLabel(study.simulated->model),
+                                             displayFixed(study.simulated->delay * 1e3, 3))
+                                  : QStringLiteral("model: %1%2").arg(stageModelLabel(spec.model), delay);
+    curves.push_back({bodeData([&model](double w) { return model.at(w); }, grid),
+                      curvePen(measured ? kModelColor : QColor(45, 45, 45), 1.6, measured ? Qt::DashLine : Qt::SolidLine),
+                      name, true});
+  }
+  drawBode(rects, curves, f0, f1);
+  if (spec.frf) {
+    const BodeData points = measuredPoints(*spec.frf, measured ? spec.delay : 0.0);
+    const QString name = measured ? QStringLiteral("measured FRF, %1 points%2 (the frequency analysis uses these)")
+                                        .arg(QString::number(points.hz.size()), delay)
+                                  : QStringLiteral("measured FRF the model was taken from, %1 points (not used)")
+                                        .arg(QString::number(points.hz.size()));
+    const double size = points.hz.size() > 400 ? 2.5 : 4.0;
+    addPoints(rects[0], points.hz, points.magnitudeDb, kDataColor, QCPScatterStyle::ssDisc, name, true, size);
+    addPoints(rects[1], points.hz, points.phaseDeg, kDataColor, QCPScatterStyle::ssDisc, name, false, size);
+    // The phase axis spans the points too (drawBode fitted it to the model only).
+    QCPRange range = rects[1]->axis(QCPAxis::atLeft)->range();
+    for (double p : points.phaseDeg) {
+      if (std::isfinite(p)) range.expand(p);
+    }
+    rects[1]->axis(QCPAxis::atLeft)->setRange(range);
+    QCPRange mag = rects[0]->axis(QCPAxis::atLeft)->range();
+    for (double m : points.magnitudeDb) {
+      if (std::isfinite(m)) mag.expand(m);
+    }
+    rects[0]->axis(QCPAxis::atLeft)->setRange(mag);
+  }
+  if (measured) {
+    const auto [lo, hi] = fitBandHz(study.design);
+    addBand(rects[0], lo, hi, kBandColor);
+    addBand(rects[1], lo, hi, kBandColor);
+    addNote(rects[0], 0.01, 0.03,
+            study.fit ? QStringLiteral("shaded: the fit band %1–%2 Hz; worst fit error there %3 dB, %4°")
+                            .arg(displayFixed(lo, 0), displayFixed(hi, 0), displayFixed(study.fit->worstMagnitudeErrorDb, 2),
+                                 displayFixed(study.fit->worstPhaseErrorDeg, 2))
+                      : QStringLiteral("no fitted model: %1").arg(QString::fromStdString(study.stageError.value_or(""))));
+  }
+  for (const ShownController& s : shownControllers(data)) {
+    if (!s.result->ok() || !s.result->metrics.crossover) continue;
+    const double fc = radPerSecToHz(*s.result->metrics.crossover);
+    addVerticalMarker(rects[0], fc, s.color, data.compact ? QString() : s.label + QStringLiteral(" f_c"));
+    addVerticalMarker(rects[1], fc, s.color);
+  }
+  rects[0]->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  if (!data.compact) placeLegendBelow(plot, 1, legendWidth(plot, data));
+}
+
+}  // namespace resetlab::ui
