@@ -4,6 +4,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "resetlab/state_space.hpp"
+
 namespace resetlab {
 
 using json = nlohmann::ordered_json;
@@ -29,10 +31,40 @@ json poles(const std::vector<std::complex<double>>& p) {
   return list;
 }
 
+json transferFunction(const TransferFunction& g) {
+  json num = json::array(), den = json::array();
+  for (double v : g.num) num.push_back(number(v));
+  for (double v : g.den) den.push_back(number(v));
+  return {{"num", num}, {"den", den}};
+}
+
+// The chain C_pre → [R ∥ C_par] → C_pos of the tuned controller (controller.hpp), in rad/s.
+json structureJson(const Controller& c) {
+  json o;
+  o["pre"] = transferFunction(c.pre);
+  if (c.resetElement) {
+    const ResetElement& r = *c.resetElement;
+    json rho = json::array();
+    for (Eigen::Index i = 0; i < r.aRho.rows(); ++i) {
+      json row = json::array();
+      for (Eigen::Index j = 0; j < r.aRho.cols(); ++j) row.push_back(number(r.aRho(i, j)));
+      rho.push_back(row);
+    }
+    o["reset"] = {{"states", r.order()}, {"reset_states", r.resetStateCount()},
+                  {"base_linear", transferFunction(tf(r.baseLinear()))}, {"A_rho", rho}};
+  } else {
+    o["reset"] = nullptr;
+  }
+  o["parallel"] = transferFunction(c.parallel);
+  o["post"] = transferFunction(c.linearPart);
+  o["shaping_filter"] = c.shapingFilter ? transferFunction(*c.shapingFilter) : json(nullptr);
+  return o;
+}
+
 json controllerJson(const ControllerResult& c) {
   json o;
   o["label"] = c.spec.label;
-  o["kind"] = c.spec.kind == ControllerKind::Pid ? "pid" : "reset_pid";
+  o["kind"] = toString(c.spec.kind);
   o["error"] = c.error ? json(*c.error) : json(nullptr);
   o["design_crossover_hz"] = number(c.spec.crossoverHz);
   if (!c.ok()) {
@@ -63,8 +95,17 @@ json controllerJson(const ControllerResult& c) {
                        {"derivative_hz", number(radPerSecToHz(c.resetPid->derivativeCorner))},
                        {"reset_corner_hz", number(radPerSecToHz(c.resetPid->alpha * c.resetPid->derivativeCorner))},
                        {"lowpass_hz", number(radPerSecToHz(c.resetPid->lowPassCorner))},
-                       {"alpha", number(c.resetPid->alpha)}};
+                       {"alpha", number(c.resetPid->alpha)},
+                       {"placement", c.resetPid->placement == ResetPlacement::BeforeLinearPart ? "before" : "after"}};
   }
+  if (c.cglp) {
+    o["parameters"]["cglp"] = {{"reset_corner_hz", number(radPerSecToHz(c.cglp->resetCorner))},
+                               {"gfore_corner_hz", number(radPerSecToHz(c.cglp->alpha * c.cglp->resetCorner))},
+                               {"taming_hz", number(radPerSecToHz(c.cglp->tamingCorner))},
+                               {"alpha", number(c.cglp->alpha)}};
+  }
+  if (c.pciWeight) o["parameters"]["pci_weight"] = number(*c.pciWeight);
+  o["structure"] = structureJson(c.controller);
   const StabilityReport& s = c.stability;
   json interval = nullptr;
   if (s.betaInterval) {

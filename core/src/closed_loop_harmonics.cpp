@@ -203,11 +203,20 @@ LureLoop lureForm(const Controller& controller, FrequencyFunction plant) {
   const double feedThrough = r.D_R(0, 0);
   r.D_R.setZero();
   LureLoop loop;
-  loop.pre = [](double) { return Complex(1.0); };
   loop.reset = std::move(r);
-  loop.parallel = [feedThrough](double) { return Complex(feedThrough); };
   loop.post = [linear = controller.linearPart](double w) { return linear.at(w); };
   loop.plant = std::move(plant);
+  if (isUnity(controller.pre)) {
+    loop.pre = [](double) { return Complex(1.0); };
+  } else {
+    loop.pre = [pre = controller.pre](double w) { return pre.at(w); };
+  }
+  if (isZero(controller.parallel)) {
+    loop.parallel = [feedThrough](double) { return Complex(feedThrough); };
+  } else {
+    loop.parallel = [parallel = controller.parallel, feedThrough](double w) { return parallel.at(w) + feedThrough; };
+  }
+  if (controller.shapingFilter) loop.shaping = [cs = *controller.shapingFilter](double w) { return cs.at(w); };
   return loop;
 }
 
@@ -256,13 +265,16 @@ ClosedLoopHarmonics closedLoopHarmonics(const LureLoop& loop, std::span<const do
 
   const BaseLinear baseLinear(loop.reset);
   OddHarmonicSampler sampler(harmonics, samplesPerPeriod(maxOrder) / 2);
+  std::vector<Complex> trigger(count);
   for (std::size_t i = 0; i < omega.size(); ++i) {
     const double w = omega[i];
     const std::span<Complex> sz(&out.errorHarmonics[i * count], count);
     const std::span<Complex> sy(&out.resetInputHarmonics[i * count], count);
 
     const LinearMaps g1 = linearMaps(loop, w);
-    const Complex h1 = sidf(loop.reset, w, 1);
+    const double phi = loop.shaping ? -std::arg(loop.shaping(w)) : 0.0;
+    const auto harmonic = [&](int n) { return loop.shaping ? shapedSidf(loop.reset, w, n, phi) : sidf(loop.reset, w, n); };
+    const Complex h1 = harmonic(1);
     const Complex s1wy = g1.wy / (1.0 - g1.uy * h1);
     sz[0] = g1.wz + g1.uz * h1 * s1wy;
     sy[0] = s1wy;
@@ -278,7 +290,7 @@ ClosedLoopHarmonics closedLoopHarmonics(const LureLoop& loop, std::span<const do
       const double nw = n * w;
       rotation *= turn;
       const LinearMaps gn = linearMaps(loop, nw);
-      const Complex d = sidf(loop.reset, w, n) * s1wy * rotation / (1.0 - gn.uy * baseLinear.at(nw));
+      const Complex d = harmonic(n) * s1wy * rotation / (1.0 - gn.uy * baseLinear.at(nw));
       sz[static_cast<std::size_t>(m)] = gn.uz * d;
       sy[static_cast<std::size_t>(m)] = gn.uy * d;
       higher += std::norm(sz[static_cast<std::size_t>(m)]);
@@ -287,7 +299,13 @@ ClosedLoopHarmonics closedLoopHarmonics(const LureLoop& loop, std::span<const do
     const double first = std::abs(sz[0]);
     out.sigma2[i] = higher / (first * (std::sqrt(first * first + higher) + first));
     out.pseudoSensitivity[i] = sampler.peak(sz);
-    out.predictedResetsPerPeriod[i] = sampler.crossings(sy);
+    if (loop.shaping) {
+      // The trigger C_s y: each harmonic through C_s(jnω).
+      for (int m = 0; m < harmonics; ++m) trigger[static_cast<std::size_t>(m)] = loop.shaping((2 * m + 1) * w) * sy[static_cast<std::size_t>(m)];
+      out.predictedResetsPerPeriod[i] = sampler.crossings(trigger);
+    } else {
+      out.predictedResetsPerPeriod[i] = sampler.crossings(sy);
+    }
   }
   return out;
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "resetlab/errors.hpp"
+#include "resetlab/structures.hpp"
 
 namespace resetlab {
 
@@ -32,17 +33,48 @@ ControllerResponses controllerResponses(const ControllerResult& c, const Design&
     const ResetElement sigmaR = resetElementOf(p);
     const TransferFunction zeroPart = zero(p.derivativeCorner);
     const TransferFunction base = lowPass(p.alpha * p.derivativeCorner) * zeroPart;
+    const std::optional<TransferFunction>& shaping = c.controller.shapingFilter;
     r.leadWithoutReset.resize(r.leadOmega.size());
     r.leadThirdHarmonic.resize(r.leadOmega.size());
     for (std::size_t i = 0; i < r.leadOmega.size(); ++i) {
       const double w = r.leadOmega[i];
-      r.lead[i] = describingFunction(sigmaR, w) * zeroPart.at(w);
+      const double phi = shaping ? shapingPhase(*shaping, w) : 0.0;
+      r.lead[i] = (shaping ? shapedSidf(sigmaR, w, 1, phi) : describingFunction(sigmaR, w)) * zeroPart.at(w);
       r.leadWithoutReset[i] = base.at(w);
-      r.leadThirdHarmonic[i] = sidf(sigmaR, w, 3) * zeroPart.at(3.0 * w);
+      r.leadThirdHarmonic[i] = (shaping ? shapedSidf(sigmaR, w, 3, phi) : sidf(sigmaR, w, 3)) * zeroPart.at(3.0 * w);
+    }
+  } else if (c.cglp) {
+    // The CgLp alone (its shaping filter included), as the reset lead.
+    Controller cglp = makeCglp(*c.cglp);
+    cglp.shapingFilter = c.controller.shapingFilter;
+    Controller linear = cglp;
+    linear.resetElement->aRho.setIdentity();
+    r.leadWithoutReset.resize(r.leadOmega.size());
+    r.leadThirdHarmonic.resize(r.leadOmega.size());
+    for (std::size_t i = 0; i < r.leadOmega.size(); ++i) {
+      const double w = r.leadOmega[i];
+      r.lead[i] = controllerResponse(cglp, w);
+      r.leadWithoutReset[i] = controllerResponse(linear, w);
+      r.leadThirdHarmonic[i] = controllerResponse(cglp, w, 3);
     }
   } else if (c.pid) {
     const TransferFunction l = lead(c.pid->derivativeCorner, c.pid->tamingCorner);
     for (std::size_t i = 0; i < r.leadOmega.size(); ++i) r.lead[i] = l.at(r.leadOmega[i]);
+  } else if (c.controller.resetElement) {
+    // The general chain: its [R ∥ C_par] block.
+    Controller block = c.controller;
+    block.pre = tf({1.0}, {1.0});
+    block.linearPart = tf({1.0}, {1.0});
+    Controller linear = block;
+    linear.resetElement->aRho.setIdentity();
+    r.leadWithoutReset.resize(r.leadOmega.size());
+    r.leadThirdHarmonic.resize(r.leadOmega.size());
+    for (std::size_t i = 0; i < r.leadOmega.size(); ++i) {
+      const double w = r.leadOmega[i];
+      r.lead[i] = controllerResponse(block, w);
+      r.leadWithoutReset[i] = controllerResponse(linear, w);
+      r.leadThirdHarmonic[i] = controllerResponse(block, w, 3);
+    }
   }
   return r;
 }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "resetlab/design.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -16,6 +17,34 @@ const char* toString(FeedforwardKind k) {
     case FeedforwardKind::Inverse: return "inverse";
   }
   return "?";
+}
+
+TransferFunction transferFunctionOf(const LinearBlock& block) {
+  if (const TransferFunction* g = std::get_if<TransferFunction>(&block)) return *g;
+  return tf(std::get<StateSpace>(block));
+}
+
+bool ResetStructureSpec::operator==(const ResetStructureSpec& o) const {
+  const bool sameRho = aRho.has_value() == o.aRho.has_value() &&
+                       (!aRho || (aRho->rows() == o.aRho->rows() && aRho->cols() == o.aRho->cols() && *aRho == *o.aRho));
+  return pre == o.pre && reset == o.reset && sameRho && parallel == o.parallel && post == o.post;
+}
+
+ResetElement resetElementOf(const ResetStructureSpec& s, double gamma) {
+  const StateSpace r = std::holds_alternative<StateSpace>(s.reset) ? std::get<StateSpace>(s.reset)
+                                                                   : ss(std::get<TransferFunction>(s.reset));
+  const Eigen::Index n = r.A.rows();
+  return resetElement(r.A, r.B, r.C, r.D, s.aRho ? *s.aRho : Eigen::MatrixXd(gamma * Eigen::MatrixXd::Identity(n, n)));
+}
+
+Controller controllerOf(const ResetStructureSpec& s, double gamma) {
+  Controller c;
+  c.kind = ControllerKind::Reset;
+  c.resetElement = resetElementOf(s, gamma);
+  if (s.pre) c.pre = transferFunctionOf(*s.pre);
+  if (s.parallel) c.parallel = transferFunctionOf(*s.parallel);
+  if (s.post) c.linearPart = transferFunctionOf(*s.post);
+  return c;
 }
 
 const ControllerSpec* Design::find(const std::string& controllerName) const {
@@ -53,6 +82,74 @@ bool isIdentifier(const std::string& s) {
   return true;
 }
 
+constexpr int kMaxBlockOrder = 20;
+
+std::string size(Eigen::Index rows, Eigen::Index cols) { return std::to_string(rows) + "×" + std::to_string(cols); }
+
+void finiteMatrix(const std::string& key, const Eigen::MatrixXd& m) {
+  if (!m.allFinite()) fail(key, "a matrix of finite numbers", "a non-finite entry");
+}
+
+void shape(const std::string& key, const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols) {
+  if (m.rows() != rows || m.cols() != cols) fail(key, size(rows, cols), size(m.rows(), m.cols()));
+  finiteMatrix(key, m);
+}
+
+// A proper SISO block with finite entries and at most kMaxBlockOrder states (at least one if asked).
+void validateBlock(const std::string& key, const LinearBlock& block, bool needsState) {
+  Eigen::Index order = 0;
+  if (const TransferFunction* g = std::get_if<TransferFunction>(&block)) {
+    for (double v : g->num)
+      if (!std::isfinite(v)) fail(key + ".num", "finite numbers", v);
+    for (double v : g->den)
+      if (!std::isfinite(v)) fail(key + ".den", "finite numbers", v);
+    if (std::all_of(g->den.begin(), g->den.end(), [](double v) { return v == 0.0; }))
+      fail(key + ".den", "a polynomial that is not zero", g->den.empty() ? "an empty list" : "zeros only");
+    const TransferFunction n = tf(g->num, g->den);
+    if (!n.isProper())
+      fail(key, "a proper transfer function (degree of num <= degree of den)",
+           "num of degree " + std::to_string(n.num.size() - 1) + " over den of degree " + std::to_string(n.den.size() - 1));
+    order = n.order();
+  } else {
+    const StateSpace& m = std::get<StateSpace>(block);
+    order = m.A.rows();
+    shape(key + ".A", m.A, order, order);
+    shape(key + ".B", m.B, order, 1);
+    shape(key + ".C", m.C, 1, order);
+    shape(key + ".D", m.D, 1, 1);
+  }
+  if (order > kMaxBlockOrder) fail(key, "of order <= " + std::to_string(kMaxBlockOrder), static_cast<int>(order));
+  if (needsState && order < 1) fail(key, "a block with at least one state", "a static gain");
+}
+
+void gammaInRange(const std::string& key, const std::optional<double>& gamma, bool autoAllowed) {
+  if (!gamma) {
+    if (!autoAllowed) fail(key, "a number in (-1, 1]", "\"auto\"");
+    return;
+  }
+  if (!std::isfinite(*gamma) || *gamma <= -1.0 || *gamma > 1.0)
+    fail(key, autoAllowed ? "a number in (-1, 1] or \"auto\"" : "a number in (-1, 1]", *gamma);
+}
+
+void validateStructure(const ControllerSpec& c, const std::string& key) {
+  if (!c.structure) fail(key + ".reset", "present for a controller of kind reset (its reset element R)", "nothing");
+  const ResetStructureSpec& s = *c.structure;
+  validateBlock(key + ".reset", s.reset, true);
+  if (s.pre) validateBlock(key + ".pre", *s.pre, false);
+  if (s.parallel) validateBlock(key + ".parallel", *s.parallel, false);
+  if (s.post) validateBlock(key + ".post", *s.post, false);
+  const Eigen::Index n = std::holds_alternative<StateSpace>(s.reset) ? std::get<StateSpace>(s.reset).A.rows()
+                                                                    : transferFunctionOf(s.reset).order();
+  if (s.aRho) {
+    shape(key + ".reset.A_rho", *s.aRho, n, n);
+    if (c.gamma) fail(key + ".gamma", "absent when reset.A_rho is given (A_rho sets the reset)", *c.gamma);
+  } else {
+    gammaInRange(key + ".gamma", c.gamma, true);
+    if (!c.gamma && c.kp) fail(key + ".kp", "\"auto\" when gamma is \"auto\" (the phase margin is taken at crossover_hz)", *c.kp);
+  }
+  if (c.kp) positive(key + ".kp", *c.kp);
+}
+
 void validateController(const Design& d, const ControllerSpec& c, const std::string& key) {
   if (!isIdentifier(c.name)) fail(key + ".name", "lower-case letters, digits, '_' or '-' (1–64)", "'" + c.name + "'");
   positive(key + ".crossover_hz", c.crossoverHz);
@@ -60,6 +157,29 @@ void validateController(const Design& d, const ControllerSpec& c, const std::str
     fail(key + ".phase_margin_deg", "in (0, 180) degrees", c.phaseMarginDeg);
   positive(key + ".integrator_ratio", c.ratios.integrator);
   positive(key + ".lowpass_ratio", c.ratios.lowPass);
+  if (c.shapingFilter) {
+    if (c.kind == ControllerKind::Pid) fail(key + ".shaping_filter", "absent for a pid (it has no reset element to trigger)", "a filter");
+    validateBlock(key + ".shaping_filter", *c.shapingFilter, false);
+  }
+  if (c.kind != ControllerKind::ResetPid && c.gainRule != GainRule::Crossover)
+    fail(key + ".gain_rule", "\"crossover\" for a controller of kind " + std::string(toString(c.kind)), "\"match_pid_hf\"");
+  switch (c.kind) {
+    case ControllerKind::Cglp:
+      positive(key + ".alpha", c.alpha);
+      gammaInRange(key + ".gamma", c.gamma, true);
+      if (!std::isfinite(c.cglpPhaseDeg) || c.cglpPhaseDeg <= 0.0 || c.cglpPhaseDeg >= 90.0)
+        fail(key + ".cglp_phase_deg", "in (0, 90) degrees", c.cglpPhaseDeg);
+      positive(key + ".reset_ratio", c.resetRatio);
+      positive(key + ".taming_ratio", c.tamingRatio);
+      break;
+    case ControllerKind::Clegg: gammaInRange(key + ".gamma", c.gamma, false); break;
+    case ControllerKind::Pci:
+      if (!(c.pciWeight >= 0.0 && c.pciWeight <= 1.0)) fail(key + ".pci_weight", "in [0, 1]", c.pciWeight);
+      break;
+    case ControllerKind::Reset: validateStructure(c, key); break;
+    case ControllerKind::Pid:
+    case ControllerKind::ResetPid: break;
+  }
   if (c.kind == ControllerKind::ResetPid) {
     positive(key + ".derivative_ratio", c.ratios.derivative);
     positive(key + ".alpha", c.alpha);

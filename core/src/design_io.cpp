@@ -12,143 +12,16 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "design_controllers_io.hpp"
+#include "json_object_reader.hpp"
 #include "paper_design_json.hpp"
 #include "resetlab/errors.hpp"
 
 namespace resetlab {
 
 using nlohmann::json;
-
-namespace {
-
-const char* typeName(const json& j) {
-  switch (j.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned:
-    case json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
-  }
-}
-
-/// Reads one JSON object, remembering its key path for messages and which keys were used.
-class ObjectReader {
-public:
-  ObjectReader(const json& j, std::string path, std::string source) : j_(j), path_(std::move(path)), source_(std::move(source)) {
-    if (!j_.is_object()) error(path_.empty() ? "the design" : path_, "an object", typeName(j_));
-  }
-
-  [[noreturn]] void error(const std::string& key, const std::string& expected, const std::string& got) const {
-    throw InputError(source_ + ": " + key + " must be " + expected + ", got " + got);
-  }
-
-  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
-
-  bool has(const std::string& k) const { return j_.contains(k); }
-
-  const json& raw(const std::string& k) {
-    used_.insert(k);
-    return j_.at(k);
-  }
-
-  double number(const std::string& k, double fallback) {
-    if (!has(k)) return fallback;
-    const json& v = raw(k);
-    if (!v.is_number()) error(key(k), "a number", typeName(v));
-    return v.get<double>();
-  }
-
-  long long integer(const std::string& k, long long fallback) {
-    if (!has(k)) return fallback;
-    const json& v = raw(k);
-    if (!v.is_number_integer() && !v.is_number_unsigned()) {
-      if (v.is_number()) error(key(k), "a whole number", v.dump());
-      error(key(k), "a whole number", typeName(v));
-    }
-    if (v.is_number_unsigned() && v.get<unsigned long long>() > 9007199254740991ULL) error(key(k), "<= 2^53", v.dump());
-    return v.get<long long>();
-  }
-
-  std::string string(const std::string& k, const std::string& fallback) {
-    if (!has(k)) return fallback;
-    const json& v = raw(k);
-    if (!v.is_string()) error(key(k), "a string", typeName(v));
-    return v.get<std::string>();
-  }
-
-  std::string requiredString(const std::string& k) {
-    if (!has(k)) error(key(k), "present", "nothing");
-    return string(k, "");
-  }
-
-  std::string choice(const std::string& k, const std::string& fallback, std::initializer_list<const char*> options) {
-    const std::string v = string(k, fallback);
-    std::string list;
-    for (const char* o : options) {
-      if (v == o) return v;
-      list += (list.empty() ? "" : ", ") + std::string("\"") + o + "\"";
-    }
-    error(key(k), "one of " + list, "\"" + v + "\"");
-  }
-
-  ObjectReader child(const std::string& k) {
-    static const json empty = json::object();
-    return ObjectReader(has(k) ? raw(k) : empty, key(k), source_);
-  }
-
-  /// Every key present must have been read; an unknown key is an error naming it.
-  void finish() const {
-    for (auto it = j_.begin(); it != j_.end(); ++it) {
-      if (!used_.count(it.key()))
-        throw InputError(source_ + ": unknown key " + key(it.key()) + " (check its spelling against resetlab.design/1)");
-    }
-  }
-
-  const std::string& source() const { return source_; }
-
-private:
-  const json& j_;
-  std::string path_;
-  std::string source_;
-  std::set<std::string> used_;
-};
-
-ControllerSpec readController(ObjectReader& r) {
-  ControllerSpec c;
-  c.name = r.requiredString("name");
-  c.label = r.string("label", c.name);
-  const std::string kind = r.choice("kind", "", {"pid", "reset_pid"});
-  c.kind = kind == "pid" ? ControllerKind::Pid : ControllerKind::ResetPid;
-  c.crossoverHz = r.number("crossover_hz", c.crossoverHz);
-  c.phaseMarginDeg = r.number("phase_margin_deg", c.phaseMarginDeg);
-  c.ratios.integrator = r.number("integrator_ratio", c.ratios.integrator);
-  c.ratios.lowPass = r.number("lowpass_ratio", c.ratios.lowPass);
-  if (c.kind == ControllerKind::ResetPid) {
-    c.ratios.derivative = r.number("derivative_ratio", c.ratios.derivative);
-    c.alpha = r.number("alpha", c.alpha);
-    if (r.has("gamma")) {
-      const json& g = r.raw("gamma");
-      if (g.is_string() && g.get<std::string>() == "auto") {
-        c.gamma.reset();
-      } else if (g.is_number()) {
-        c.gamma = g.get<double>();
-      } else {
-        r.error(r.key("gamma"), "a number in (-1, 1] or \"auto\"", g.dump());
-      }
-    }
-    const std::string rule = r.choice("gain_rule", "crossover", {"crossover", "match_pid_hf"});
-    c.gainRule = rule == "crossover" ? GainRule::Crossover : GainRule::MatchHighFrequencyGain;
-    c.reference = r.string("reference", c.gainRule == GainRule::MatchHighFrequencyGain ? "pid" : "");
-  }
-  r.finish();
-  return c;
-}
-
-}  // namespace
+using detail::ObjectReader;
+using detail::typeName;
 
 Design parseDesign(const std::string& text, const std::string& source) {
   json j;
@@ -178,7 +51,7 @@ Design parseDesign(const std::string& text, const std::string& source) {
     if (!list.is_array()) root.error("controllers", "an array of controllers", typeName(list));
     for (std::size_t i = 0; i < list.size(); ++i) {
       ObjectReader c(list[i], "controllers[" + std::to_string(i) + "]", source);
-      d.controllers.push_back(readController(c));
+      d.controllers.push_back(detail::readController(c));
     }
   } else {
     d.controllers = paperDesign().controllers;
@@ -290,23 +163,7 @@ std::string serializeDesign(const Design& d) {
                 {"stiffness_n_per_m", d.plant.stiffness}};
   j["sampling_hz"] = d.samplingHz;
   ordered list = ordered::array();
-  for (const ControllerSpec& c : d.controllers) {
-    ordered o = {{"name", c.name},
-              {"label", c.label},
-              {"kind", c.kind == ControllerKind::Pid ? "pid" : "reset_pid"},
-              {"crossover_hz", c.crossoverHz},
-              {"phase_margin_deg", c.phaseMarginDeg},
-              {"integrator_ratio", c.ratios.integrator},
-              {"lowpass_ratio", c.ratios.lowPass}};
-    if (c.kind == ControllerKind::ResetPid) {
-      o["derivative_ratio"] = c.ratios.derivative;
-      o["alpha"] = c.alpha;
-      o["gamma"] = c.gamma ? ordered(*c.gamma) : ordered("auto");
-      o["gain_rule"] = c.gainRule == GainRule::Crossover ? "crossover" : "match_pid_hf";
-      if (c.gainRule == GainRule::MatchHighFrequencyGain) o["reference"] = c.reference;
-    }
-    list.push_back(o);
-  }
+  for (const ControllerSpec& c : d.controllers) list.push_back(detail::controllerJson(c));
   j["controllers"] = list;
   const ScenarioSpec& s = d.scenario;
   j["scenario"] = {

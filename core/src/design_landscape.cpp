@@ -11,6 +11,7 @@
 #include "resetlab/design_io.hpp"
 #include "resetlab/errors.hpp"
 #include "resetlab/format.hpp"
+#include "resetlab/structure_tuning.hpp"
 #include "resetlab/time_domain.hpp"
 #include "resetlab/tuning.hpp"
 
@@ -56,13 +57,17 @@ PointResult computePoint(const SweepContext& ctx, double gamma, double alpha) {
   const TransferFunction& plant = ctx.study->plant;
   ResetPidParameters p;
   try {
-    p = tuneResetPid(plant, ctx.crossover, ctx.spec->phaseMarginDeg, gamma, alpha, ctx.spec->ratios).parameters;
-    if (ctx.reference) p = matchHighFrequencyGain(p, *ctx.reference, ctx.probes.highFrequency);
+    const std::optional<TransferFunction>& shaping = ctx.spec->shapingFilter;
+    p = tuneResetPid(plant, ctx.crossover, ctx.spec->phaseMarginDeg, gamma, alpha, ctx.spec->ratios,
+                     ctx.spec->placement, shaping)
+            .parameters;
+    if (ctx.reference && shaping) p.kp *= highFrequencyGainFactor(makeResetPid(p, shaping), *ctx.reference, ctx.probes.highFrequency);
+    else if (ctx.reference) p = matchHighFrequencyGain(p, *ctx.reference, ctx.probes.highFrequency);
   } catch (const std::exception&) {
     return out;
   }
   if (!std::isfinite(p.kp) || p.kp <= 0.0) return out;
-  const Controller c = makeResetPid(p);
+  const Controller c = makeResetPid(p, ctx.spec->shapingFilter);
   const LoopMetrics m = loopMetrics([&](double w) { return controllerResponse(c, w) * plant.at(w); },
                                     [&](double w) { return controllerResponse(c, w); }, ctx.probes);
   if (m.phaseMarginDeg && std::isfinite(*m.phaseMarginDeg)) out.phaseMarginDeg = *m.phaseMarginDeg;

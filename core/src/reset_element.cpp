@@ -22,6 +22,13 @@ int ResetElement::resetStateCount() const {
   return count;
 }
 
+bool ResetElement::operator==(const ResetElement& o) const {
+  const auto same = [](const MatrixXd& a, const MatrixXd& b) {
+    return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
+  };
+  return same(A_R, o.A_R) && same(B_R, o.B_R) && same(C_R, o.C_R) && same(D_R, o.D_R) && same(aRho, o.aRho);
+}
+
 ResetElement gfore(double cornerRadPerSec, double gamma) {
   if (!(cornerRadPerSec > 0.0) || !std::isfinite(cornerRadPerSec))
     throw InputError("reset element corner frequency must be > 0, got " + std::to_string(cornerRadPerSec));
@@ -122,6 +129,62 @@ void sidf(const ResetElement& r, std::span<const double> omega, int order, std::
     return;
   }
   for (std::size_t i = 0; i < omega.size(); ++i) out[i] = sidfGeneral(r, omega[i], order);
+}
+
+namespace {
+
+// Θ_{φ,n} of DESIGN §3.13 for the general n-state element:
+//   ζ₀ = (ω cos φ I + A_R sin φ) Λ⁻¹ B_R,
+//   Θ_{φ,n} = (−2jω e^{−jnφ}/π) Δ (I − Δ_ρ⁻¹ A_ρ Δ) ζ₀.
+Eigen::VectorXcd thetaShaped(const ResetElement& r, double omega, int order, double phi) {
+  const Eigen::Index n = r.order();
+  const MatrixXd id = MatrixXd::Identity(n, n);
+  const MatrixXd lambda = omega * omega * id + r.A_R * r.A_R;
+  const MatrixXd expA = (r.A_R * (kPi / omega)).exp();
+  const MatrixXd delta = id + expA;
+  const MatrixXd deltaRho = id + r.aRho * expA;
+  const Eigen::VectorXd zeta = (omega * std::cos(phi) * id + std::sin(phi) * r.A_R) * lambda.partialPivLu().solve(r.B_R);
+  const Eigen::VectorXd jump = delta * (zeta - deltaRho.partialPivLu().solve(r.aRho * delta * zeta));
+  return (Complex(0.0, -2.0 * omega / kPi) * std::polar(1.0, -order * phi)) * jump.cast<Complex>();
+}
+
+Complex shapedGeneral(const ResetElement& r, double omega, int order, double phi) {
+  if (order % 2 == 0) return 0.0;
+  const MatrixXcd c = r.C_R.cast<Complex>();
+  // C_R (A_R − jnωI)⁻¹ Θ_{φ,n}
+  MatrixXcd m = r.A_R.cast<Complex>();
+  m.diagonal().array() -= Complex(0.0, order * omega);
+  Complex h = (c * m.partialPivLu().solve(thetaShaped(r, omega, order, phi)))(0);
+  if (order == 1) {
+    // − C_R (jωI + A_R) Λ⁻¹ B_R + D_R: the linear part, C_R (jωI − A_R)⁻¹ B_R + D_R.
+    MatrixXcd resolvent = -r.A_R.cast<Complex>();
+    resolvent.diagonal().array() += Complex(0.0, omega);
+    h += (c * resolvent.partialPivLu().solve(r.B_R.cast<Complex>()))(0) + r.D_R(0, 0);
+  }
+  return h;
+}
+
+// One state, a = A_R: Θ_{φ,n} = −j e^{−jnφ} θ(ω) (cos φ + (a/ω) sin φ) b with θ the closed form of
+// theta1, so H_n = cb/(jnω − a) · jθ e^{−jnφ}(cos φ + (a/ω) sin φ) (+ the linear part for n = 1).
+Complex shapedScalar(const Scalar& s, double omega, int order, double phi) {
+  if (order % 2 == 0) return 0.0;
+  const double th = theta1(s.a, s.gamma, omega) * (std::cos(phi) + (s.a / omega) * std::sin(phi));
+  const double nw = order * omega;
+  const double k = s.c * s.b / (s.a * s.a + nw * nw);
+  const Complex g(-s.a * k, -nw * k);  // cb/(jnω − a)
+  const Complex jump = g * Complex(0.0, th) * std::polar(1.0, -order * phi);
+  return order == 1 ? g + jump + s.d : jump;
+}
+
+}  // namespace
+
+double shapingPhase(const TransferFunction& shapingFilter, double omega) { return -std::arg(shapingFilter.at(omega)); }
+
+Complex shapedSidf(const ResetElement& r, double omega, int order, double phi) {
+  requireFrequencyAndOrder(omega, order);
+  if (!std::isfinite(phi)) throw InputError("shaping-filter phase must be finite");
+  if (r.order() == 1) return shapedScalar({r.A_R(0, 0), r.B_R(0, 0), r.C_R(0, 0), r.D_R(0, 0), r.aRho(0, 0)}, omega, order, phi);
+  return shapedGeneral(r, omega, order, phi);
 }
 
 std::vector<Complex> sidf(const ResetElement& r, std::span<const double> omega, int order) {

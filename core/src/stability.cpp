@@ -199,14 +199,55 @@ StabilityReport baseLinearReport(const StateSpace& loop) {
 
 }  // namespace
 
+namespace {
+
+// The chain of controller.hpp beyond the paper's series form (C_pre, C_par or a shaping filter).
+StabilityReport chainStability(const Controller& controller, const TransferFunction& plant) {
+  StabilityReport base = baseLinearReport(ss(baseLinearTransferFunction(controller) * plant));
+  const std::string baseVerdict =
+      base.baseLinearStable ? "stable" : "unstable (rightmost poles " + describePoles(base.rightmostPoles) + ")";
+  const ResetElement& r = *controller.resetElement;
+  if (r.resetStateCount() == 0) {
+    base.reason = "A_ρ = I: the element never resets, so the loop is its base linear loop, which is " + baseVerdict;
+    return base;
+  }
+  HBetaSystem system;
+  try {
+    system = hBetaSystem(controller, plant);
+  } catch (const InputError& e) {
+    base.reason = r.resetStateCount() > 1
+                      ? "more than one reset state (" + std::to_string(r.resetStateCount()) +
+                            "): the H_β test covers one reset state; the base linear loop is " + baseVerdict
+                      : std::string(e.what()) + "; the base linear loop is " + baseVerdict;
+    return base;
+  }
+  StabilityReport h = hBetaTest(system);
+  if (base.baseLinearStable && !h.baseLinearStable) {
+    h.hBeta = HBetaVerdict::NotCertified;
+    h.betaInterval.reset();
+    h.reason = "the base linear loop is stable, but the chain's realisation has a mode it cannot move (A_cl pole " +
+               describePoles(h.rightmostPoles) +
+               ", e.g. two integrators of the same signal); H_β needs A_cl Hurwitz, so stability rests on the "
+               "time-domain simulation";
+  }
+  if (controller.shapingFilter && h.hBeta != HBetaVerdict::NotChecked)
+    h.reason += " (reset surface: the shaping filter's output)";
+  h.baseLinearStable = base.baseLinearStable;
+  h.rightmostPoles = base.rightmostPoles;
+  return h;
+}
+
+}  // namespace
+
 StabilityReport analyseStability(const Controller& controller, const TransferFunction& plant) {
   if (!controller.resetElement) {
-    StabilityReport r = baseLinearReport(ss(controller.linearPart * plant));
+    StabilityReport r = baseLinearReport(ss(baseLinearTransferFunction(controller) * plant));
     r.reason = r.baseLinearStable ? "linear controller: the closed loop is stable (no reset to certify)"
                                   : "linear controller: the closed loop is unstable, rightmost poles " +
                                         describePoles(r.rightmostPoles);
     return r;
   }
+  if (!controller.isSeries()) return chainStability(controller, plant);
   if (controller.resetElement->resetStateCount() == 0) {
     StabilityReport r =
         baseLinearReport(series(controller.resetElement->baseLinear(), ss(controller.linearPart * plant)));
@@ -215,6 +256,7 @@ StabilityReport analyseStability(const Controller& controller, const TransferFun
     return r;
   }
   if (controller.resetElement->resetStateCount() != 1 || controller.resetElement->order() != 1) {
+    if (controller.resetElement->resetStateCount() == 1) return chainStability(controller, plant);
     StabilityReport r =
         baseLinearReport(series(controller.resetElement->baseLinear(), ss(controller.linearPart * plant)));
     r.reason = "more than one reset state: the H_β test covers one reset state";

@@ -30,6 +30,42 @@ Complex DiscreteStateSpace::operator()(Complex z) const { return evaluateResolve
 
 Complex DiscreteStateSpace::at(double omega) const { return (*this)(std::polar(1.0, omega * sampleTime)); }
 
+namespace {
+
+bool sameMatrix(const MatrixXd& a, const MatrixXd& b) { return a.rows() == b.rows() && a.cols() == b.cols() && a == b; }
+
+// det(sI − A), monic, from the eigenvalues of A.
+Polynomial characteristicPolynomial(const MatrixXd& a) {
+  std::vector<Complex> c{1.0};
+  if (a.rows() > 0) {
+    const Eigen::VectorXcd ev = Eigen::EigenSolver<MatrixXd>(a, false).eigenvalues();
+    for (Eigen::Index k = 0; k < ev.size(); ++k) {
+      c.push_back(0.0);
+      for (std::size_t i = c.size() - 1; i > 0; --i) c[i] -= ev(k) * c[i - 1];
+    }
+  }
+  Polynomial out(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) out[i] = c[i].real();
+  return out;
+}
+
+}  // namespace
+
+bool operator==(const StateSpace& a, const StateSpace& b) {
+  return sameMatrix(a.A, b.A) && sameMatrix(a.B, b.B) && sameMatrix(a.C, b.C) && sameMatrix(a.D, b.D);
+}
+
+TransferFunction tf(const StateSpace& sys) {
+  const Eigen::Index n = sys.A.rows();
+  if (sys.A.cols() != n || sys.B.rows() != n || sys.B.cols() != 1 || sys.C.rows() != 1 || sys.C.cols() != n ||
+      sys.D.rows() != 1 || sys.D.cols() != 1)
+    throw InputError("tf: the state-space system must be SISO with A n×n, B n×1, C 1×n, D 1×1");
+  const Polynomial den = characteristicPolynomial(sys.A);
+  Polynomial num = polyadd(characteristicPolynomial(sys.A - sys.B * sys.C), Polynomial(den.size(), 0.0));
+  for (std::size_t i = 0; i < den.size(); ++i) num[i] += (sys.D(0, 0) - 1.0) * den[i];
+  return tf(num, den);
+}
+
 StateSpace ss(const TransferFunction& g0) {
   const TransferFunction g = tf(g0.num, g0.den);  // normalised (no leading zeros)
   if (!g.isProper()) throw InputError("cannot realise an improper transfer function in state space");

@@ -12,7 +12,8 @@ const ControllerResult* StudyResult::find(const std::string& name) const {
 }
 
 bool ControllerResult::sameTuning(const ControllerResult& other) const {
-  return ok() && other.ok() && spec.kind == other.spec.kind && pid == other.pid && resetPid == other.resetPid;
+  return ok() && other.ok() && spec.kind == other.spec.kind && pid == other.pid && resetPid == other.resetPid &&
+         cglp == other.cglp && pciWeight == other.pciWeight && controller == other.controller;
 }
 
 MetricProbes probesOf(const Design& design) {

@@ -6,6 +6,7 @@
 
 #include "resetlab/errors.hpp"
 #include "resetlab/format.hpp"
+#include "resetlab/structure_tuning.hpp"
 #include "resetlab/tuning.hpp"
 #include "study_steps.hpp"
 
@@ -25,25 +26,72 @@ ControllerResult tuneController(const Design& design, const ControllerSpec& spec
                       " Hz loop cannot realise it");
   }
   const TransferFunction& plant = study.plant;
-  if (spec.kind == ControllerKind::Pid) {
-    const PidTuning t = tunePid(plant, r.crossover, spec.phaseMarginDeg, spec.ratios);
-    r.pid = t.parameters;
-    r.kp = t.parameters.kp;
-    r.controller = makePid(t.parameters);
-  } else {
-    ResetPidParameters p =
-        tuneResetPid(plant, r.crossover, spec.phaseMarginDeg, spec.gamma, spec.alpha, spec.ratios).parameters;
-    if (spec.gainRule == GainRule::MatchHighFrequencyGain) {
-      const ControllerResult* ref = study.find(spec.reference);
-      if (!ref || !ref->ok())
-        throw DesignError(spec.name + ": its reference controller '" + spec.reference + "' could not be computed");
-      p = matchHighFrequencyGain(p, ref->controller, hzToRadPerSec(design.probes.highHz));
+  const std::optional<TransferFunction>& shaping = spec.shapingFilter;
+  switch (spec.kind) {
+    case ControllerKind::Pid: {
+      const PidTuning t = tunePid(plant, r.crossover, spec.phaseMarginDeg, spec.ratios);
+      r.pid = t.parameters;
+      r.kp = t.parameters.kp;
+      r.controller = makePid(t.parameters);
+      break;
     }
-    r.resetPid = p;
-    r.kp = p.kp;
-    r.gamma = p.gamma;
-    r.controller = makeResetPid(p);
+    case ControllerKind::ResetPid: {
+      ResetPidParameters p = tuneResetPid(plant, r.crossover, spec.phaseMarginDeg, spec.gamma, spec.alpha, spec.ratios,
+                                          spec.placement, shaping)
+                                 .parameters;
+      if (spec.gainRule == GainRule::MatchHighFrequencyGain) {
+        const ControllerResult* ref = study.find(spec.reference);
+        if (!ref || !ref->ok())
+          throw DesignError(spec.name + ": its reference controller '" + spec.reference + "' could not be computed");
+        const double probe = hzToRadPerSec(design.probes.highHz);
+        if (shaping) p.kp *= highFrequencyGainFactor(makeResetPid(p, shaping), ref->controller, probe);
+        else p = matchHighFrequencyGain(p, ref->controller, probe);
+      }
+      r.resetPid = p;
+      r.kp = p.kp;
+      r.gamma = p.gamma;
+      r.controller = makeResetPid(p, shaping);
+      break;
+    }
+    case ControllerKind::Cglp: {
+      const CglpRule rule{spec.cglpPhaseDeg, spec.gamma, spec.alpha, spec.resetRatio, spec.tamingRatio};
+      const CglpPidParameters p = tuneCglpPid(plant, r.crossover, spec.phaseMarginDeg, spec.ratios, rule, shaping).parameters;
+      r.pid = p.pid;
+      r.cglp = p.cglp;
+      r.kp = p.pid.kp;
+      r.gamma = p.cglp.gamma;
+      r.controller = makeCglpPid(p);
+      break;
+    }
+    case ControllerKind::Clegg: {
+      const CleggPidParameters p = tuneCleggPid(plant, r.crossover, spec.phaseMarginDeg, spec.ratios, spec.gamma.value_or(0.0), shaping);
+      r.pid = p.pid;
+      r.kp = p.pid.kp;
+      r.gamma = p.gamma;
+      r.controller = makeCleggPid(p);
+      break;
+    }
+    case ControllerKind::Pci: {
+      const PciPidParameters p = tunePciPid(plant, r.crossover, spec.phaseMarginDeg, spec.ratios, spec.pciWeight, shaping);
+      r.pid = p.pid;
+      r.pciWeight = p.p;
+      r.kp = p.pid.kp;
+      r.controller = makePciPid(p);
+      break;
+    }
+    case ControllerKind::Reset: {
+      Controller blocks = controllerOf(*spec.structure, 1.0);
+      blocks.shapingFilter = shaping;
+      const bool gammaForAll = !spec.structure->aRho;
+      const ResetChainTuning t =
+          tuneResetChain(blocks, plant, r.crossover, spec.phaseMarginDeg, gammaForAll, spec.gamma, spec.kp);
+      r.kp = t.kp;
+      r.gamma = t.gamma;
+      r.controller = t.controller;
+      break;
+    }
   }
+  if (shaping) r.controller.shapingFilter = shaping;
   const Controller& c = r.controller;
   r.metrics = loopMetrics([&](double w) { return controllerResponse(c, w) * plant.at(w); },
                           [&](double w) { return controllerResponse(c, w); }, probesOf(design));
@@ -71,6 +119,8 @@ ControllerResult tuningOf(const ControllerResult& old) {
   r.gamma = old.gamma;
   r.pid = old.pid;
   r.resetPid = old.resetPid;
+  r.cglp = old.cglp;
+  r.pciWeight = old.pciWeight;
   r.metrics = old.metrics;
   r.stability = old.stability;
   return r;

@@ -27,12 +27,7 @@ void validateRatios(const TuningRatios& r) {
   requirePositive(r.lowPass, "lowpass_ratio (ω_l/ω_c)");
 }
 
-// Phase of the plant at ω in degrees, continuous from low frequency (unwrapped along a log grid).
-double plantPhaseDeg(const TransferFunction& plant, double omega) {
-  const std::vector<double> grid = logspace(omega * 1e-4, omega, 400);
-  const std::vector<Complex> g = frequencyResponse(plant, grid);
-  return radToDeg(unwrappedPhase(g).back());
-}
+double plantPhaseDeg(const TransferFunction& plant, double omega) { return continuousPhaseDeg(plant, omega); }
 
 // ∠L_DF(jω_c) of a Reset PID, as a sum of continuous phases.
 double resetPidPhaseDeg(double plantPhase, double crossover, const ResetPidParameters& p) {
@@ -51,6 +46,12 @@ ResetPidParameters resetPidShape(double crossover, double alpha, double gamma, c
 }
 
 }  // namespace
+
+double continuousPhaseDeg(const TransferFunction& g, double omega) {
+  const std::vector<double> grid = logspace(omega * 1e-4, omega, 400);
+  const std::vector<Complex> values = frequencyResponse(g, grid);
+  return radToDeg(unwrappedPhase(values).back());
+}
 
 PidTuning tunePid(const TransferFunction& plant, double crossover, double phaseMarginDeg, const TuningRatios& ratios) {
   requirePositive(crossover, "crossover frequency");

@@ -24,7 +24,9 @@ namespace resetlab {
 ///   G_wz = 1/(1 + P C_pos C_par C_pre),  G_uz = −P C_pos G_wz,
 ///   G_wy = C_pre G_wz,                   G_uy = C_pre G_uz.
 /// A sensor sine n enters as w = −n (then z = −(y + n)), with the same magnitudes.
-/// R is strictly proper (D_R = 0): a feed-through belongs in C_par. The linear blocks are
+/// R is strictly proper (D_R = 0): a feed-through belongs in C_par. With a shaping filter C_s, R
+/// resets on the zero crossings of C_s y and its HOSIDFs are those of shapedSidf (DESIGN §3.13,
+/// φ = −∠C_s(jω)); without one, of sidf. The linear blocks are
 /// frequency responses G(jω) as functions of ω (rad/s); a TransferFunction goes in as
 /// `[g](double w) { return g.at(w); }` (its call operator takes s, not ω).
 struct LureLoop {
@@ -33,11 +35,12 @@ struct LureLoop {
   FrequencyFunction parallel;  ///< C_par(jω)
   FrequencyFunction post;      ///< C_pos(jω)
   FrequencyFunction plant;     ///< P(jω)
+  FrequencyFunction shaping;   ///< C_s(jω) of R's trigger; empty: none (R resets on y itself)
 };
 
-/// The Lur'e form of a controller made of a reset element followed by its linear part (the
-/// paper's Reset PID, eq. rpid1): C_pre = 1, R = Σ_r with D_R = 0, C_par = D_R of Σ_r (0 for a
-/// GFORE), C_pos = Σ_nr. Throws InputError for a linear controller (no reset element).
+/// The Lur'e form of a controller's chain (controller.hpp): its C_pre, R with D_R = 0, C_par plus
+/// the D_R of R, C_pos and shaping filter. For the paper's Reset PID (eq. rpid1): C_pre = 1,
+/// R = Σ_r, C_par = 0, C_pos = Σ_nr. Throws InputError for a linear controller (no reset element).
 LureLoop lureForm(const Controller& controller, FrequencyFunction plant);
 /// The same with a plant transfer function P(s), evaluated at s = jω.
 LureLoop lureForm(const Controller& controller, const TransferFunction& plant);
@@ -56,8 +59,9 @@ struct ClosedLoopHarmonics {
   std::vector<double> pseudoSensitivity;
   /// σ₂ = (√(Σ_n |S^n_wz|²) − |S¹_wz|)/|S¹_wz|: the weight of the higher harmonics in z.
   std::vector<double> sigma2;
-  /// Zero crossings per period of q(t) = Σ_n |S^n_wy| sin(nωt + ∠S^n_wy): the resets per period
-  /// the harmonics predict (the DF and every HOSIDF assume exactly two).
+  /// Zero crossings per period of q(t) = Σ_n |S^n_wy| sin(nωt + ∠S^n_wy), R's input, or with a
+  /// shaping filter of its output Σ_n |C_s(jnω)S^n_wy| sin(nωt + ∠C_s(jnω)S^n_wy): the resets per
+  /// period the harmonics predict (the DF and every HOSIDF assume exactly two).
   std::vector<int> predictedResetsPerPeriod;
 
   /// Number of odd orders stored per frequency, (N + 1)/2.
@@ -73,7 +77,7 @@ struct ClosedLoopHarmonics {
 ///   first harmonic  S¹_wy = G_wy/(1 − G_uy H₁),  S¹_wz = G_wz + G_uz H₁ S¹_wy  (= S_DF);
 ///   odd n ≥ 3       D_n = H_n(ω) S¹_wy e^{j(n−1)∠S¹_wy} / (1 − G_uy(jnω) R_bl(jnω)),
 ///                   S^n_wz = G_uz(jnω) D_n,  S^n_wy = G_uy(jnω) D_n,
-/// with H_n = sidf(R, ω, n) and R_bl the base linear R (A_ρ = I). The linear maps are evaluated
+/// with H_n = sidf(R, ω, n) (shapedSidf with a shaping filter) and R_bl the base linear R (A_ρ = I). The linear maps are evaluated
 /// at nω directly, so any grid (e.g. logarithmic) serves. The maximum over the period is located
 /// on a uniform grid of 16(N + 1) samples per period, and every sampled local maximum that could
 /// hold it is refined by Newton's method on the analytic derivative; crossings are counted on the

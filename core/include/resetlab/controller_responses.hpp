@@ -6,7 +6,9 @@
 ///  - the open loop L_DF(jω) = C_DF(jω)·P(jω), S_DF = 1/(1 + L_DF) and T_DF = L_DF/(1 + L_DF);
 ///  - the controller's lead (paper Fig. 6): the Reset PID's reset lead Σ_r·(1 + s/ω_d) as a DF,
 ///    the same network without reset (γ = 1) and its third harmonic |H₃(Σ_r)(ω)·(1 + 3jω/ω_d)|;
-///    the PID's linear lead (s/ω_d + 1)/(s/ω_t + 1).
+///    the PID's linear lead (s/ω_d + 1)/(s/ω_t + 1); for cglp the CgLp (DF, γ = 1, H₃); for clegg
+///    and pci the PID's linear lead; for reset the [R ∥ C_par] block (DF, A_ρ = I, H₃). A shaping
+///    filter is in the reset trigger of each.
 /// runStudy computes them (StudyRequest::responses) and shares them between results while the
 /// controller's tuning, the stage and f_s stay the same.
 #include <vector>
@@ -29,9 +31,9 @@ struct ControllerResponses {
   std::vector<Complex> sensitivity;    ///< S_DF(jω)
   std::vector<Complex> complementary;  ///< T_DF(jω)
   std::vector<double> leadOmega;       ///< rad/s
-  std::vector<Complex> lead;           ///< the reset lead's DF (Reset PID) or the linear lead (PID)
-  std::vector<Complex> leadWithoutReset;   ///< Reset PID only: the reset lead at γ = 1
-  std::vector<Complex> leadThirdHarmonic;  ///< Reset PID only: H₃ of the reset lead at ω
+  std::vector<Complex> lead;           ///< the reset lead's DF, or the linear lead (pid, clegg, pci)
+  std::vector<Complex> leadWithoutReset;   ///< reset leads only: the lead at γ = 1 (A_ρ = I)
+  std::vector<Complex> leadThirdHarmonic;  ///< reset leads only: H₃ of the lead at ω
 };
 
 /// The responses of `controller` (which must be ok()) on the design's stage. Throws DesignError

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "resetlab/controller.hpp"
@@ -20,6 +21,32 @@ enum class GainRule {
   MatchHighFrequencyGain,  ///< the paper's theoretical rule for B: raise Kp to the reference's HF gain
 };
 
+/// A linear block of the general chain as the design file gives it: a transfer function
+/// {"num", "den"} or a SISO state-space system {"A", "B", "C", "D"}.
+using LinearBlock = std::variant<TransferFunction, StateSpace>;
+
+/// The transfer function of a block (tf of a state-space one).
+TransferFunction transferFunctionOf(const LinearBlock& block);
+
+/// The blocks of the general chain (kind `reset`, DESIGN §3.13). Absent blocks are C_pre = 1,
+/// C_par = 0, C_pos = 1.
+struct ResetStructureSpec {
+  std::optional<LinearBlock> pre;       ///< C_pre
+  LinearBlock reset;                    ///< R: its states are those of the state-space form given,
+                                        ///< or of ss() of the transfer function given
+  std::optional<Eigen::MatrixXd> aRho;  ///< A_ρ; empty: γI with the controller's γ
+  std::optional<LinearBlock> parallel;  ///< C_par
+  std::optional<LinearBlock> post;      ///< C_pos (the gain Kp multiplies it)
+
+  bool operator==(const ResetStructureSpec& other) const;
+};
+
+/// R of a structure: its state-space form with A_ρ (γI when `aRho` is empty). Throws InputError
+/// for inconsistent dimensions.
+ResetElement resetElementOf(const ResetStructureSpec& s, double gamma);
+/// The chain of a structure with R's A_ρ as resetElementOf and Kp = 1.
+Controller controllerOf(const ResetStructureSpec& s, double gamma);
+
 /// One controller of a design, by its tuning rule.
 struct ControllerSpec {
   std::string name;                  ///< identifier used on the command line ("pid", "reset_a")
@@ -28,10 +55,21 @@ struct ControllerSpec {
   double crossoverHz = 150.0;        ///< f_c
   double phaseMarginDeg = 45.0;      ///< target PM
   TuningRatios ratios;
-  double alpha = 0.7;                ///< α (Reset PID)
-  std::optional<double> gamma;       ///< γ (Reset PID); empty = "auto": solved for the PM
+  double alpha = 0.7;                ///< α (Reset PID; the CgLp's GFORE corner αω_r)
+  std::optional<double> gamma;       ///< γ (reset_pid, cglp, clegg, reset); empty = "auto": solved
+                                     ///< for the PM (the CgLp's phase for cglp; clegg needs a number)
   GainRule gainRule = GainRule::Crossover;
   std::string reference;             ///< for MatchHighFrequencyGain: the PID controller's name
+
+  // The structures of DESIGN §3.13.
+  std::optional<TransferFunction> shapingFilter;  ///< C_s in R's trigger (every kind with an R)
+  ResetPlacement placement = ResetPlacement::BeforeLinearPart;  ///< reset_pid: Σ_r before or after Σ_nr
+  double cglpPhaseDeg = 20.0;        ///< cglp: the CgLp's phase at ω_c that γ "auto" is solved for
+  double resetRatio = 5.0;           ///< cglp: ω_c/ω_r
+  double tamingRatio = 10.0;         ///< cglp: ω_t/ω_c of the CgLp's lead
+  double pciWeight = 0.5;            ///< pci: p, the weight of the Clegg path
+  std::optional<ResetStructureSpec> structure;  ///< reset: the blocks of the chain
+  std::optional<double> kp;          ///< reset: a fixed gain on C_pos; empty: "auto" (crossover)
 
   bool operator==(const ControllerSpec&) const = default;
 };

@@ -28,6 +28,9 @@ struct ResetElement {
   StateSpace baseLinear() const { return {A_R, B_R, C_R, D_R}; }
   /// Number of states that are reset (A_ρ rows that differ from the identity).
   int resetStateCount() const;
+
+  /// The same dimensions and entries.
+  bool operator==(const ResetElement& other) const;
 };
 
 /// Generalised first-order reset element (GFORE) 1/(s/ω_r + 1) reset with γ:
@@ -56,6 +59,21 @@ void sidf(const ResetElement& element, std::span<const double> omega, int order,
           std::span<Complex> out);
 std::vector<Complex> sidf(const ResetElement& element, std::span<const double> omega,
                           int order = 1);
+
+/// The shaping-filter phase φ(ω) = −∠C_s(jω) of DESIGN §3.13 (radians, principal value): the
+/// resets of R's input sin ωt then fall at ωt = φ + kπ, where C_s of it crosses zero.
+double shapingPhase(const TransferFunction& shapingFilter, double omega);
+
+/// HOSIDF of an element that resets on the zero crossings of C_s e instead of e (Karbasizadeh &
+/// HosseinNia), DESIGN §3.13, with φ = shapingPhase(C_s, ω), Λ and Δ as for sidf() and
+/// Δ_ρ = I + A_ρ e^{(π/ω)A_R}:
+///   ζ₀ = (ω cos φ I + A_R sin φ) Λ⁻¹ B_R,
+///   Θ_{φ,n} = (−2jω e^{−jnφ}/π) Δ (I − Δ_ρ⁻¹ A_ρ Δ) ζ₀,
+///   H₁ = C_R (A_R − jωI)⁻¹ Θ_{φ,1} − C_R (jωI + A_R) Λ⁻¹ B_R + D_R,
+///   H_n = C_R (A_R − jnωI)⁻¹ Θ_{φ,n} for odd n ≥ 3, 0 for even n.
+/// φ = 0 (C_s = 1) is sidf(). One state takes a closed form. Throws InputError for n < 1, ω not
+/// finite and > 0, or φ not finite.
+Complex shapedSidf(const ResetElement& element, double omega, int order, double shapingPhase);
 
 /// Closed form of Θ(ω) for one reset state with scalar a = A_R, reset factor γ:
 ///   Θ(ω) = (2ω²/π)(1 − γ)(1 + e)/((1 + γe)(ω² + a²)),  e = e^{πa/ω}.

@@ -2,15 +2,19 @@
 #pragma once
 /// @file simulation.hpp
 /// The sampled closed loop of DESIGN §3.8, as on the paper's 20 kHz rig. Sample time h = 1/f_s.
-/// Per sample k:
+/// Per sample k, for the chain e → C_pre → v → [R ∥ C_par] → C_pos of controller.hpp:
 ///  1. y_k = C_p x_p; measured y_k + n_k; e_k = r_k − (y_k + n_k).
-///  2. reset if e_k·e_{k−1} < 0, or e_k = 0 ≠ e_{k−1}: x_r ← A_ρ x_r; then u_r = C_R x_r + D_R e_k
-///     and x_r advances by the ZOH of its own state equation (e_k held over the sample).
-///  3. u_k = Σ_nr(u_r) (Tustin) + feedforward_k; the plant (exact ZOH) advances.
+///  2. v_k = C_pre(e)_k; the trigger s_k = C_s(v)_k (v_k without a shaping filter). Reset if
+///     s_k·s_{k−1} < 0, or s_k = 0 ≠ s_{k−1}: x_r ← A_ρ x_r; then u_r = C_R x_r + D_R v_k and x_r
+///     advances by the ZOH of its own state equation (v_k held over the sample).
+///  3. u_k = C_pos(u_r + C_par(v))_k + feedforward_k; the plant (exact ZOH) advances.
+/// For the paper's controllers (C_pre = 1, C_par = 0, no C_s) this is v = s = e and
+/// u_k = Σ_nr(u_r) + feedforward_k.
 ///
 /// Discretisation: the plant is c2dZoh(ss(P)), expressed in the physical coordinates
-/// x_p = [y, ẏ] (m, m/s); Σ_nr is c2dTustin(ss(Σ_nr)) and may have direct feed-through (its output
-/// at sample k uses u_r at sample k; there is no algebraic loop because y_k = C_p x_p has none);
+/// x_p = [y, ẏ] (m, m/s); C_pre, C_s, C_par and C_pos (Σ_nr) are c2dTustin(ss(·)) and may have
+/// direct feed-through (their outputs at sample k use their inputs at sample k; there is no
+/// algebraic loop because y_k = C_p x_p has none);
 /// the reset element is c2dZoh of (A_R, B_R), so a reset acts on its physical state. A linear
 /// controller (no reset element) is the same loop without the jump. Before the first sample the
 /// error is taken as e_{−1} = 0, so no reset fires at k = 0.
@@ -49,7 +53,7 @@ struct SimulationResult {
   std::size_t resetCount = 0;
 };
 
-/// The reset condition of step 2 on the measured error: a sign change, e·e_prev < 0, or an arrival
+/// The reset condition of step 2 on the trigger (the measured error e, or C_s v): a sign change, e·e_prev < 0, or an arrival
 /// at zero, e = 0 ≠ e_prev. The sign change is tested on the signs, not on the product, which
 /// would underflow to 0 for tiny errors.
 constexpr bool resetCondition(double e, double ePrevious) {
@@ -58,7 +62,7 @@ constexpr bool resetCondition(double e, double ePrevious) {
 
 /// Runs the closed loop over `input.reference.size()` samples.
 /// Throws InputError for an invalid plant (see validate), f_s not finite and > 0, a bound not
-/// > 0, an improper Σ_nr, a feedforward / noise vector that is neither empty nor as long as the
+/// > 0, an invalid controller (validate(Controller): e.g. an improper block), a feedforward / noise vector that is neither empty nor as long as the
 /// reference, or a non-finite input sample.
 SimulationResult simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
                                     const SimulationInput& input, const SimulationOptions& options = {});
@@ -116,5 +120,10 @@ struct ResetElementResponse {
 /// Throws InputError if f_s is not finite and > 0 or the input holds a non-finite value.
 ResetElementResponse simulateResetElement(const ResetElement& element, double samplingHz,
                                           std::span<const double> input);
+/// The same with the reset on the sign changes of C_s e (DESIGN §3.13) instead of e: the shaping
+/// filter discretised by Tustin, as in the closed loop, the element still driven by e itself.
+/// Throws as above, and InputError for an improper C_s.
+ResetElementResponse simulateResetElement(const ResetElement& element, double samplingHz,
+                                          std::span<const double> input, const TransferFunction& shapingFilter);
 
 }  // namespace resetlab

@@ -40,7 +40,27 @@ struct HBetaSystem {
 };
 HBetaSystem hBetaSystem(const ResetElement& reset, const StateSpace& linearAndPlant);
 
-/// Full report for a controller on a plant (plant strictly proper).
+/// The H_β system of the chain of controller.hpp on a plant P (strictly proper), for an R with
+/// one reset state i (A_ρ equal to I but for its entry (i, i)); a feed-through D_R of R counts as
+/// part of C_par. Seen from R, the rest of the loop is the linear map from R's output u_r to R's
+/// input v = −L_eff u_r,
+///   L_eff = C_pre P C_pos/(1 + C_pre P C_pos C_par),
+/// realised as (A_n, B_n, C_n); the shaping filter (A_s, B_s, C_s, D_s) is driven by v, and R
+/// resets when its output s = C_s x_s − D_s C_n x_n crosses zero. With x = [x_R; x_n; x_s]:
+///   A_cl = [A_R, −B_R C_n, 0; B_n C_R, A_n, 0; 0, −B_s C_n, A_s],
+///   B₀ = e_i,  C₀ = [P_ρ e_iᵀ, 0, 0] + β[0, D_s C_n, −C_s]  (P_ρ = 1),
+/// i.e. Beker's H_β with the reset surface s = 0 in place of e = 0: β multiplies −s, which is the
+/// loop output C_n x_n when C_pre = C_s = 1 and C_par = 0 (the form of the overload above). The
+/// non-reset states of R and the filter's states count with the linear ones (0 in P_ρ's row).
+/// Throws InputError if R has another number of reset states or an A_ρ row that couples the reset
+/// state to others, or for an improper block.
+HBetaSystem hBetaSystem(const Controller& controller, const TransferFunction& plant);
+
+/// Full report for a controller on a plant (plant strictly proper). The base linear verdict is
+/// that of the input–output loop baseLinearTransferFunction(controller)·P (common poles and zeros
+/// of the chain's blocks cancelled, as for a PCI, whose two integrators of the same signal give
+/// its realisation a mode at s = 0 that no feedback moves). H_β: as above for one reset state
+/// (the shaping filter included), "not checked" with the reason for more reset states.
 StabilityReport analyseStability(const Controller& controller, const TransferFunction& plant);
 /// The H_β test alone on a prepared system.
 StabilityReport hBetaTest(const HBetaSystem& system);

@@ -20,6 +20,13 @@ struct StateSpace {
   Complex at(double omega) const { return (*this)(Complex(0.0, omega)); }
 };
 
+/// The same dimensions and entries.
+bool operator==(const StateSpace& a, const StateSpace& b);
+
+/// The transfer function C(sI − A)⁻¹B + D of a SISO system: den = det(sI − A),
+/// num = det(sI − A + BC) − det(sI − A) + D det(sI − A) (matrix determinant lemma). Throws
+/// InputError if the system is not SISO or its dimensions disagree.
+TransferFunction tf(const StateSpace& sys);
 /// Controllable canonical realisation of a proper transfer function; throws InputError if improper.
 StateSpace ss(const TransferFunction& g);
 /// The series connection: u → first → second → y.

@@ -26,6 +26,7 @@
 #include "resetlab/loop_metrics.hpp"
 #include "resetlab/parallel.hpp"
 #include "resetlab/stability.hpp"
+#include "resetlab/structures.hpp"
 #include "resetlab/time_domain.hpp"
 
 namespace resetlab {
@@ -42,10 +43,12 @@ struct ControllerResult {
   // Tuning and frequency analysis (always).
   Controller controller;
   double crossover = 0.0;            ///< design crossover ω_c (rad/s)
-  double kp = 0.0;
-  std::optional<double> gamma;       ///< γ (Reset PID)
-  std::optional<PidParameters> pid;
-  std::optional<ResetPidParameters> resetPid;
+  double kp = 0.0;                   ///< Kp (for kind reset: the factor on C_pos)
+  std::optional<double> gamma;       ///< γ where the structure has one (not pid, pci, or reset with A_ρ)
+  std::optional<PidParameters> pid;  ///< the PID: kind pid, and the PID part of cglp, clegg, pci
+  std::optional<ResetPidParameters> resetPid;  ///< kind reset_pid
+  std::optional<CglpParameters> cglp;          ///< kind cglp: its CgLp
+  std::optional<double> pciWeight;             ///< kind pci: p
   LoopMetrics metrics;
   StabilityReport stability;
 
@@ -65,7 +68,7 @@ struct ControllerResult {
   std::optional<std::string> identificationError;
 
   bool ok() const { return !error.has_value(); }
-  /// True if both were tuned to the same controller (same kind and parameters).
+  /// True if both were tuned to the same controller (same kind, parameters and chain).
   bool sameTuning(const ControllerResult& other) const;
 };
 

@@ -30,6 +30,8 @@ struct TransferFunction {
   int order() const;
   bool isProper() const;
   bool isStrictlyProper() const;
+
+  bool operator==(const TransferFunction&) const = default;  ///< the same coefficients
 };
 
 /// num/den with leading zeros removed; throws InputError for an empty or zero denominator.
@@ -41,6 +43,19 @@ TransferFunction operator*(const TransferFunction& a, const TransferFunction& b)
 TransferFunction operator*(double k, const TransferFunction& g);
 /// Negative feedback: forward/(1 + forward·back).
 TransferFunction feedback(const TransferFunction& forward, const TransferFunction& back = {});
+
+/// The parallel connection a + b.
+TransferFunction operator+(const TransferFunction& a, const TransferFunction& b);
+/// True for G = 1 exactly (num = den = [c], c ≠ 0) and for G = 0 (num all zero), as stored.
+bool isUnity(const TransferFunction& g);
+bool isZero(const TransferFunction& g);
+
+/// The roots of a polynomial (eigenvalues of its companion matrix); leading zeros are ignored.
+std::vector<Complex> roots(const Polynomial& p);
+/// G with its common poles and zeros cancelled, as python-control's minreal: roots at s = 0 are
+/// cancelled exactly (common trailing zero coefficients), others when they coincide within
+/// `tolerance`·max(1, |root|). Without any cancellation G is returned as it is.
+TransferFunction minreal(const TransferFunction& g, double tolerance = 1e-8);
 
 /// G(jω) for every ω (rad/s).
 std::vector<Complex> frequencyResponse(const TransferFunction& g, std::span<const double> omega);

@@ -18,6 +18,10 @@ struct TuningRatios {
   bool operator==(const TuningRatios&) const = default;
 };
 
+/// The phase of G(jω) in degrees, continuous from low frequency: unwrapped along a log grid of
+/// 400 points from 10⁻⁴ω to ω (the plant phase of the tuning rules).
+double continuousPhaseDeg(const TransferFunction& g, double omega);
+
 /// PID tuning, DESIGN §3.5: ω_i = ω_c/ratio, ω_l = ratio·ω_c, the lead centred on ω_c with
 /// ω_d = ω_c/a, ω_t = aω_c, a = √((1 + sin φ)/(1 − sin φ)), φ the lead needed for the phase margin
 /// after the plant, lag and low-pass phases at ω_c; Kp makes |L(jω_c)| = 1.
