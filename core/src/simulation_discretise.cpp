@@ -101,10 +101,10 @@ DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& pl
     d.aRho = MatrixXd::Zero(0, 0);
   }
   d.series = isUnity(controller.pre) && isZero(controller.parallel);
-  if (!d.series) {
-    d.pre = tustinBlock(controller.pre, h);
-    d.parallel = tustinBlock(controller.parallel, h);
-  }
+  // Also for a series loop: one the series kernel cannot take (a shaping filter of order > 2)
+  // runs on the chain kernel.
+  d.pre = tustinBlock(controller.pre, h);
+  d.parallel = tustinBlock(controller.parallel, h);
   if (controller.shapingFilter) d.shaping = tustinBlock(*controller.shapingFilter, h);
   return d;
 }

@@ -50,8 +50,8 @@ struct DiscreteLoop {
   Eigen::VectorXd cr;
   double dr = 0.0;
   bool series = true;                    ///< C_pre = 1 and C_par = 0: the series kernel applies
-  DiscreteBlock pre;                     ///< C_pre (chain only)
-  DiscreteBlock parallel;                ///< C_par (chain only)
+  DiscreteBlock pre;                     ///< C_pre (the chain kernel's)
+  DiscreteBlock parallel;                ///< C_par (the chain kernel's)
   std::optional<DiscreteBlock> shaping;  ///< C_s on R's trigger
 };
 

@@ -221,12 +221,21 @@ StabilityReport chainStability(const Controller& controller, const TransferFunct
                       : std::string(e.what()) + "; the base linear loop is " + baseVerdict;
     return base;
   }
+  // A pole of A_cl at the origin (to rounding) that the minimal loop does not have: a mode of the
+  // realisation, such as the difference of two integrators of the same signal (PCI).
+  const Eigen::VectorXcd ev = sortedEigenvalues(system.aCl);
+  double scale = 1.0, smallest = std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < ev.size(); ++i) {
+    scale = std::max(scale, std::abs(ev(i)));
+    smallest = std::min(smallest, std::abs(ev(i)));
+  }
   StabilityReport h = hBetaTest(system);
-  if (base.baseLinearStable && !h.baseLinearStable) {
+  if (base.baseLinearStable && (!h.baseLinearStable || smallest <= 1e-9 * scale)) {
     h.hBeta = HBetaVerdict::NotCertified;
     h.betaInterval.reset();
+    const Complex mode = smallest <= 1e-9 * scale ? Complex(0.0) : h.rightmostPoles.front();
     h.reason = "the base linear loop is stable, but the chain's realisation has a mode it cannot move (A_cl pole " +
-               describePoles(h.rightmostPoles) +
+               describePoles({mode}) +
                ", e.g. two integrators of the same signal); H_β needs A_cl Hurwitz, so stability rests on the "
                "time-domain simulation";
   }

@@ -41,7 +41,7 @@ HBetaSystem hBetaSystem(const Controller& controller, const TransferFunction& pl
   // R strictly proper; its feed-through joins C_par.
   const TransferFunction parallel = controller.parallel + tf({r.D_R(0, 0)}, {1.0});
   const TransferFunction loop = controller.pre * plant * controller.linearPart;
-  const StateSpace lin = ss(feedback(loop, parallel));  // L_eff, from u_r to −v
+  const StateSpace lin = ss(minreal(feedback(loop, parallel)));  // L_eff, from u_r to −v, minimal
   if (lin.D(0, 0) != 0.0) throw InputError("H_beta test needs C_pre·P·C_pos strictly proper");
   const StateSpace shaping = ss(controller.shapingFilter.value_or(TransferFunction{}));
   const Eigen::Index nr = r.order(), nn = lin.order(), ns = shaping.order(), n = nr + nn + ns;

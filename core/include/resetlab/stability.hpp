@@ -45,7 +45,7 @@ HBetaSystem hBetaSystem(const ResetElement& reset, const StateSpace& linearAndPl
 /// part of C_par. Seen from R, the rest of the loop is the linear map from R's output u_r to R's
 /// input v = −L_eff u_r,
 ///   L_eff = C_pre P C_pos/(1 + C_pre P C_pos C_par),
-/// realised as (A_n, B_n, C_n); the shaping filter (A_s, B_s, C_s, D_s) is driven by v, and R
+/// realised minimally as (A_n, B_n, C_n); the shaping filter (A_s, B_s, C_s, D_s) is driven by v, and R
 /// resets when its output s = C_s x_s − D_s C_n x_n crosses zero. With x = [x_R; x_n; x_s]:
 ///   A_cl = [A_R, −B_R C_n, 0; B_n C_R, A_n, 0; 0, −B_s C_n, A_s],
 ///   B₀ = e_i,  C₀ = [P_ρ e_iᵀ, 0, 0] + β[0, D_s C_n, −C_s]  (P_ρ = 1),
