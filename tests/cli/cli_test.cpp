@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -176,6 +177,63 @@ TEST(Cli, UncomputableDesignExitsThree) {
   EXPECT_EQ(f.exitCode, 3);
   EXPECT_NE(nlohmann::json::parse(f.out)["controllers"]["reset_a"]["error"].get<std::string>().find("f_s/10"),
             std::string::npos);
+}
+
+// The structures of DESIGN §3.13 through the same commands (tests/data/structures_design.json):
+// every kind is tuned to the design's crossover and phase margin, as the rules say.
+const std::string kStructures = std::string(RESETLAB_TEST_DATA_DIR) + "/structures_design.json";
+const std::array<std::pair<const char*, const char*>, 8> kStructureKinds = {{{"pid", "pid"},
+                                                                             {"reset_a", "reset_pid"},
+                                                                             {"reset_after", "reset_pid"},
+                                                                             {"reset_shaped", "reset_pid"},
+                                                                             {"cglp", "cglp"},
+                                                                             {"clegg", "clegg"},
+                                                                             {"pci", "pci"},
+                                                                             {"blocks", "reset"}}};
+
+TEST(CliStructures, AnalyzeJsonKeepsItsKeysForEveryKind) {
+  const CommandRun r = resetlab("analyze --json " + kStructures);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const auto& [name, kind] : kStructureKinds) {
+    const auto& c = j["controllers"][name];
+    EXPECT_EQ(c["kind"], kind) << name;
+    for (const char* key : {"kp", "gamma", "crossover_hz", "phase_margin_deg", "gain_margin_db", "bandwidth_hz",
+                            "peak_sensitivity_db", "lf_gain_db", "hf_gain_db", "stability", "tracking", "noise", "structure"})
+      EXPECT_TRUE(c.contains(key)) << name << "." << key;
+    EXPECT_NEAR(c["crossover_hz"].get<double>(), 150.0, 0.01) << name;
+    EXPECT_NEAR(c["phase_margin_deg"].get<double>(), 45.0, 0.01) << name;
+    EXPECT_TRUE(c["tracking"]["rms_nm"].is_number()) << name;
+  }
+  // γ where the structure has one.
+  for (const char* name : {"pid", "pci"}) EXPECT_TRUE(j["controllers"][name]["gamma"].is_null()) << name;
+  for (const char* name : {"reset_a", "cglp", "clegg", "blocks"}) EXPECT_TRUE(j["controllers"][name]["gamma"].is_number()) << name;
+  EXPECT_TRUE(j["controllers"]["reset_shaped"]["structure"]["shaping_filter"].is_object());
+  EXPECT_EQ(j["controllers"]["pci"]["structure"]["reset"]["reset_states"], 1);
+  // Reset PID A written as blocks of the general kind is Reset PID A.
+  EXPECT_NEAR(j["controllers"]["blocks"]["kp"].get<double>() / j["controllers"]["reset_a"]["kp"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(j["controllers"]["blocks"]["tracking"]["rms_nm"].get<double>(),
+              j["controllers"]["reset_a"]["tracking"]["rms_nm"].get<double>(), 1e-6);
+}
+
+TEST(CliStructures, FrfAndSimulateWorkForEveryKind) {
+  for (const auto& [name, kind] : kStructureKinds) {
+    const CommandRun f = resetlab("frf " + kStructures + " --controller " + name + " --response loop --hz 150");
+    ASSERT_EQ(f.exitCode, 0) << name;
+    std::string header;
+    const auto rows = parseCsv(f.out, &header);
+    ASSERT_EQ(rows.size(), 1u) << name;
+    EXPECT_NEAR(rows[0][3], 0.0, 1e-6) << name;
+    EXPECT_NEAR(rows[0][4], -135.0, 1e-4) << name;
+    const CommandRun s = resetlab("simulate " + kStructures + " --controller " + name + " --case noise");
+    ASSERT_EQ(s.exitCode, 0) << name;
+    EXPECT_EQ(s.out.substr(0, s.out.find('\n')), "t,r,y,e,u,reset") << name;
+    EXPECT_GT(std::count(s.out.begin(), s.out.end(), '\n'), 10000) << name;
+  }
+  const CommandRun h = resetlab("frf " + kStructures + " --controller cglp --response controller --hz 1000 --order 3");
+  EXPECT_EQ(h.exitCode, 0);
+  const CommandRun id = resetlab("frf " + kStructures + " --controller pci --response sensitivity --hz 300 --identified");
+  EXPECT_EQ(id.exitCode, 0) << id.out;
 }
 
 // bench --json names every measurement with a positive, finite value. It measures on this

@@ -21,6 +21,8 @@
 #include "resetlab/loop.hpp"
 #include "resetlab/reset_count.hpp"
 #include "resetlab/simulation.hpp"
+#include "resetlab/structure_tuning.hpp"
+#include "resetlab/structures.hpp"
 #include "resetlab/study.hpp"
 #include "resetlab/tuning.hpp"
 #include "test_helpers.hpp"
@@ -295,6 +297,59 @@ TEST(ClosedLoopHarmonics, PseudoSensitivityMatchesTheSampledLoopOnAnotherStageAn
   const MassSpringDamper stage{0.8, 10.0, 5.0e4};
   const ResetPidTuning t = tuneResetPid(stage.transferFunction(), hzToRadPerSec(80.0), 50.0, std::nullopt, 0.7);
   expectAgreementWithTheSampledLoop(makeResetPid(t.parameters), stage, {200.0, 300.0, 500.0, 1000.0});
+}
+
+TEST(ClosedLoopHarmonics, LureFormOfAChainKeepsItsBlocks) {
+  // C_pre, C_par (plus R's feed-through), C_pos and C_s go where they are.
+  Controller c;
+  c.kind = ControllerKind::Reset;
+  c.resetElement = resetElement(Eigen::MatrixXd::Constant(1, 1, -2.0), Eigen::MatrixXd::Constant(1, 1, 2.0),
+                                Eigen::MatrixXd::Constant(1, 1, 1.0), Eigen::MatrixXd::Constant(1, 1, 0.25),
+                                Eigen::MatrixXd::Constant(1, 1, 0.1));
+  c.pre = tf({1.0, 3.0}, {1.0, 30.0});
+  c.parallel = tf({2.0}, {1.0, 1.0});
+  c.linearPart = tf({5.0}, {0.1, 1.0});
+  c.shapingFilter = tf({1.0, 1.0}, {0.1, 1.0});
+  const TransferFunction plant = tf({1.0}, {1.0, 1.0, 0.0});
+  const LureLoop loop = lureForm(c, plant);
+  EXPECT_EQ(loop.reset.D_R(0, 0), 0.0);
+  for (double w : {0.3, 4.0, 70.0}) {
+    EXPECT_TRUE(complexNear(loop.pre(w), c.pre.at(w), 1e-15));
+    EXPECT_TRUE(complexNear(loop.parallel(w), c.parallel.at(w) + 0.25, 1e-15));
+    EXPECT_TRUE(complexNear(loop.post(w), c.linearPart.at(w), 1e-15));
+    EXPECT_TRUE(complexNear(loop.shaping(w), c.shapingFilter->at(w), 1e-15));
+  }
+}
+
+TEST(ClosedLoopHarmonics, AUnitShapingFilterChangesNothing) {
+  const std::vector<double> omega = logspace(hzToRadPerSec(5.0), hzToRadPerSec(2000.0), 40);
+  const Controller& a = paperController("reset_a").controller;
+  Controller shaped = a;
+  shaped.shapingFilter = tf({1.0}, {1.0});
+  const ClosedLoopHarmonics plain = closedLoopHarmonics(lureForm(a, paperStudy().plant), omega, 15);
+  const ClosedLoopHarmonics unit = closedLoopHarmonics(lureForm(shaped, paperStudy().plant), omega, 15);
+  for (std::size_t i = 0; i < plain.errorHarmonics.size(); ++i) {
+    ASSERT_TRUE(complexNear(unit.errorHarmonics[i], plain.errorHarmonics[i], 1e-12)) << i;
+    ASSERT_TRUE(complexNear(unit.resetInputHarmonics[i], plain.resetInputHarmonics[i], 1e-12)) << i;
+  }
+  EXPECT_EQ(unit.predictedResetsPerPeriod, plain.predictedResetsPerPeriod);
+}
+
+TEST(ClosedLoopHarmonics, ChainsAndShapingFiltersMatchTheSampledLoopAboveCrossover) {
+  // The generalised Lur'e form against the simulation: the GFORE after Σ_nr (C_pre ≠ 1), the
+  // PID with a Clegg integrator (C_par = 1), and Reset PID A resetting on a lead–lag C_s e.
+  const TransferFunction& plant = paperStudy().plant;
+  const MassSpringDamper& stage = paperStudy().design.plant;
+  const double wc = hzToRadPerSec(150.0);
+  ResetPidParameters after = tuneResetPid(plant, wc, 45.0, std::nullopt, 0.7).parameters;
+  after.placement = ResetPlacement::AfterLinearPart;
+  expectAgreementWithTheSampledLoop(makeResetPid(after), stage, {300.0, 500.0, 1000.0});
+  const PidTuning pid = tunePid(plant, wc, 45.0);
+  expectAgreementWithTheSampledLoop(makeCleggPid({pid.parameters, 0.0}), stage, {300.0, 500.0, 1000.0});
+  const TransferFunction cs = tf({1.0 / hzToRadPerSec(300.0), 1.0}, {1.0 / hzToRadPerSec(3000.0), 1.0});
+  const ResetPidParameters shaped =
+      tuneResetPid(plant, wc, 45.0, std::nullopt, 0.7, {}, ResetPlacement::BeforeLinearPart, cs).parameters;
+  expectAgreementWithTheSampledLoop(makeResetPid(shaped, cs), stage, {300.0, 500.0, 1000.0});
 }
 
 TEST(ClosedLoopHarmonics, BadInputIsRejectedWithAMessageNamingIt) {

@@ -99,6 +99,69 @@ TEST(ResetElementDf, Theta1ClosedForm) {
   EXPECT_EQ(theta1(-2.0, 1.0, 5.0), 0.0);  // no reset, no Θ
 }
 
+// The shaping-filter HOSIDF of DESIGN §3.13 (Karbasizadeh & HosseinNia).
+TEST(ShapedSidf, UnitShapingFilterIsThePlainSidf) {
+  // C_s = 1: φ = −∠1 = 0, and the shaped form is §3.2–3.3 (scalar and matrix paths).
+  Eigen::MatrixXd a(2, 2), b(2, 1), c(1, 2), d(1, 1), rho(2, 2);
+  a << -3.0, 1.0, -2.0, -7.0;
+  b << 3.0, 1.0;
+  c << 1.0, 0.5;
+  d << 0.2;
+  rho << -0.4, 0.0, 0.0, 0.3;
+  const ResetElement two = resetElement(a, b, c, d, rho);
+  const double phi = shapingPhase(tf({1.0}, {1.0}), 2.0);
+  EXPECT_EQ(phi, 0.0);
+  for (double w : {0.3, 2.0, 40.0}) {
+    for (int n : {1, 2, 3, 5}) {
+      EXPECT_TRUE(complexNear(shapedSidf(gfore(2.0, -0.3), w, n, phi), sidf(gfore(2.0, -0.3), w, n), 1e-12)) << w << " " << n;
+      EXPECT_TRUE(complexNear(shapedSidf(cleggIntegrator(0.2), w, n, phi), sidf(cleggIntegrator(0.2), w, n), 1e-12));
+      EXPECT_TRUE(complexNear(shapedSidf(two, w, n, phi), sidf(two, w, n), 1e-11)) << w << " " << n;
+    }
+  }
+}
+
+TEST(ShapedSidf, DesignOracleValues) {
+  // DESIGN §3.13: GFORE ω_r = 1 resetting on C_s e, checked there against an open-loop simulation.
+  const TransferFunction cs1 = tf({1.0 / 0.5, 1.0}, {1.0 / 5.0, 1.0});
+  const double phi1 = shapingPhase(cs1, 1.0);
+  EXPECT_NEAR(std::abs(shapedSidf(gfore(1.0, 0.0), 1.0, 1, phi1) - Complex(0.4591, -0.1730)), 0.0, 1e-4);
+  EXPECT_NEAR(std::abs(shapedSidf(gfore(1.0, 0.0), 1.0, 3, phi1) - Complex(-0.1468, 0.0133)), 0.0, 1e-4);
+  const TransferFunction cs2 = tf({1.0 / 2.0, 1.0}, {1.0 / 20.0, 1.0});
+  EXPECT_NEAR(std::abs(shapedSidf(gfore(1.0, 0.3), 3.0, 1, shapingPhase(cs2, 3.0)) - Complex(0.1574, -0.1697)), 0.0, 1e-4);
+}
+
+TEST(ShapedSidf, MatrixPathAgreesWithTheClosedForm) {
+  // The GFORE with a decoupled, unseen, non-reset second state takes the matrix path.
+  Eigen::MatrixXd a(2, 2), b(2, 1), c(1, 2), d(1, 1), rho(2, 2);
+  a << -3.0, 0.0, 0.0, -7.0;
+  b << 3.0, 1.0;
+  c << 1.0, 0.0;
+  d << 0.0;
+  rho << 0.2, 0.0, 0.0, 1.0;
+  const ResetElement two = resetElement(a, b, c, d, rho);
+  for (double phi : {-1.2, 0.4, 2.5})
+    for (double w : {0.5, 3.0, 30.0})
+      for (int n : {1, 3, 5})
+        EXPECT_TRUE(complexNear(shapedSidf(two, w, n, phi), shapedSidf(gfore(3.0, 0.2), w, n, phi), 1e-10))
+            << "φ=" << phi << " ω=" << w << " n=" << n;
+}
+
+TEST(ShapedSidf, HalfATurnOfTheTriggerChangesNothing) {
+  // C_s and −C_s cross zero at the same instants: φ and φ + π give the same HOSIDFs.
+  for (int n : {1, 3, 5})
+    EXPECT_TRUE(complexNear(shapedSidf(gfore(1.0, -0.2), 2.0, n, 0.3), shapedSidf(gfore(1.0, -0.2), 2.0, n, 0.3 + kPi), 1e-12));
+}
+
+TEST(ShapedSidf, GammaOneIsLinearWhateverTheFilter) {
+  const ResetElement r = gfore(2.0, 1.0);
+  for (double phi : {-0.7, 0.9}) {
+    EXPECT_TRUE(complexNear(shapedSidf(r, 4.0, 1, phi), 1.0 / (Complex(0.0, 4.0) / 2.0 + 1.0), 1e-12));
+    EXPECT_EQ(shapedSidf(r, 4.0, 3, phi), Complex(0.0));
+  }
+  EXPECT_THROW(shapedSidf(r, 4.0, 1, std::nan("")), InputError);
+  EXPECT_THROW(shapedSidf(r, 0.0, 1, 0.1), InputError);
+}
+
 TEST(ResetElementDf, RejectsBadInput) {
   EXPECT_THROW(sidf(gfore(1.0, 0.0), 1.0, 0), InputError);
   EXPECT_THROW(describingFunction(gfore(1.0, 0.0), 0.0), InputError);

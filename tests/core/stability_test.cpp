@@ -3,7 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include "resetlab/frf_stability.hpp"
+#include "resetlab/loop_metrics.hpp"
 #include "resetlab/plant.hpp"
+#include "resetlab/structures.hpp"
 #include "resetlab/tuning.hpp"
 
 namespace resetlab {
@@ -118,6 +121,96 @@ TEST(HBeta, GammaOneIsTheBaseLinearLoop) {
   EXPECT_NEAR(r.rightmostPoles[0].real(), -1.0, 1e-12);
   EXPECT_NEAR(std::abs(r.rightmostPoles[0].imag()), 1.0, 1e-12);
   EXPECT_NE(r.reason.find("γ = 1"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace resetlab
+
+namespace resetlab {
+namespace {
+
+// The FORE on P = 1/(s + 1) of the first test: β ∈ (−1, 1) by hand.
+Controller foreOnFirstOrder() {
+  Controller c;
+  c.kind = ControllerKind::Reset;
+  c.resetElement = gfore(1.0, 0.0);
+  return c;
+}
+
+TEST(HBetaChain, UnitBlocksGiveTheSeriesInterval) {
+  // C_pre = s/s and C_s = 1 take the chain's test, which must be the series one.
+  Controller c = foreOnFirstOrder();
+  c.pre = tf({1.0, 0.0}, {1.0, 0.0});
+  c.shapingFilter = tf({1.0}, {1.0});
+  const StabilityReport r = analyseStability(c, tf({1.0}, {1.0, 1.0}));
+  ASSERT_EQ(r.hBeta, HBetaVerdict::Certified) << r.reason;
+  EXPECT_NEAR(r.betaInterval->first, -1.0, 1e-6);
+  EXPECT_NEAR(r.betaInterval->second, 1.0, 1e-6);
+  EXPECT_TRUE(r.baseLinearStable);
+}
+
+TEST(HBetaChain, OneResetStateOfTwoIsChecked) {
+  // The FORE with a second state that is neither reset nor seen (A_ρ = diag(0, 1), C_R = [1 0]):
+  // the same interval as the one-state element.
+  Eigen::MatrixXd a(2, 2), b(2, 1), cr(1, 2), d(1, 1), rho(2, 2);
+  a << -1.0, 0.0, 0.0, -5.0;
+  b << 1.0, 1.0;
+  cr << 1.0, 0.0;
+  d << 0.0;
+  rho << 0.0, 0.0, 0.0, 1.0;
+  Controller c = foreOnFirstOrder();
+  c.resetElement = resetElement(a, b, cr, d, rho);
+  const StabilityReport r = analyseStability(c, tf({1.0}, {1.0, 1.0}));
+  ASSERT_EQ(r.hBeta, HBetaVerdict::Certified) << r.reason;
+  EXPECT_NEAR(r.betaInterval->first, -1.0, 1e-6);
+  EXPECT_NEAR(r.betaInterval->second, 1.0, 1e-6);
+  // A coupled reset row is not the theorem's x_r⁺ = γx_r.
+  rho << 0.0, 0.5, 0.0, 1.0;
+  c.resetElement = resetElement(a, b, cr, d, rho);
+  EXPECT_EQ(analyseStability(c, tf({1.0}, {1.0, 1.0})).hBeta, HBetaVerdict::NotChecked);
+}
+
+TEST(HBetaChain, ShapedStateSpaceTestAgreesWithTheTestFromData) {
+  // DESIGN §3.12: the FRF test has M₂ = L C_s C_R; on a parametric plant it must give the
+  // state-space verdict and, for a GFORE (C_R = 1, so β′ = β), the same interval.
+  const TransferFunction plant = tf({1.0}, {1.0, 1.0});
+  for (const TransferFunction& cs : {tf({1.0 / 2.0, 1.0}, {1.0 / 20.0, 1.0}), tf({1.0 / 20.0, 1.0}, {1.0 / 2.0, 1.0}),
+                                     tf({1.0}, {0.01, 0.2, 1.0})}) {
+    Controller c = foreOnFirstOrder();
+    c.shapingFilter = cs;
+    const StabilityReport expected = analyseStability(c, plant);
+    const std::vector<double> omega = logspace(1e-4, 1e5, 40000);
+    std::vector<Complex> loop, reset, shaping;
+    for (double w : omega) {
+      loop.push_back(plant.at(w));
+      reset.push_back(1.0 / (Complex(0.0, w) + 1.0));
+      shaping.push_back(cs.at(w));
+    }
+    NyquistReport base;
+    base.verdict = NyquistVerdict::Stable;
+    const StabilityReport fromData = hBetaFromFrf({omega, loop, reset, {}, shaping, 0}, base);
+    EXPECT_EQ(fromData.hBeta, expected.hBeta) << expected.reason << " | " << fromData.reason;
+    if (expected.betaInterval && fromData.betaInterval) {
+      EXPECT_NEAR(fromData.betaInterval->first, expected.betaInterval->first, 1e-3);
+      EXPECT_NEAR(std::min(fromData.betaInterval->second, 1e6), std::min(expected.betaInterval->second, 1e6), 1e-3);
+    }
+  }
+}
+
+TEST(HBetaChain, ThePciBaseLoopIsStableButItsRealisationHasAModeAtTheOrigin) {
+  // PCI: R and C_par integrate the same signal; their difference is a mode at s = 0 that no
+  // feedback moves. The input–output base loop is the PID's; H_β, which needs A_cl Hurwitz,
+  // cannot certify.
+  const TransferFunction stage = defaultStage().transferFunction();
+  const PidTuning pid = tunePid(stage, hzToRadPerSec(150.0), 45.0);
+  const StabilityReport r = analyseStability(makePciPid({pid.parameters, 0.5}), stage);
+  EXPECT_TRUE(r.baseLinearStable);
+  EXPECT_EQ(r.hBeta, HBetaVerdict::NotCertified);
+  EXPECT_NE(r.reason.find("cannot move"), std::string::npos) << r.reason << " poles " << r.rightmostPoles[0];
+  // The base loop is the PID's loop: the same poles.
+  const StabilityReport linear = analyseStability(makePid(pid.parameters), stage);
+  ASSERT_FALSE(r.rightmostPoles.empty());
+  EXPECT_NEAR(std::abs(r.rightmostPoles[0] - linear.rightmostPoles[0]), 0.0, 1e-6 * std::abs(linear.rightmostPoles[0]));
 }
 
 }  // namespace

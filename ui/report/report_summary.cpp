@@ -122,7 +122,9 @@ QString parameters(const StudyResult& study) {
   ControllerTable table(study, QStringLiteral("Parameter"));
   table.specRow(QStringLiteral("Name in the design"), [](const ControllerResult& c) { return esc(c.spec.name); });
   table.specRow(QStringLiteral("Structure"), [](const ControllerResult& c) {
-    return c.spec.kind == ControllerKind::Pid ? QStringLiteral("PID (eq. pid1)") : QStringLiteral("Reset PID (eq. rpid1)");
+    if (c.spec.kind == ControllerKind::Pid) return QStringLiteral("PID (eq. pid1)");
+    if (c.spec.kind == ControllerKind::ResetPid) return QStringLiteral("Reset PID (eq. rpid1)");
+    return QString::fromLatin1(toString(c.spec.kind));
   });
   table.specRow(QStringLiteral("Target crossover f_c [Hz]"), [](const ControllerResult& c) { return displayFixed(c.spec.crossoverHz, 1); });
   table.specRow(QStringLiteral("Target phase margin [°]"), [](const ControllerResult& c) { return displayFixed(c.spec.phaseMarginDeg, 1); });
@@ -146,15 +148,19 @@ QString parameters(const StudyResult& study) {
       [](const ControllerResult& c) { return c.resetPid ? displayFixed(c.resetPid->alpha, 3) : QStringLiteral("—"); });
   table.resultRow(QStringLiteral("Kp"), [](const ControllerResult& c) { return displayScientific(c.kp, 4); });
   table.resultRow(QStringLiteral("f_i = ω_i/2π [Hz]"), [](const ControllerResult& c) {
+    if (!c.pid && !c.resetPid) return QStringLiteral("—");
     return hz(c.pid ? c.pid->integratorCorner : c.resetPid->integratorCorner);
   });
   table.resultRow(QStringLiteral("f_d = ω_d/2π [Hz]"), [](const ControllerResult& c) {
+    if (!c.pid && !c.resetPid) return QStringLiteral("—");
     return hz(c.pid ? c.pid->derivativeCorner : c.resetPid->derivativeCorner);
   });
   table.resultRow(QStringLiteral("f_t [Hz] (PID) / αf_d [Hz] (reset)"), [](const ControllerResult& c) {
+    if (!c.pid && !c.resetPid) return QStringLiteral("—");
     return c.pid ? hz(c.pid->tamingCorner) : hz(c.resetPid->alpha * c.resetPid->derivativeCorner);
   });
   table.resultRow(QStringLiteral("f_l = ω_l/2π [Hz]"), [](const ControllerResult& c) {
+    if (!c.pid && !c.resetPid) return QStringLiteral("—");
     return hz(c.pid ? c.pid->lowPassCorner : c.resetPid->lowPassCorner);
   });
   return table.toHtml(30);
