@@ -104,10 +104,6 @@ Controller makePciPid(const PciPidParameters& p) {
   return resetIntegratorPid(ControllerKind::Pci, p.pid, p.p, 0.0);
 }
 
-Complex integralActionResponse(const Controller& c, double omega) {
-  return resetBlockResponse(c, c.shapingFilter, omega);
-}
-
 double controllerPhase(const CglpPidParameters& p, double omega, const std::optional<TransferFunction>& shaping) {
   const Controller cglp = makeCglp(p.cglp);
   double phase = std::arg(resetBlockResponse(cglp, shaping, omega)) + phaseOf(leadOf(p.cglp), omega);

@@ -115,7 +115,9 @@ double controllerPhase(const ResetPidParameters& p, double omega, const std::opt
 /// Throws InputError for an order < 1.
 Complex controllerResponse(const Controller& c, double omega, int order = 1);
 /// The base linear controller (A_ρ = I): C_pos (R_bl + C_par) C_pre, with R_bl = C_R(sI − A_R)⁻¹B_R
-/// + D_R, common poles and zeros cancelled (minreal).
+/// + D_R. The paper's series form with one state in R is the product R_bl·C_pos as it stands; any
+/// other chain has its common poles and zeros cancelled (minreal), e.g. the s/s of a PCI's two
+/// integrators.
 TransferFunction baseLinearTransferFunction(const Controller& c);
 
 }  // namespace resetlab

@@ -97,10 +97,6 @@ struct PciPidParameters {
 };
 Controller makePciPid(const PciPidParameters& p);
 
-/// The [R ∥ C_par] block of a reset-integrator PID at ω (rad/s): (1 + ω_i·I_R)'s DF, with the
-/// controller's shaping filter if it has one. Its phase is in (−90°, 0°] for the presets above.
-Complex integralActionResponse(const Controller& resetIntegratorPid, double omega);
-
 /// The phase of the DF of each kind's factors at ω (rad/s), Kp > 0 aside, continuous in ω: the sum
 /// of the phases of its first-order linear factors (each in (−90°, 90°)) and of its reset block
 /// (the CgLp's DF; the reset integrator's (1 + ω_i·I_R)), with the shaping filter `shaping` in the
