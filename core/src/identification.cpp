@@ -159,7 +159,10 @@ IdentificationResult identifyClosedLoop(const Controller& controller, const Mass
                                         std::span<const double> omega, const IdentificationSpec& spec,
                                         const IdentificationOptions& options) {
   validateSpec(spec);
-  const ClosedLoopSimulator prototype(controller, plant, samplingHz, options.divergenceBound);
+  SimulationOptions loop;
+  loop.divergenceBound = options.divergenceBound;
+  loop.plantDelay = options.plantDelay;
+  const ClosedLoopSimulator prototype(controller, plant, samplingHz, loop);
   validateFrequencies(omega, samplingHz);
   for (double w : omega) (void)planFor(w, samplingHz, spec);  // throws before any point runs
 

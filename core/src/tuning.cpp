@@ -28,7 +28,7 @@ void validateRatios(const TuningRatios& r) {
 }
 
 // Phase of the plant at ω in degrees, continuous from low frequency.
-double plantPhaseDeg(const PlantResponse& plant, double omega) { return radToDeg(plant.continuousPhase(omega)); }
+double plantPhaseDeg(const PlantResponse& plant, double omega) { return continuousPhaseDeg(plant, omega); }
 
 // ∠L_DF(jω_c) of a Reset PID, as a sum of continuous phases.
 double resetPidPhaseDeg(double plantPhase, double crossover, const ResetPidParameters& p) {
@@ -47,6 +47,8 @@ ResetPidParameters resetPidShape(double crossover, double alpha, double gamma, c
 }
 
 }  // namespace
+
+double continuousPhaseDeg(const PlantResponse& plant, double omega) { return radToDeg(plant.continuousPhase(omega)); }
 
 PidTuning tunePid(const PlantResponse& plant, double crossover, double phaseMarginDeg, const TuningRatios& ratios) {
   requirePositive(crossover, "crossover frequency");
