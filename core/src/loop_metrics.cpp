@@ -83,15 +83,62 @@ double wrapDeg(double deg) {
   return w - 180.0;  // (−180, 180]
 }
 
+// Neighbours on the analysis grid differ by at most 15° in phase and 1 dB in gain, unless
+// kMaxHalvings halvings of their interval were not enough. Tested without transcendental
+// functions: with p = b·conj(a), |∠(b/a)| ≤ 15° iff Re p > 0 and |Im p| ≤ tan 15° · Re p, and
+// |b|/|a| is within 1 dB iff |b|² ≤ 10^0.1 |a|² and |a|² ≤ 10^0.1 |b|².
+constexpr double kTanMaxPhaseStep = 0.26794919243112270;  // tan 15°
+constexpr double kMaxPowerRatio = 1.2589254117941673;      // 10^(2·1 dB/20)
+constexpr int kMaxHalvings = 8;
+
+bool finite(Complex z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
+
+bool tooCoarse(Complex a, Complex b) {
+  const double na = std::norm(a), nb = std::norm(b);
+  if (na == 0.0 || nb == 0.0) return false;
+  const Complex p = b * std::conj(a);
+  const bool phaseClose = p.real() > 0.0 && std::abs(p.imag()) <= kTanMaxPhaseStep * p.real();
+  return !phaseClose || nb > kMaxPowerRatio * na || na > kMaxPowerRatio * nb;
+}
+
+// Appends the points strictly inside (wa, wb), halving in log ω while the ends are too far apart.
+void subdivide(const FrequencyFunction& loop, double wa, Complex la, double wb, Complex lb, int depth,
+               std::vector<double>& w, std::vector<Complex>& l) {
+  if (depth >= kMaxHalvings || !finite(la) || !finite(lb) || !tooCoarse(la, lb)) return;
+  const double wm = std::sqrt(wa * wb);
+  const Complex lm = loop(wm);
+  subdivide(loop, wa, la, wm, lm, depth + 1, w, l);
+  w.push_back(wm);
+  l.push_back(lm);
+  subdivide(loop, wm, lm, wb, lb, depth + 1, w, l);
+}
+
 }  // namespace
 
+AnalysisGrid analysisGrid(const FrequencyFunction& loop, const MetricProbes& probes) {
+  const std::vector<double> base = logspace(probes.gridStart, probes.gridStop, probes.gridPoints);
+  AnalysisGrid g;
+  g.omega.reserve(base.size() + base.size() / 4);
+  g.response.reserve(g.omega.capacity());
+  Complex previous = loop(base[0]);
+  g.omega.push_back(base[0]);
+  g.response.push_back(previous);
+  for (std::size_t i = 1; i < base.size(); ++i) {
+    const Complex next = loop(base[i]);
+    subdivide(loop, base[i - 1], previous, base[i], next, 0, g.omega, g.response);
+    g.omega.push_back(base[i]);
+    g.response.push_back(next);
+    previous = next;
+  }
+  return g;
+}
+
 LoopMetrics loopMetrics(const FrequencyFunction& loop, const FrequencyFunction& controller, const MetricProbes& probes) {
-  const std::vector<double> w = logspace(probes.gridStart, probes.gridStop, probes.gridPoints);
-  std::vector<Complex> l(w.size());
-  for (std::size_t i = 0; i < w.size(); ++i) l[i] = loop(w[i]);
+  const AnalysisGrid grid = analysisGrid(loop, probes);
+  const std::vector<double>& w = grid.omega;
+  const std::vector<Complex>& l = grid.response;
   for (const Complex& z : l) {
-    if (!std::isfinite(z.real()) || !std::isfinite(z.imag()))
-      throw DesignError("the loop response is not finite on the analysis grid");
+    if (!finite(z)) throw DesignError("the loop response is not finite on the analysis grid");
   }
   const std::vector<double> phase = unwrappedPhase(l);
   // Continuous phase near grid point i: the grid phase plus the principal difference.
@@ -100,7 +147,7 @@ LoopMetrics loopMetrics(const FrequencyFunction& loop, const FrequencyFunction& 
   LoopMetrics m;
   const auto logMag = [&](double omega) { return std::log(std::abs(loop(omega))); };
   for (std::size_t i = 0; i + 1 < w.size(); ++i) {
-    if (std::abs(l[i]) >= 1.0 && std::abs(l[i + 1]) < 1.0) {
+    if (std::norm(l[i]) >= 1.0 && std::norm(l[i + 1]) < 1.0) {
       const double wc = bisectLog(logMag, w[i], w[i + 1]);
       m.crossover = wc;
       m.phaseMarginDeg = wrapDeg(180.0 + radToDeg(phaseNear(i, wc)));
@@ -127,18 +174,26 @@ LoopMetrics loopMetrics(const FrequencyFunction& loop, const FrequencyFunction& 
     const Complex z = loop(omega);
     return std::abs(z / (1.0 + z)) - halfPower;
   };
+  // |T| ≥ 1/√2 iff 2|L|² ≥ |1 + L|².
+  const auto aboveHalfPower = [](Complex z) { return 2.0 * std::norm(z) >= std::norm(1.0 + z); };
   for (std::size_t i = 0; i + 1 < w.size(); ++i) {
-    const double t0 = std::abs(l[i] / (1.0 + l[i])), t1 = std::abs(l[i + 1] / (1.0 + l[i + 1]));
-    if (t0 >= halfPower && t1 < halfPower) {
+    if (aboveHalfPower(l[i]) && !aboveHalfPower(l[i + 1])) {
       m.bandwidth = bisectLog(tMagMinusHalf, w[i], w[i + 1]);
       break;
     }
   }
 
   const auto sMag = [&](double omega) { return std::abs(1.0 / (1.0 + loop(omega))); };
+  // The largest |S| on the grid is where |1 + L| is smallest.
   std::size_t peak = 0;
-  for (std::size_t i = 1; i < w.size(); ++i)
-    if (std::abs(1.0 / (1.0 + l[i])) > std::abs(1.0 / (1.0 + l[peak]))) peak = i;
+  double smallest = std::norm(1.0 + l[0]);
+  for (std::size_t i = 1; i < w.size(); ++i) {
+    const double d = std::norm(1.0 + l[i]);
+    if (d < smallest) {
+      smallest = d;
+      peak = i;
+    }
+  }
   double wPeak = w[peak];
   if (peak > 0 && peak + 1 < w.size()) wPeak = maximiseLog(sMag, w[peak - 1], w[peak + 1]);
   m.peakSensitivityFrequency = wPeak;

@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include "resetlab/errors.hpp"
+#include "resetlab/plant.hpp"
+#include "resetlab/tuning.hpp"
+
 namespace resetlab {
 namespace {
 
@@ -74,6 +78,72 @@ TEST(LoopMetrics, Logspace) {
   EXPECT_NEAR(w[1], 10.0, 1e-12);
   EXPECT_NEAR(w[2], 100.0, 1e-10);
   EXPECT_EQ(w[3], 1000.0);
+}
+
+// The analysis grid (1000 base points, subdivided where the response moves fast) gives the same
+// metrics as a uniform grid 16 times finer, on the paper's controllers across their design ranges
+// and on a stage ten times less damped than the default.
+void expectSameMetrics(const FrequencyFunction& loop, const FrequencyFunction& controller, const std::string& what) {
+  MetricProbes fine;
+  fine.gridPoints = 16000;
+  const LoopMetrics a = loopMetrics(loop, controller);
+  const LoopMetrics b = loopMetrics(loop, controller, fine);
+  ASSERT_EQ(a.crossover.has_value(), b.crossover.has_value()) << what;
+  if (a.crossover) {
+    EXPECT_NEAR(*a.crossover / *b.crossover, 1.0, 1e-10) << what;
+    EXPECT_NEAR(*a.phaseMarginDeg, *b.phaseMarginDeg, 1e-8) << what;
+  }
+
+  ASSERT_EQ(a.gainMarginDb.has_value(), b.gainMarginDb.has_value()) << what;
+  if (a.gainMarginDb) {
+    EXPECT_NEAR(*a.gainMarginDb, *b.gainMarginDb, 1e-8) << what;
+  }
+  ASSERT_EQ(a.bandwidth.has_value(), b.bandwidth.has_value()) << what;
+  if (a.bandwidth) {
+    EXPECT_NEAR(*a.bandwidth / *b.bandwidth, 1.0, 1e-10) << what;
+  }
+  EXPECT_NEAR(a.peakSensitivityDb, b.peakSensitivityDb, 1e-8) << what;
+}
+
+TEST(LoopMetrics, AnalysisGridAgreesWithAFineUniformGrid) {
+  MassSpringDamper lightlyDamped;
+  lightlyDamped.damping /= 10.0;
+  for (const MassSpringDamper& stage : {MassSpringDamper{}, lightlyDamped}) {
+    const TransferFunction plant = stage.transferFunction();
+    for (double fc : {60.0, 150.0, 200.0, 400.0}) {
+      const double wc = hzToRadPerSec(fc);
+      try {
+        const Controller pid = makePid(tunePid(plant, wc, 45.0).parameters);
+        expectSameMetrics([&](double w) { return controllerResponse(pid, w) * plant.at(w); },
+                          [&](double w) { return controllerResponse(pid, w); }, "PID at " + std::to_string(fc) + " Hz");
+      } catch (const DesignError&) {
+      }
+      for (double gamma : {-0.8, -0.3, 0.0, 0.5, 0.9}) {
+        for (double alpha : {0.3, 0.7, 1.5}) {
+          const Controller c = makeResetPid(tuneResetPid(plant, wc, 45.0, gamma, alpha).parameters);
+          expectSameMetrics([&](double w) { return controllerResponse(c, w) * plant.at(w); },
+                            [&](double w) { return controllerResponse(c, w); },
+                            "Reset PID at " + std::to_string(fc) + " Hz, γ = " + std::to_string(gamma) +
+                                ", α = " + std::to_string(alpha));
+        }
+      }
+    }
+  }
+}
+
+TEST(LoopMetrics, AnalysisGridResolvesAResonance) {
+  // A resonance with ζ = 0.001 turns the phase by 180° within ±0.1 % of its frequency, inside one
+  // step of the base grid: the grid is subdivided there, so the phase never jumps by more than 15°.
+  const auto L = [](double w) {
+    const Complex s(0, w);
+    return 1e4 / (s * s + 2.0 * 0.001 * 100.0 * s + 1e4);
+  };
+  const AnalysisGrid g = analysisGrid(L, wideGrid());
+  EXPECT_GT(g.omega.size(), 1000u);
+  for (std::size_t i = 1; i < g.omega.size(); ++i) {
+    ASSERT_GT(g.omega[i], g.omega[i - 1]);
+    EXPECT_LE(std::abs(std::arg(g.response[i] / g.response[i - 1])), degToRad(15.0) + 1e-12) << g.omega[i];
+  }
 }
 
 }  // namespace

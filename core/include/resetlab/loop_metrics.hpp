@@ -40,11 +40,24 @@ struct MetricProbes {
   double highFrequency = hzToRadPerSec(1500.0);  ///< precision index probe, rad/s
   double gridStart = hzToRadPerSec(0.1);         ///< analysis grid, rad/s
   double gridStop = hzToRadPerSec(1.0e5);
-  int gridPoints = 4000;
+  int gridPoints = 1000;                         ///< log-spaced base points (subdivided, see analysisGrid)
 };
 
+/// The frequencies a loop is analysed on, and L(jω) there.
+struct AnalysisGrid {
+  std::vector<double> omega;     ///< increasing, rad/s
+  std::vector<Complex> response; ///< L(jω)
+};
+
+/// `probes.gridPoints` log-spaced frequencies from gridStart to gridStop, with points inserted
+/// (halving the interval in log ω, at most 8 times) wherever neighbours differ by more than 15° in
+/// phase or 1 dB in gain: a lightly damped resonance gets the points it needs, and the unwrapped
+/// phase follows the response, while a smooth loop keeps the base grid.
+AnalysisGrid analysisGrid(const FrequencyFunction& loop, const MetricProbes& probes = {});
+
 /// Metrics of the open loop `loop` with controller `controller` (used for the gain probes).
-/// Crossings are located on the grid and refined by bisection.
+/// Crossings and the peak of |S| are located on analysisGrid(loop, probes) and refined by
+/// bisection (golden-section search for the peak).
 LoopMetrics loopMetrics(const FrequencyFunction& loop, const FrequencyFunction& controller,
                         const MetricProbes& probes = {});
 
