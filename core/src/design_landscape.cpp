@@ -19,9 +19,6 @@ namespace resetlab {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// The landscape needs the crossover and its phase, not a fine plot: a coarser grid than the
-// study's (crossings are refined by bisection either way).
-constexpr int kLandscapeGridPoints = 1500;
 
 void validateGrid(const LandscapeGridSpec& g) {
   auto fail = [](const std::string& what) { throw InputError("landscape grid: " + what); };
@@ -102,7 +99,6 @@ DesignLandscape computeDesignLandscape(const StudyResult& study, const std::stri
   ctx.spec = &target->spec;
   ctx.crossover = target->crossover;
   ctx.probes = probesOf(study.design);
-  ctx.probes.gridPoints = kLandscapeGridPoints;
   if (target->spec.gainRule == GainRule::MatchHighFrequencyGain) {
     const ControllerResult* ref = study.find(target->spec.reference);
     if (!ref || !ref->ok())
@@ -150,6 +146,7 @@ std::string landscapeCacheKey(const Design& design, const std::string& controlle
   Design relevant = design;
   relevant.name.clear();
   relevant.controllers.clear();
+  relevant.tuning.reset();
   if (const ControllerSpec* target = design.find(controllerName)) {
     relevant.controllers.push_back(*target);
     if (target->gainRule == GainRule::MatchHighFrequencyGain)
