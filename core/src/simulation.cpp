@@ -237,15 +237,14 @@ class Kernel final : public ClosedLoopSimulator::Impl {
       if constexpr (NR != 0) {
         if (reset) {
           jump = resetCondition(e, ePrev);
-          if (jump) {
-            if constexpr (NR == 1) {
-              xr[0] *= aRho_(0, 0);
-            } else {
-              tr.noalias() = aRho_ * xr;
-              xr = tr;
-            }
-            ++fired;
+          if constexpr (NR == 1) {
+            // A select rather than a branch: under measurement noise the reset fires at random.
+            xr[0] *= jump ? aRho_(0, 0) : 1.0;
+          } else if (jump) {
+            tr.noalias() = aRho_ * xr;
+            xr = tr;
           }
+          fired += jump ? 1 : 0;
           ur = cr_.dot(xr) + dr_ * e;
           tr.noalias() = ar_ * xr;
           tr.noalias() += br_ * e;

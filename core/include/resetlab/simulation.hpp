@@ -51,9 +51,10 @@ struct SimulationResult {
 
 /// The reset condition of step 2 on the measured error: a sign change, e·e_prev < 0, or an arrival
 /// at zero, e = 0 ≠ e_prev. The sign change is tested on the signs, not on the product, which
-/// would underflow to 0 for tiny errors.
+/// would underflow to 0 for tiny errors. Written without short-circuits, so that the sample loop
+/// has no branch on the sign of a noisy error.
 constexpr bool resetCondition(double e, double ePrevious) {
-  return (e > 0.0 && ePrevious < 0.0) || (e < 0.0 && ePrevious > 0.0) || (e == 0.0 && ePrevious != 0.0);
+  return ((e > 0.0) & (ePrevious < 0.0)) | ((e < 0.0) & (ePrevious > 0.0)) | ((e == 0.0) & (ePrevious != 0.0));
 }
 
 /// Runs the closed loop over `input.reference.size()` samples.
