@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "allocator_tuning.hpp"
 
+#include <cstddef>  // any C library header defines __GLIBC__ on glibc: the test below needs it
+
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
