@@ -42,6 +42,17 @@ find_package(Threads REQUIRED)
 # oneTBB: the one parallel loop (core/parallel.hpp): work stealing, nested loops that share the
 # cores, cancellation and exceptions carried to the caller.
 find_package(TBB 2021 REQUIRED)
+# NLopt: the automatic tuner's optimiser (core/autotune.hpp). Debian's libnlopt-cxx-dev ships two
+# configs named NLopt, for the C library (target NLopt::nlopt) and for its C++ build
+# (NLopt::nlopt_cxx); nlopt.hpp wraps the C API, so either serves.
+find_package(NLopt 2.7 REQUIRED)
+if(TARGET NLopt::nlopt)
+  set(RESETLAB_NLOPT_TARGET NLopt::nlopt)
+elseif(TARGET NLopt::nlopt_cxx)
+  set(RESETLAB_NLOPT_TARGET NLopt::nlopt_cxx)
+else()
+  message(FATAL_ERROR "NLopt was found but defines neither NLopt::nlopt nor NLopt::nlopt_cxx")
+endif()
 
 add_subdirectory(core)
 
@@ -70,7 +81,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/packaging/CMakeLists.txt)
   add_subdirectory(packaging)
 endif()
 
-set(_resetlab_found "Eigen ${Eigen3_VERSION}, oneTBB ${TBB_VERSION}, nlohmann_json ${nlohmann_json_VERSION}, CLI11 ${CLI11_VERSION}")
+set(_resetlab_found "Eigen ${Eigen3_VERSION}, oneTBB ${TBB_VERSION}, NLopt ${NLopt_VERSION}, nlohmann_json ${nlohmann_json_VERSION}, CLI11 ${CLI11_VERSION}")
 if(RESETLAB_BUILD_UI)
   string(APPEND _resetlab_found ", Qt ${Qt6_VERSION}, QCustomPlot, OSMesa ${OSMesa_VERSION}")
 endif()

@@ -8,7 +8,7 @@ add_library(ResetLab::core ALIAS resetlab_core)
 target_include_directories(resetlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(resetlab_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json TBB::tbb resetlab_warnings)
+  PRIVATE nlohmann_json::nlohmann_json TBB::tbb ${RESETLAB_NLOPT_TARGET} resetlab_warnings)
 target_compile_definitions(resetlab_core PUBLIC RESETLAB_VERSION="${PROJECT_VERSION}")
 set_target_properties(resetlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -115,6 +115,7 @@ void validate(const Design& d) {
   if (id.measurePeriods < 1) fail("scenario.identification.measure_periods", ">= 1", id.measurePeriods);
   positive("probes.low_hz", d.probes.lowHz);
   positive("probes.high_hz", d.probes.highHz);
+  if (d.tuning) validateTuningSettings(*d.tuning, d, "tuning");
 }
 
 }  // namespace resetlab

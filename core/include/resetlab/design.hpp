@@ -11,6 +11,7 @@
 #include "resetlab/controller.hpp"
 #include "resetlab/plant.hpp"
 #include "resetlab/tuning.hpp"
+#include "resetlab/tuning_settings.hpp"
 
 namespace resetlab {
 
@@ -102,6 +103,8 @@ struct Design {
   std::vector<ControllerSpec> controllers;
   ScenarioSpec scenario;
   ProbeSpec probes;
+  /// The automatic tuner's settings kept with the design (the `tuning` object); none: not kept.
+  std::optional<TuningSettings> tuning;
 
   /// The controller named `name`, or nullptr.
   const ControllerSpec* find(const std::string& name) const;
