@@ -38,6 +38,7 @@ void addAnalyzeCommand(CLI::App& app, Action& action);
 void addFrfCommand(CLI::App& app, Action& action);
 void addSimulateCommand(CLI::App& app, Action& action);
 void addReportCommand(CLI::App& app, Action& action, const char* program);
+void addTuneCommand(CLI::App& app, Action& action);
 void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv);
 
 }  // namespace resetlab::app

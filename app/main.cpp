@@ -67,6 +67,7 @@ int run(int argc, char** argv) {
   addFrfCommand(app, action);
   addSimulateCommand(app, action);
   addReportCommand(app, action, argc > 0 ? argv[0] : nullptr);
+  addTuneCommand(app, action);
   addBenchCommand(app, action, argc, argv);
   try {
     app.parse(argc, argv);
