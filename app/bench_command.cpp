@@ -41,7 +41,8 @@ struct Target {
 
 constexpr Target kTargets[] = {
     {"df_points_per_s", "points/s", 2e7, true},    {"sim_samples_per_s", "samples/s", 1e7, true},
-    {"analyze_ms", "ms", 150.0, false},            {"report_paper_ms", "ms", 2000.0, false},
+    {"analyze_ms", "ms", 150.0, false},            {"tune_evals_per_s", "evals/s", 2000.0, true},
+    {"report_paper_ms", "ms", 2000.0, false},
     {"ui_update_p50_ms", "ms", 16.0, false},       {"ui_update_p95_ms", "ms", 16.0, false},
     {"ui_sweep_ms", "ms", 500.0, false},           {"ui_landscape_ms", "ms", 500.0, false},
     {"cold_start_ms", "ms", 1000.0, false},
@@ -57,7 +58,7 @@ void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("bench", "Measure the performance targets (medians over repeated runs, one core "
-                                              "for the DF and simulation rates)");
+                                              "for the DF and simulation rates, all cores for the tuner's)");
   cmd->add_flag("--json", o->json, "Print a JSON object instead of a table");
   cmd->add_option("--repeats", o->repeats, "Runs per measurement (median reported)")->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_flag("--no-ui", o->skipUi, "Skip the measurements that need Qt (report and window)");
@@ -67,6 +68,7 @@ void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv) {
       j["df_points_per_s"] = measureDescribingFunctionPointsPerSecond(o->repeats);
       j["sim_samples_per_s"] = measureSimulationSamplesPerSecond(o->repeats);
       j["analyze_ms"] = measureAnalyzeMs(std::max(o->repeats, 9));
+      j["tune_evals_per_s"] = measureTuneEvaluationsPerSecond(o->repeats);
       if (!o->skipUi) {
         for (const auto& [key, value] : measureUiBenchmarks(argc, argv, o->repeats)) j[key] = value;
       }

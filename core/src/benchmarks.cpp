@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "resetlab/autotune.hpp"
 #include "resetlab/closed_loop_harmonics.hpp"
 #include "resetlab/design_io.hpp"
 #include "resetlab/errors.hpp"
@@ -104,6 +105,23 @@ double measurePseudoSensitivityMs(int repeats) {
     times.push_back(elapsed.count());
   }
   return median(std::move(times));
+}
+
+double measureTuneEvaluationsPerSecond(int repeats, int budget) {
+  requireRepeats(repeats);
+  if (budget < 10) throw InputError("benchmark budget must be >= 10, got " + std::to_string(budget));
+  const Design design = paperDesign();
+  TuningSettings settings;
+  settings.controller = "reset_b";
+  settings.budget = budget;
+  std::vector<double> rates;
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const AutotuneResult r = autotune(design, settings);
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    rates.push_back(static_cast<double>(r.evaluations.size()) / std::max(elapsed.count(), 1e-12));
+  }
+  return median(std::move(rates));
 }
 
 }  // namespace resetlab

@@ -32,4 +32,12 @@ double measureDescribingFunctionPointsPerSecond(int repeats = 7, std::size_t poi
 /// Throws InputError if repeats < 1.
 double measurePseudoSensitivityMs(int repeats = 7);
 
+/// tune_evals_per_s: candidate evaluations per second of autotune() on the built-in paper
+/// design: Reset PID B, the weighted objective, the default variables (γ, α, f_c), bounds and
+/// constraints, seed 1, `budget` evaluations; every candidate is tuned, analysed and simulated
+/// (tracking and noise run) through the study pipeline. Unlike the rates above this one runs on
+/// all parallelThreads() threads, as `resetlab tune` does: evaluations over the wall time of the
+/// whole run, the median over `repeats` runs. Throws InputError if repeats < 1 or budget < 10.
+double measureTuneEvaluationsPerSecond(int repeats = 7, int budget = 1000);
+
 }  // namespace resetlab
