@@ -3,7 +3,8 @@
 add_executable(cli_tests cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json resetlab_warnings)
 target_compile_definitions(cli_tests PRIVATE RESETLAB_BINARY="$<TARGET_FILE:resetlab>"
-  RESETLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
+  RESETLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
+  RESETLAB_CLI_HAS_UI=$<BOOL:${RESETLAB_BUILD_UI}>)
 add_dependencies(cli_tests resetlab)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

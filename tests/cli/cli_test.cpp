@@ -20,9 +20,10 @@ struct CommandRun {
   std::string out;
 };
 
-// Runs resetlab with arguments (shell-quoted by the caller); stderr goes to `err` if given.
-CommandRun resetlab(const std::string& args, const std::string& stderrFile = "/dev/null") {
-  const std::string cmd = std::string(RESETLAB_BINARY) + " " + args + " 2>" + stderrFile;
+// Runs resetlab with arguments (shell-quoted by the caller), with `env` (VAR=value …) in front if
+// given; stderr goes to `stderrFile`.
+CommandRun resetlab(const std::string& args, const std::string& stderrFile = "/dev/null", const std::string& env = "") {
+  const std::string cmd = (env.empty() ? "" : env + " ") + std::string(RESETLAB_BINARY) + " " + args + " 2>" + stderrFile;
   CommandRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -184,22 +185,146 @@ TEST(Cli, BenchJsonNamesEveryMeasurement) {
   const CommandRun r = resetlab("bench --json --repeats 1");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  for (const char* key : {"df_points_per_s", "sim_samples_per_s", "analyze_ms", "report_paper_ms", "ui_update_p50_ms",
-                          "ui_update_p95_ms", "ui_sweep_ms", "ui_landscape_ms", "cold_start_ms"}) {
+  std::vector<const char*> keys{"df_points_per_s", "sim_samples_per_s", "analyze_ms", "tune_evals_per_s"};
+  if (RESETLAB_CLI_HAS_UI) {  // the report and window measurements need Qt
+    for (const char* key : {"report_paper_ms", "ui_update_p50_ms", "ui_update_p95_ms", "ui_sweep_ms",
+                            "ui_landscape_ms", "cold_start_ms"})
+      keys.push_back(key);
+  }
+  for (const char* key : keys) {
     ASSERT_TRUE(j.contains(key) && j[key].is_number()) << key << " in " << r.out;
     const double v = j[key].get<double>();
     EXPECT_TRUE(std::isfinite(v) && v > 0.0) << key << " = " << v;
   }
-  EXPECT_LE(j["ui_update_p50_ms"].get<double>(), j["ui_update_p95_ms"].get<double>());
+  if (RESETLAB_CLI_HAS_UI) {
+    EXPECT_LE(j["ui_update_p50_ms"].get<double>(), j["ui_update_p95_ms"].get<double>());
+  }
   EXPECT_EQ(j["repeats"], 1);
 }
 
 TEST(Cli, HelpOnEveryCommand) {
-  for (const char* cmd : {"", "analyze ", "frf ", "simulate ", "report ", "bench "}) {
+  for (const char* cmd : {"", "analyze ", "frf ", "simulate ", "report ", "tune ", "bench "}) {
     const CommandRun r = resetlab(std::string(cmd) + "--help");
     EXPECT_EQ(r.exitCode, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;
   }
+}
+
+// tune: the tuned design reads back in `analyze` with the very numbers the search found.
+TEST(Cli, TunedDesignGivesTheSameNumbersInAnalyze) {
+  const auto dir = std::filesystem::temp_directory_path() / "resetlab_cli_tune";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string tuned = (dir / "tuned.json").string(), front = (dir / "front.csv").string();
+  const CommandRun r =
+      resetlab("tune --controller reset_b --objective weighted --budget 200 -o " + tuned + " --pareto " + front + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const nlohmann::json t = nlohmann::json::parse(r.out);
+  EXPECT_EQ(t["schema"], "resetlab.tune/1");
+  EXPECT_TRUE(t["found"].get<bool>());
+  EXPECT_LE(t["search"]["evaluations"].get<int>(), 200);
+  const nlohmann::json& best = t["best"];
+  EXPECT_GE(best["phase_margin_deg"].get<double>(), 40.0);
+  EXPECT_LE(best["peak_sensitivity_db"].get<double>(), 6.0);
+
+  const CommandRun a = resetlab("analyze --json " + tuned);
+  ASSERT_EQ(a.exitCode, 0) << a.out;
+  const nlohmann::json analysis = nlohmann::json::parse(a.out);
+  const nlohmann::json& c = analysis["controllers"]["reset_b"];
+  for (const char* key : {"kp", "gamma", "phase_margin_deg", "peak_sensitivity_db", "gain_margin_db", "bandwidth_hz"})
+    EXPECT_EQ(c[key], best[key]) << key;
+  for (const char* run : {"tracking", "noise"})
+    for (const char* key : {"rms_nm", "max_nm"}) EXPECT_EQ(c[run][key], best[run][key]) << run << "." << key;
+  // γ was a variable: the file holds the number found.
+  const nlohmann::json file = nlohmann::json::parse(readFile(tuned));
+  EXPECT_TRUE(file["controllers"][2]["gamma"].is_number());
+  EXPECT_EQ(file["controllers"][2]["gamma"], t["variables"][0]["tuned"]);
+
+  std::string header;
+  const auto rows = parseCsv(readFile(front), &header);
+  EXPECT_EQ(header, "tracking_rms_nm,precision_rms_nm,tracking_max_nm,precision_max_nm,objective,gamma,alpha,crossover_hz");
+  EXPECT_EQ(rows.size(), t["pareto"].size());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, TuneSummaryIsReadable) {
+  const std::string tuned = (std::filesystem::temp_directory_path() / "resetlab_cli_tuned_summary.json").string();
+  const CommandRun r = resetlab("tune --controller reset_b --budget 60 -o " + tuned);
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  for (const char* text : {"Objective (weighted)", "NLopt LN_SBPLX", "RMS tracking error (nm)", "pm>=40  holds",
+                           "peak_s_db<=6  holds", "Pareto front", "Wrote the tuned design to"})
+    EXPECT_NE(r.out.find(text), std::string::npos) << text << " in\n" << r.out;
+  std::filesystem::remove(tuned);
+}
+
+TEST(Cli, TuneGivesTheSameResultOnAnyNumberOfThreads) {
+  const std::string tuned = (std::filesystem::temp_directory_path() / "resetlab_cli_tuned_threads.json").string();
+  const auto run = [&](const char* threads) {
+    const CommandRun r = resetlab("tune --controller reset_b --budget 150 --seed 3 -o " + tuned + " --json", "/dev/null",
+                                  std::string("RESETLAB_THREADS=") + threads);
+    EXPECT_EQ(r.exitCode, 0) << r.out;
+    nlohmann::json j = nlohmann::json::parse(r.out);
+    j["search"].erase("seconds");
+    return j;
+  };
+  EXPECT_EQ(run("1"), run("2"));
+  std::filesystem::remove(tuned);
+}
+
+TEST(Cli, TuneBadInputExitsTwoAndWritesNothing) {
+  const std::string err = (std::filesystem::temp_directory_path() / "resetlab_cli_tune_err.txt").string();
+  const std::string out = (std::filesystem::temp_directory_path() / "resetlab_cli_never.json").string();
+  std::filesystem::remove(out);
+  const auto expectBad = [&](const std::string& args, const std::string& message) {
+    EXPECT_EQ(resetlab("tune " + args + " -o " + out, err).exitCode, 2) << args;
+    EXPECT_NE(readFile(err).find(message), std::string::npos) << args << ": " << readFile(err);
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  };
+  expectBad("--controller reset_b --vary gamma,beta", "unknown tuning variable 'beta'");
+  expectBad("--controller reset_b --vary gamma --bounds gamma=0.5:0.2", "--bounds gamma: the bounds 0.5:0.2 are empty");
+  expectBad("--controller reset_b --bounds gamma=0.5", "expected NAME=LOW:HIGH");
+  expectBad("--controller reset_b --bounds alpha=0.2:x", "'x' is not a number");
+  expectBad("--controller reset_b --vary gamma --bounds alpha=0.5:1", "alpha is not varied");
+  expectBad("--controller reset_b --constraint 'pm>40'", "constraint 'pm>40': expected '>=' or '<=' after 'pm'");
+  expectBad("--controller reset_b --constraint 'overshoot<=5'", "unknown quantity 'overshoot'");
+  expectBad("--controller pid --vary gamma", "is a PID and has no gamma");
+  expectBad("--controller reset_c", "no controller named 'reset_c'");
+  expectBad("--controller reset_b --objective tracking --weight 0.3", "--weight: the weight applies to --objective weighted");
+  expectBad("--controller reset_b --budget 3", "--budget: must be a whole number of evaluations in [10, 1000000]");
+  expectBad("", "--controller: name the controller to tune");
+}
+
+TEST(Cli, TuneWithAnInfeasibleConstraintSetExitsThree) {
+  const std::string err = (std::filesystem::temp_directory_path() / "resetlab_cli_tune_err3.txt").string();
+  const std::string out = (std::filesystem::temp_directory_path() / "resetlab_cli_never3.json").string();
+  std::filesystem::remove(out);
+  const CommandRun r = resetlab("tune --controller reset_b --budget 30 --constraint 'pm>=40' --constraint 'peak_s_db<=0' -o " + out, err);
+  EXPECT_EQ(r.exitCode, 3);
+  const std::string message = readFile(err);
+  EXPECT_NE(message.find("no candidate satisfied every constraint in "), std::string::npos) << message;
+  EXPECT_NE(message.find("peak_s_db<=0 ("), std::string::npos) << message;
+  EXPECT_EQ(message.find("pm>=40 ("), std::string::npos) << message;  // that one holds
+  EXPECT_NE(message.find("Nothing was written"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Cli, TuneTakesItsSettingsFromTheDesignFile) {
+  auto j = nlohmann::json::parse(readFile(std::string(RESETLAB_RESOURCES_DIR) + "/paper_design.json"));
+  j["tuning"] = {{"controller", "reset_a"}, {"objective", "tracking"}, {"vary", {"alpha"}},
+                 {"bounds", {{"alpha", {0.5, 1.0}}}}, {"budget", 40}};
+  const std::string design = tempFile("resetlab_with_tuning.json", j.dump());
+  const std::string out = (std::filesystem::temp_directory_path() / "resetlab_cli_tuned_a.json").string();
+  const CommandRun r = resetlab("tune " + design + " -o " + out + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const nlohmann::json t = nlohmann::json::parse(r.out);
+  EXPECT_EQ(t["controller"], "reset_a");
+  EXPECT_EQ(t["objective"]["kind"], "tracking");
+  EXPECT_EQ(t["search"]["budget"], 40);
+  ASSERT_EQ(t["variables"].size(), 1u);
+  EXPECT_EQ(t["variables"][0]["low"], 0.5);
+  // The tuned file keeps the tuning object as it was.
+  EXPECT_EQ(nlohmann::json::parse(readFile(out))["tuning"]["bounds"]["alpha"], nlohmann::json::array({0.5, 1.0}));
+  std::filesystem::remove(out);
 }
 
 }  // namespace

@@ -217,5 +217,61 @@ TEST(DesignIo, ReadingAFileKeepsItsText) {
   fs::remove_all(dir);
 }
 
+json withTuning(const json& tuning) {
+  json j = paperJson();
+  j["tuning"] = tuning;
+  return j;
+}
+
+TEST(DesignIo, TuningObjectRoundTrips) {
+  const json t = {{"controller", "reset_b"},
+                  {"objective", "tracking"},
+                  {"precision", "max"},
+                  {"weight", 0.25},
+                  {"vary", {"crossover", "gamma"}},
+                  {"bounds", {{"gamma", {-0.8, 0.2}}, {"crossover", {120.0, 330.0}}}},
+                  {"constraints", {"pm>=42.5", " peak_s_db <= 6", "h_beta"}},
+                  {"seed", 7},
+                  {"budget", 500}};
+  const Design d = parseDesign(withTuning(t).dump(), "test.json");
+  ASSERT_TRUE(d.tuning);
+  const TuningSettings& s = *d.tuning;
+  EXPECT_EQ(s.controller, "reset_b");
+  EXPECT_EQ(s.objective, TuningObjective::Tracking);
+  EXPECT_EQ(s.precision, PrecisionMeasure::Max);
+  EXPECT_EQ(s.trackingWeight, 0.25);
+  EXPECT_EQ(s.vary, (std::vector<TuningVariable>{TuningVariable::Crossover, TuningVariable::Gamma}));
+  EXPECT_EQ(s.bounds.at(TuningVariable::Gamma), (VariableBounds{-0.8, 0.2}));
+  ASSERT_EQ(s.constraints.size(), 3u);
+  EXPECT_EQ(toString(s.constraints[1]), "peak_s_db<=6");
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.budget, 500);
+  const Design again = parseDesign(serializeDesign(d), "again.json");
+  EXPECT_EQ(again.tuning, d.tuning);
+  EXPECT_EQ(serializeDesign(again), serializeDesign(d));
+  // A design without one writes none.
+  EXPECT_EQ(json::parse(serializeDesign(paperDesign())).count("tuning"), 0u);
+  EXPECT_FALSE(parseDesign(serializeDesign(paperDesign())).tuning);
+}
+
+TEST(DesignIo, TuningObjectErrorsNameTheKey) {
+  EXPECT_NE(messageOf(withTuning({{"budget", 500}, {"speed", 1}})).find("unknown key tuning.speed"), std::string::npos);
+  EXPECT_NE(messageOf(withTuning({{"vary", {"gamma", "beta"}}})).find("tuning.vary[1]: unknown tuning variable 'beta'"),
+            std::string::npos);
+  EXPECT_NE(messageOf(withTuning({{"vary", "gamma"}})).find("tuning.vary must be an array of variable names"),
+            std::string::npos);
+  EXPECT_NE(messageOf(withTuning({{"constraints", {"pm>40"}}})).find("tuning.constraints[0]: constraint 'pm>40'"),
+            std::string::npos);
+  EXPECT_NE(messageOf(withTuning({{"vary", {"gamma"}}, {"bounds", {{"gamma", {0.5}}}}}))
+                .find("tuning.bounds.gamma must be [LOW, HIGH]"),
+            std::string::npos);
+  EXPECT_NE(messageOf(withTuning({{"controller", "reset_b"}, {"vary", {"gamma"}}, {"bounds", {{"gamma", {0.5, 0.1}}}}}))
+                .find("test.json: tuning.bounds.gamma: the bounds 0.5:0.1 are empty"),
+            std::string::npos);
+  EXPECT_NE(messageOf(withTuning({{"controller", "nobody"}})).find("tuning.controller: the design has no controller named 'nobody'"),
+            std::string::npos);
+  EXPECT_NE(messageOf(withTuning({{"objective", "speed"}})).find("tuning.objective must be one of"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace resetlab

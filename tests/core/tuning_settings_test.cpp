@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The tuner's settings: names, and the checks against a design with their messages.
+#include "resetlab/tuning_settings.hpp"
+
+#include <gtest/gtest.h>
+
+#include "resetlab/design.hpp"
+#include "resetlab/design_io.hpp"
+#include "resetlab/errors.hpp"
+
+namespace resetlab {
+namespace {
+
+std::string messageOf(const TuningSettings& s, const std::string& key = "tuning") {
+  try {
+    validateTuningSettings(s, paperDesign(), key);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TuningSettings resetB() {
+  TuningSettings s;
+  s.controller = "reset_b";
+  return s;
+}
+
+TEST(TuningSettings, VariableNamesRoundTrip) {
+  for (TuningVariable v : kTuningVariables) EXPECT_EQ(parseTuningVariable(toString(v)), v);
+  EXPECT_EQ(parseTuningVariables("gamma,crossover"),
+            (std::vector<TuningVariable>{TuningVariable::Gamma, TuningVariable::Crossover}));
+}
+
+TEST(TuningSettings, BadVariableListsNameTheProblem) {
+  const auto message = [](const std::string& list) {
+    try {
+      parseTuningVariables(list);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message("gamma,beta").find("unknown tuning variable 'beta'; expected one of gamma, alpha"), std::string::npos);
+  EXPECT_NE(message("gamma,,alpha").find("expected names separated by commas"), std::string::npos);
+  EXPECT_NE(message("").find("expected names"), std::string::npos);
+  EXPECT_NE(message("alpha,alpha").find("names 'alpha' twice"), std::string::npos);
+}
+
+TEST(TuningSettings, DefaultsAreValid) { EXPECT_EQ(messageOf(resetB()), ""); }
+
+TEST(TuningSettings, ChecksAgainstTheDesign) {
+  TuningSettings s = resetB();
+  s.controller = "reset_c";
+  EXPECT_NE(messageOf(s).find("tuning.controller: the design has no controller named 'reset_c'"), std::string::npos);
+
+  s = resetB();
+  s.controller = "pid";
+  s.vary = {TuningVariable::Gamma};
+  EXPECT_NE(messageOf(s).find("is a PID and has no gamma"), std::string::npos);
+
+  s = resetB();
+  s.vary = {TuningVariable::Gamma, TuningVariable::PhaseMargin};
+  EXPECT_NE(messageOf(s).find("gamma and phase_margin cannot vary together"), std::string::npos);
+
+  s = resetB();
+  s.vary = {TuningVariable::Gamma};
+  s.bounds[TuningVariable::Gamma] = {0.5, 0.2};
+  EXPECT_NE(messageOf(s).find("tuning.bounds.gamma: the bounds 0.5:0.2 are empty; expected LOW < HIGH"), std::string::npos);
+  s.bounds[TuningVariable::Gamma] = {0.5, 0.5};
+  EXPECT_NE(messageOf(s).find("are empty"), std::string::npos);
+  s.bounds[TuningVariable::Gamma] = {-1.0, 0.5};
+  EXPECT_NE(messageOf(s).find("must be inside (-1, 1]"), std::string::npos);
+
+  s = resetB();
+  s.vary = {TuningVariable::Gamma};
+  s.bounds[TuningVariable::Alpha] = {0.5, 1.0};
+  EXPECT_NE(messageOf(s).find("tuning.bounds.alpha: alpha is not a varied variable"), std::string::npos);
+
+  s = resetB();
+  s.vary = {TuningVariable::Crossover};
+  s.bounds[TuningVariable::Crossover] = {100.0, 3000.0};
+  EXPECT_NE(messageOf(s).find("at most f_s/10 = 2000 Hz"), std::string::npos);
+
+  s = resetB();
+  s.trackingWeight = 1.5;
+  EXPECT_NE(messageOf(s).find("tuning.weight: must be in [0, 1]"), std::string::npos);
+  s = resetB();
+  s.budget = 5;
+  EXPECT_NE(messageOf(s).find("tuning.budget: must be a whole number of evaluations in [10, 1000000], got 5"),
+            std::string::npos);
+}
+
+TEST(TuningSettings, WithoutAKeyTheMessagesNameTheCommandLineOptions) {
+  TuningSettings s = resetB();
+  s.vary = {TuningVariable::Gamma};
+  s.bounds[TuningVariable::Gamma] = {0.5, 0.2};
+  EXPECT_NE(messageOf(s, "").find("--bounds gamma: the bounds 0.5:0.2 are empty"), std::string::npos);
+  s = resetB();
+  s.budget = 1;
+  EXPECT_EQ(messageOf(s, "").rfind("--budget: ", 0), 0u);
+}
+
+TEST(TuningSettings, ObjectiveAndPrecisionNames) {
+  for (TuningObjective o : {TuningObjective::Tracking, TuningObjective::Precision, TuningObjective::Weighted})
+    EXPECT_EQ(parseTuningObjective(toString(o)), o);
+  EXPECT_THROW(parseTuningObjective("speed"), InputError);
+  EXPECT_EQ(parsePrecisionMeasure("max"), PrecisionMeasure::Max);
+  EXPECT_THROW(parsePrecisionMeasure("mean"), InputError);
+}
+
+}  // namespace
+}  // namespace resetlab
