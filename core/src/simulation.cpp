@@ -178,7 +178,10 @@ struct ClosedLoopSimulator::Impl {
 
 namespace {
 
-template <int NP, int NC, int NR>
+// OutputIsFirstState: y = C_p x_p is x_p[0] (the physical coordinates of discretisePlant), read
+// directly so that the product with C_p = [1, 0, …] is not on the sample's dependency chain (the
+// same value: 1·x₀ + 0·x₁ = x₀ for the finite states the loop accepts).
+template <int NP, int NC, int NR, bool OutputIsFirstState = false>
 class Kernel final : public ClosedLoopSimulator::Impl {
  public:
   explicit Kernel(const DiscreteLoop& d) {
@@ -225,7 +228,12 @@ class Kernel final : public ClosedLoopSimulator::Impl {
     std::size_t fired = 0;
     std::size_t i = 0;
     for (; i < count; ++i) {
-      const double y = cp_.dot(xp);
+      double y = 0.0;
+      if constexpr (OutputIsFirstState) {
+        y = xp[0];
+      } else {
+        y = cp_.dot(xp);
+      }
       if (!(std::abs(y) <= b && within<NP>(xp, b) && within<NC>(xc, b) && within<NR>(xr, b))) {
         markAt(i);
         break;
@@ -312,8 +320,15 @@ class Kernel final : public ClosedLoopSimulator::Impl {
 template <int NP, int NC>
 std::unique_ptr<ClosedLoopSimulator::Impl> makeWithReset(const DiscreteLoop& d) {
   const auto nr = d.ar.rows();
-  if (!d.hasReset || nr == 0) return std::make_unique<Kernel<NP, NC, 0>>(d);
-  if (nr == 1) return std::make_unique<Kernel<NP, NC, 1>>(d);
+  const bool first = d.cp.size() == NP && d.cp == VectorXd::Unit(NP, 0);
+  if (!d.hasReset || nr == 0) {
+    if (first) return std::make_unique<Kernel<NP, NC, 0, true>>(d);
+    return std::make_unique<Kernel<NP, NC, 0>>(d);
+  }
+  if (nr == 1) {
+    if (first) return std::make_unique<Kernel<NP, NC, 1, true>>(d);
+    return std::make_unique<Kernel<NP, NC, 1>>(d);
+  }
   return std::make_unique<Kernel<Dynamic, Dynamic, Dynamic>>(d);
 }
 
