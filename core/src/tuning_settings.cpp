@@ -9,6 +9,7 @@
 #include "resetlab/design.hpp"
 #include "resetlab/errors.hpp"
 #include "resetlab/format.hpp"
+#include "resetlab/tuning_problem.hpp"
 
 namespace resetlab {
 
@@ -134,7 +135,11 @@ void validateTuningSettings(const TuningSettings& s, const Design& design, const
       fail(field(key, "vary", "--vary"), "controller '" + spec->name + "' is a PID and has no " + toString(v) +
                               "; a PID can vary crossover, phase_margin, integrator_ratio, lowpass_ratio");
   }
-  const auto varies = [&](TuningVariable v) { return std::find(s.vary.begin(), s.vary.end(), v) != s.vary.end(); };
+  // No variables named: the defaults of the controller's kind (unknown without a controller).
+  const std::vector<TuningVariable> varied = s.vary.empty() && spec ? defaultVariables(spec->kind) : s.vary;
+  const auto varies = [&](TuningVariable v) {
+    return (s.vary.empty() && !spec) || std::find(varied.begin(), varied.end(), v) != varied.end();
+  };
   if (varies(TuningVariable::Gamma) && varies(TuningVariable::PhaseMargin))
     fail(field(key, "vary", "--vary"), "gamma and phase_margin cannot vary together: with γ a number the phase-margin target has no "
                         "effect (vary phase_margin to keep γ \"auto\", solved for it)");

@@ -91,6 +91,14 @@ TEST(TuningSettings, ChecksAgainstTheDesign) {
             std::string::npos);
 }
 
+TEST(TuningSettings, BoundsWithoutVariablesApplyToTheDefaultVariables) {
+  TuningSettings s = resetB();
+  s.bounds[TuningVariable::Crossover] = {120.0, 320.0};  // f_c is a default variable of a Reset PID
+  EXPECT_EQ(messageOf(s), "");
+  s.bounds[TuningVariable::LowPassRatio] = {5.0, 9.0};  // the low-pass ratio is not
+  EXPECT_NE(messageOf(s).find("lowpass_ratio is not a varied variable"), std::string::npos);
+}
+
 TEST(TuningSettings, WithoutAKeyTheMessagesNameTheCommandLineOptions) {
   TuningSettings s = resetB();
   s.vary = {TuningVariable::Gamma};
