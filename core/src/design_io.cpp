@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "design_controllers_io.hpp"
+#include "design_tuning_io.hpp"
 #include "json_object_reader.hpp"
 #include "paper_design_json.hpp"
 #include "resetlab/errors.hpp"
@@ -140,6 +141,10 @@ Design parseDesign(const std::string& text, const std::string& source, const std
     d.probes.highHz = p.number("high_hz", d.probes.highHz);
     p.finish();
   }
+  if (root.has("tuning")) {
+    ObjectReader t = root.child("tuning");
+    d.tuning = detail::readTuning(t);
+  }
   root.finish();
   try {
     validate(d);
@@ -234,6 +239,7 @@ std::string serializeDesign(const Design& d, const std::filesystem::path& relati
         {"settle_periods", s.identification.settlePeriods},
         {"measure_periods", s.identification.measurePeriods}}}};
   j["probes"] = {{"low_hz", d.probes.lowHz}, {"high_hz", d.probes.highHz}};
+  if (d.tuning) j["tuning"] = detail::tuningJson(*d.tuning);
   return j.dump(2) + "\n";
 }
 

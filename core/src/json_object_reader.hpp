@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Reading one JSON object of a design file with the key path for messages, and the check that
-// every key was read (internal to the design-file reader).
+// Reading one JSON object of a design file with messages that name the file, the key path and
+// what was expected, and with every unknown key an error. Internal to the core (design_io.cpp and
+// the readers of its parts).
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <set>
