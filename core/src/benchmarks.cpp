@@ -13,6 +13,7 @@
 #include "resetlab/design_io.hpp"
 #include "resetlab/errors.hpp"
 #include "resetlab/loop_metrics.hpp"
+#include "resetlab/measured_frf.hpp"
 #include "resetlab/measurement_noise.hpp"
 #include "resetlab/reset_element.hpp"
 #include "resetlab/simulation.hpp"
@@ -102,6 +103,32 @@ double measurePseudoSensitivityMs(int repeats) {
     const ClosedLoopHarmonics h = closedLoopHarmonics(loop, omega, 15);
     const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
     sink = sink + h.pseudoSensitivity.back();
+    times.push_back(elapsed.count());
+  }
+  return median(std::move(times));
+}
+
+double measureAnalyzeFrfMs(int repeats) {
+  requireRepeats(repeats);
+  Design design = paperDesign();
+  constexpr double kDelay = 1e-4;
+  auto frf = std::make_shared<MeasuredFrf>();
+  frf->source = "the default stage, 5000 points";
+  frf->omega = logspace(hzToRadPerSec(1.0), hzToRadPerSec(1e4), 5000);
+  const TransferFunction stage = design.plant.model.transferFunction();
+  for (double w : frf->omega) frf->response.push_back(stage.at(w) * std::exp(Complex(0.0, -w * kDelay)));
+  design.plant.kind = PlantKind::MeasuredFrf;
+  design.plant.frf = std::move(frf);
+  design.plant.frfFile = "default_stage.csv";
+  StudyRequest request;
+  request.harmonics = true;
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(repeats));
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::shared_ptr<const StudyResult> study = runStudy(design, request);
+    const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+    if (study->stageError || !study->fit) throw DesignError("analyze_frf_ms: the 5000-point FRF did not fit");
     times.push_back(elapsed.count());
   }
   return median(std::move(times));

@@ -28,7 +28,6 @@ std::vector<double> frequencies(const StudyResult& study, const StudyRequest& re
 }  // namespace
 
 void addHarmonics(StudyResult& study, const StudyRequest& request) {
-  const std::vector<double> omega = frequencies(study, request);
   const StudyResult* previous = request.previous;
   const bool sameSetup = previous && previous->design.plant == study.design.plant;
   if (study.plant.isMeasured() && !request.harmonicsHz &&
@@ -39,6 +38,7 @@ void addHarmonics(StudyResult& study, const StudyRequest& request) {
                            " harmonics of any frequency of the figures";
     return;
   }
+  const std::vector<double> omega = frequencies(study, request);
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < study.controllers.size(); ++i) {
     ControllerResult& c = study.controllers[i];

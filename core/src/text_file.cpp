@@ -14,6 +14,13 @@ namespace resetlab {
 std::string readTextFile(const std::filesystem::path& path, const std::string& what) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path.string() + ": is a folder, not " + what);
+  // A device or a pipe (/dev/zero, a FIFO) could be read for ever; text files are regular files.
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+    throw InputError(path.string() + ": is not a regular file, so it cannot be " + what);
+  constexpr std::uintmax_t kLargest = 256u << 20;
+  if (const std::uintmax_t size = std::filesystem::file_size(path, ec); !ec && size > kLargest)
+    throw InputError(path.string() + ": holds " + std::to_string(size >> 20) + " MiB, more than the 256 MiB a text file may hold");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string() + ": cannot open " + what + " for reading");
   std::ostringstream text;

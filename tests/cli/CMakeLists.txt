@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # End-to-end tests of the resetlab command line: run the built binary, check output and exit codes.
-add_executable(cli_tests cli_test.cpp)
+add_executable(cli_tests cli_test.cpp cli_stage_test.cpp)
 target_link_libraries(cli_tests PRIVATE GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json resetlab_warnings)
 target_compile_definitions(cli_tests PRIVATE RESETLAB_BINARY="$<TARGET_FILE:resetlab>"
   RESETLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"

@@ -14,55 +14,9 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "cli_run.hpp"
+
 namespace {
-
-struct CommandRun {
-  int exitCode = -1;
-  std::string out;
-};
-
-// Runs resetlab with arguments (shell-quoted by the caller), with `env` (VAR=value …) in front if
-// given; stderr goes to `stderrFile`.
-CommandRun resetlab(const std::string& args, const std::string& stderrFile = "/dev/null", const std::string& env = "") {
-  const std::string cmd = (env.empty() ? "" : env + " ") + std::string(RESETLAB_BINARY) + " " + args + " 2>" + stderrFile;
-  CommandRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string readFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string tempFile(const std::string& name, const std::string& contents) {
-  const auto path = std::filesystem::temp_directory_path() / name;
-  std::ofstream(path) << contents;
-  return path.string();
-}
-
-std::vector<std::vector<double>> parseCsv(const std::string& text, std::string* header) {
-  std::vector<std::vector<double>> rows;
-  std::stringstream s(text);
-  std::string line;
-  std::getline(s, *header);
-  while (std::getline(s, line)) {
-    std::vector<double> row;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 TEST(Cli, AnalyzeJsonHasEveryContractKey) {
   const CommandRun r = resetlab("analyze --json");
@@ -308,7 +262,7 @@ TEST(Cli, BenchJsonNamesEveryMeasurement) {
   const CommandRun r = resetlab("bench --json --repeats 1");
   ASSERT_EQ(r.exitCode, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
-  std::vector<const char*> keys{"df_points_per_s", "sim_samples_per_s", "analyze_ms", "pseudo_sensitivity_ms",
+  std::vector<const char*> keys{"df_points_per_s", "sim_samples_per_s", "analyze_ms", "pseudo_sensitivity_ms", "analyze_frf_ms",
                                 "tune_evals_per_s"};
   if (RESETLAB_CLI_HAS_UI) {  // the report and window measurements need Qt
     for (const char* key : {"report_paper_ms", "ui_update_p50_ms", "ui_update_p95_ms", "ui_sweep_ms",

@@ -79,6 +79,7 @@ private Q_SLOTS:
     QTest::addColumn<QString>("design");
     QTest::newRow("paper design") << dataFile("resources/paper_design.json");
     QTest::newRow("second stage") << dataFile("tests/data/second_stage.json");
+    QTest::newRow("measured stage") << dataFile("resources/example_frf_design.json");
   }
   void sameNumbers();
 };

@@ -16,7 +16,10 @@
 #include <cmath>
 #include <set>
 
+#include "figures/paper_figures.hpp"
 #include "report/report.hpp"
+#include "report/report_content.hpp"
+#include "report/report_data.hpp"
 #include "resetlab/design_io.hpp"
 #include "resetlab/errors.hpp"
 #include "resetlab/study.hpp"
@@ -96,6 +99,7 @@ private Q_SLOTS:
   void writesAtomically();
   void badOutputIsAnInputError();
   void controllerThatCannotBeComputedIsReported();
+  void measuredStageHasItsStagePageAndTheFittedModelOnTheTimeDomain();
 
 private:
   QTemporaryDir dir_;
@@ -285,6 +289,29 @@ void ReportTest::controllerThatCannotBeComputedIsReported() {
   QVERIFY(text.contains(QStringLiteral("could not be computed")));
   QVERIFY(text.contains(QStringLiteral("unreachable")));
   QVERIFY(!text.contains(QRegularExpression(QStringLiteral("\\b(nan|inf)\\b"), QRegularExpression::CaseInsensitiveOption)));
+}
+
+void ReportTest::measuredStageHasItsStagePageAndTheFittedModelOnTheTimeDomain() {
+  const std::filesystem::path design = fsPath(goldenDir()) / "../../../resources/example_frf_design.json";
+  ReportOptions options;
+  options.landscape = false;
+  options.paper = true;
+  const std::unique_ptr<ReportData> data = computeReportData(readDesignFile(design.string()), options);
+  QVERIFY(data && data->study);
+  const StudyResult& study = *data->study;
+  QVERIFY(study.fit.has_value());
+  const std::vector<PaperFigure> paper = paperFigures(data->figures);
+  bool stageFigure = false, stageText = false, trackingOnFit = false;
+  for (const ReportBlock& b : reportBlocks(*data, &paper)) {
+    if (b.kind == ReportBlock::Kind::Figure && b.fileStem == QStringLiteral("stage")) stageFigure = true;
+    if (b.html.contains(QStringLiteral("example_stage_frf.csv")) && b.html.contains(QStringLiteral("fit"))) stageText = true;
+    if (b.kind == ReportBlock::Kind::Figure && b.fileStem == QStringLiteral("tracking") &&
+        b.html.contains(QStringLiteral("fitted to the measured FRF")))
+      trackingOnFit = true;
+  }
+  QVERIFY(stageFigure);
+  QVERIFY(stageText);
+  QVERIFY(trackingOnFit);
 }
 
 QTEST_MAIN(ReportTest)

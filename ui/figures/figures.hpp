@@ -46,5 +46,10 @@ void buildStage(QCustomPlot& plot, const FigureData& data);
 
 /// "m = 1.759 kg, c = 24.52 N·s/m, k = 2.137·10⁵ N/m" for legends and captions.
 QString stageModelLabel(const MassSpringDamper& model);
+/// For a measured stage, where the time-domain results come from: "simulated on the model fitted
+/// to the measured FRF (m = …, delay … ms), not on the data", or in `compact` figures "simulated
+/// on the fitted model (Stage tab)" for an axis label; empty for a model stage. Every time-domain
+/// figure and the identified points carry it.
+QString simulatedStageNote(const StudyResult& study, bool compact = false);
 
 }  // namespace resetlab::ui

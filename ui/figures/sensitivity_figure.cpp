@@ -96,6 +96,11 @@ ClosedLoopDrawn drawClosedLoopPanel(QCPAxisRect* rect, const FigureData& data, C
     }
   }
   fitValueAxis(rect, 10.0, 30.0, -60.0);
+  if (isS && drawn.identified && data.study) {
+    // On a measured stage the sweep runs on the fitted model: said on the axis (the caption says which).
+    if (!simulatedStageNote(*data.study).isEmpty())
+      rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("○ identified on the fitted model"));
+  }
   if (drawn.bands) {  // room above the curves for the bands' labels, one line each
     QCPAxis* y = rect->axis(QCPAxis::atLeft);
     y->setRangeUpper(y->range().upper + 4.0 * bandRow + 4.0);

@@ -42,6 +42,13 @@ QString stageModelLabel(const MassSpringDamper& m) {
       .arg(displayFixed(m.mass, 3), displayFixed(m.damping, 2), displayScientific(m.stiffness, 4));
 }
 
+QString simulatedStageNote(const StudyResult& study, bool compact) {
+  if (study.design.plant.kind != PlantKind::MeasuredFrf || !study.simulated) return {};
+  if (compact) return QStringLiteral("simulated on the fitted model (Stage tab)");
+  return QStringLiteral("simulated on the model fitted to the measured FRF (%1, delay %2 ms), not on the data")
+      .arg(stageModelLabel(study.simulated->model), displayFixed(study.simulated->delay * 1e3, 3));
+}
+
 void buildStage(QCustomPlot& plot, const FigureData& data) {
   if (!data.study) return buildFigure(FigureKind::Stage, plot, data);
   const StudyResult& study = *data.study;

@@ -94,6 +94,9 @@ void buildTracking(QCustomPlot& plot, const FigureData& data) {
   }
   if (!notes.isEmpty())
     addNote(rect, 0.01, 0.98, notes.join(QLatin1Char('\n')), Qt::AlignLeft | Qt::AlignBottom, QColor(150, 30, 30));
+  // On a measured stage the runs use the fitted model: said on the axis (the caption says which).
+  if (const QString stage = simulatedStageNote(study, true); !stage.isEmpty())
+    rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("Time [s], ") + stage);
   placeLegendBelow(plot, 2, legendWidth(plot, data));
   noteFailures(rect, shown, data.compact);
 }
@@ -153,10 +156,11 @@ void buildNoise(QCustomPlot& plot, const FigureData& data) {
     addNote(rect, 0.01, 0.04, text, Qt::AlignLeft | Qt::AlignTop, s.color);
   }
   const double amp = study.design.scenario.noise.amplitude * 1e9;
-  addNote(rects.back(), 0.99, 0.96,
-          QStringLiteral("measurement noise: uniform in ±%1 nm, seed %2")
-              .arg(displayFixed(amp, 0), QString::number(study.design.scenario.noise.seed)),
-          Qt::AlignRight | Qt::AlignBottom, QColor(90, 90, 90));
+  QString noiseNote = QStringLiteral("measurement noise: uniform in ±%1 nm, seed %2")
+                          .arg(displayFixed(amp, 0), QString::number(study.design.scenario.noise.seed));
+  if (const QString stage = simulatedStageNote(study, true); !stage.isEmpty())
+    rects.back()->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("Time [s], ") + stage);
+  addNote(rects.back(), 0.99, 0.96, noiseNote, Qt::AlignRight | Qt::AlignBottom, QColor(90, 90, 90));
   if (!notes.isEmpty())
     addNote(rects.back(), 0.01, 0.96, notes.join(QLatin1Char('\n')), Qt::AlignLeft | Qt::AlignBottom, QColor(150, 30, 30));
   noteFailures(rects.back(), all, data.compact);

@@ -47,9 +47,9 @@ QString failures(const StudyResult& study) {
 // Where the time-domain results come from, when it is not the stage the frequency analysis uses.
 QString simulatedOn(const StudyResult& study) {
   QString text;
-  if (study.design.plant.kind == PlantKind::MeasuredFrf && study.simulated)
-    text += QStringLiteral(" Simulated on the fitted model of the measured FRF (%1, delay %2 ms), not on the data.")
-                .arg(stageModelLabel(study.simulated->model), displayFixed(study.simulated->delay * 1e3, 3));
+  if (const QString note = simulatedStageNote(study); !note.isEmpty()) {
+    text += QStringLiteral(" ") + esc(note.left(1).toUpper() + note.mid(1)) + QStringLiteral(".");
+  }
   if (study.simulated && study.simulated->delay > 0.0)
     text += QStringLiteral(" The loop's delay is %1.")
                 .arg(esc(describeDelayRealisation(study.simulated->delay, study.design.samplingHz)));

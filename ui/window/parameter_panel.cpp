@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "resetlab/format.hpp"
 #include "resetlab/stage_description.hpp"
 #include "window/slider_spin.hpp"
 
@@ -254,8 +255,8 @@ void ParameterPanel::setDesign(const Design& design) {
     stageNote_->setText(tr("Measured FRF %1: %2 points, %3–%4 Hz.")
                             .arg(QString::fromStdString(std::filesystem::path(stage.frfFile).filename().string()))
                             .arg(stage.frf->omega.size())
-                            .arg(radPerSecToHz(stage.frf->omega.front()), 0, 'g', 4)
-                            .arg(radPerSecToHz(stage.frf->omega.back()), 0, 'g', 4));
+                            .arg(QString::fromStdString(formatNumber(radPerSecToHz(stage.frf->omega.front()))),
+                                 QString::fromStdString(formatNumber(radPerSecToHz(stage.frf->omega.back())))));
   else if (isDefaultStage(stage))
     stageNote_->setText(tr("Default stage: a fitted stand-in. The paper gives no numbers; these are chosen "
                            "so that its tuning rules return its gains (Kp ≈ 9.24e5 for A, 1.74e6 for B)."));

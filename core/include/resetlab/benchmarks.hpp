@@ -32,6 +32,14 @@ double measureDescribingFunctionPointsPerSecond(int repeats = 7, std::size_t poi
 /// Throws InputError if repeats < 1.
 double measurePseudoSensitivityMs(int repeats = 7);
 
+/// analyze_frf_ms: the median wall time, in milliseconds, of the frequency analysis of the built-in
+/// design on a 5000-point measured FRF (the default stage with a 0.1 ms delay, 1 Hz–10 kHz, held in
+/// memory, so no file is read): the mass-spring-damper fit, the tuning, loop metrics and
+/// stability from the data (Nyquist, FRF H_β) and the closed-loop harmonics — what `analyze`
+/// computes on the data. The sampled runs and the identification sweep, which simulate the fitted
+/// model, are what analyze_ms measures. Throws InputError if repeats < 1.
+double measureAnalyzeFrfMs(int repeats = 7);
+
 /// tune_evals_per_s: candidate evaluations per second of autotune() on the built-in paper
 /// design: Reset PID B, the weighted objective, the default variables (γ, α, f_c), bounds and
 /// constraints, seed 1, `budget` evaluations; every candidate is tuned, analysed and simulated

@@ -8,7 +8,8 @@
 namespace resetlab {
 
 /// The whole text of a file. `what` names it in messages ("the design file"). Throws InputError
-/// naming the path if it is a folder, cannot be opened or cannot be read.
+/// naming the path if it is a folder, a device or a pipe, larger than 256 MiB, or cannot be opened
+/// or read.
 std::string readTextFile(const std::filesystem::path& path, const std::string& what);
 
 /// Writes a text atomically: a temporary file in the same folder, flushed, then renamed over
