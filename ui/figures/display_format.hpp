@@ -6,11 +6,22 @@
 /// as superscripts.
 #include <QString>
 
+#include "resetlab/transfer_function.hpp"
+
 namespace resetlab::ui {
 
 /// `value` with `decimals` digits after the point: "−3.21".
 QString displayFixed(double value, int decimals);
 /// `value` with `significant` significant digits: 9.24·10⁵, 0.0123, 150.
 QString displayScientific(double value, int significant = 3);
+/// `value` with at most `significant` significant digits and no trailing zeros, as core's
+/// formatNumber: 0.02, 1, 2.5·10⁶.
+QString displayCompact(double value, int significant = 4);
+/// A polynomial in s, highest power first as stored: "1.2·10⁻³ s² + 0.5 s + 1" (zero terms left
+/// out; "0" if all are zero).
+QString displayPolynomial(const Polynomial& p, int significant = 4);
+/// num(s)/den(s) as stored: "(0.01 s + 1)/(0.001 s + 1)"; the numerator alone over a
+/// denominator of 1, parentheses only around sums.
+QString displayTransferFunction(const TransferFunction& g, int significant = 4);
 
 }  // namespace resetlab::ui

@@ -6,6 +6,8 @@
 #include <limits>
 
 #include "resetlab/errors.hpp"
+#include "resetlab/format.hpp"
+#include "window/controller_edit.hpp"
 
 namespace resetlab::ui {
 
@@ -18,9 +20,12 @@ auto& controllerOf(D& design, const std::string& name) {
   throw InputError("the design has no controller named '" + name + "'");
 }
 
-void requireReset(const ControllerSpec& c, const char* what) {
-  if (c.kind != ControllerKind::ResetPid)
-    throw InputError(std::string(what) + " applies to a Reset PID only; '" + c.name + "' is a PID");
+const char* parameterName(Parameter p);
+
+void require(Parameter p, const ControllerSpec& c) {
+  if (!appliesTo(p, c))
+    throw InputError(std::string(parameterName(p)) + " does not apply to '" + c.name + "', a controller of kind " +
+                     toString(c.kind));
 }
 
 const char* parameterName(Parameter p) {
@@ -39,6 +44,14 @@ const char* parameterName(Parameter p) {
     case Parameter::Stiffness: return "stage stiffness";
     case Parameter::DelayMs: return "stage delay";
     case Parameter::SettleTime: return "settle time";
+    case Parameter::Structure: return "structure";
+    case Parameter::CglpPhaseDeg: return "CgLp phase";
+    case Parameter::ResetRatio: return "ω_c/ω_r";
+    case Parameter::TamingRatio: return "ω_t/ω_c";
+    case Parameter::PciWeight: return "PCI weight p";
+    case Parameter::PlacementAfter: return "reset placement";
+    case Parameter::ShapingFilter: return "shaping filter";
+    case Parameter::ShapingCornerHz: return "shaping filter corner";
   }
   return "parameter";
 }
@@ -48,6 +61,33 @@ const char* parameterName(Parameter p) {
 bool isDesignParameter(Parameter p) {
   return p == Parameter::Mass || p == Parameter::Damping || p == Parameter::Stiffness || p == Parameter::DelayMs ||
          p == Parameter::SettleTime;
+}
+
+bool appliesTo(Parameter p, const ControllerSpec& c) {
+  const ControllerKind k = c.kind;
+  const bool general = k == ControllerKind::Reset;
+  switch (p) {
+    case Parameter::Gamma: return k == ControllerKind::ResetPid || k == ControllerKind::Cglp || k == ControllerKind::Clegg ||
+                                  (general && !(c.structure && c.structure->aRho));
+    case Parameter::GammaAuto: return k == ControllerKind::ResetPid || k == ControllerKind::Cglp ||
+                                      (general && !(c.structure && c.structure->aRho) && !c.kp);
+    case Parameter::Alpha: return k == ControllerKind::ResetPid || k == ControllerKind::Cglp;
+    case Parameter::CrossoverHz:
+    case Parameter::PhaseMarginDeg: return true;
+    case Parameter::IntegratorRatio:
+    case Parameter::LowPassRatio: return !general;
+    case Parameter::DerivativeRatio:
+    case Parameter::GainRuleMatchHf:
+    case Parameter::PlacementAfter: return k == ControllerKind::ResetPid;
+    case Parameter::Structure: return !general;
+    case Parameter::CglpPhaseDeg:
+    case Parameter::ResetRatio:
+    case Parameter::TamingRatio: return k == ControllerKind::Cglp;
+    case Parameter::PciWeight: return k == ControllerKind::Pci;
+    case Parameter::ShapingFilter:
+    case Parameter::ShapingCornerHz: return k != ControllerKind::Pid;
+    default: return false;  // the design's own parameters
+  }
 }
 
 double parameterValue(const Design& design, const ParameterKey& key) {
@@ -70,6 +110,15 @@ double parameterValue(const Design& design, const ParameterKey& key) {
     case Parameter::DerivativeRatio: return c.ratios.derivative;
     case Parameter::LowPassRatio: return c.ratios.lowPass;
     case Parameter::GainRuleMatchHf: return c.gainRule == GainRule::MatchHighFrequencyGain ? 1.0 : 0.0;
+    case Parameter::Structure: return static_cast<double>(static_cast<int>(c.kind));
+    case Parameter::CglpPhaseDeg: return c.cglpPhaseDeg;
+    case Parameter::ResetRatio: return c.resetRatio;
+    case Parameter::TamingRatio: return c.tamingRatio;
+    case Parameter::PciWeight: return c.pciWeight;
+    case Parameter::PlacementAfter: return c.placement == ResetPlacement::AfterLinearPart ? 1.0 : 0.0;
+    case Parameter::ShapingFilter: return c.shapingFilter ? 1.0 : 0.0;
+    case Parameter::ShapingCornerHz:
+      return c.shapingFilter ? shapingCornerHz(*c.shapingFilter) : std::numeric_limits<double>::quiet_NaN();
     default: return 0.0;
   }
 }
@@ -84,21 +133,20 @@ void applyEdit(Design& design, const ParameterKey& key, double value, double sol
     default: break;
   }
   ControllerSpec& c = controllerOf(design, key.controller);
+  require(key.parameter, c);
   switch (key.parameter) {
-    case Parameter::Gamma: requireReset(c, "γ"); c.gamma = value; return;
+    case Parameter::Gamma: c.gamma = value; return;
     case Parameter::GammaAuto:
-      requireReset(c, "automatic γ");
       if (value != 0.0) c.gamma.reset();
       else c.gamma = std::isfinite(solvedGamma) ? solvedGamma : 0.0;
       return;
-    case Parameter::Alpha: requireReset(c, "α"); c.alpha = value; return;
+    case Parameter::Alpha: c.alpha = value; return;
     case Parameter::CrossoverHz: c.crossoverHz = value; return;
     case Parameter::PhaseMarginDeg: c.phaseMarginDeg = value; return;
     case Parameter::IntegratorRatio: c.ratios.integrator = value; return;
-    case Parameter::DerivativeRatio: requireReset(c, "ω_c/ω_d"); c.ratios.derivative = value; return;
+    case Parameter::DerivativeRatio: c.ratios.derivative = value; return;
     case Parameter::LowPassRatio: c.ratios.lowPass = value; return;
     case Parameter::GainRuleMatchHf: {
-      requireReset(c, "the high-frequency gain rule");
       if (value == 0.0) {
         c.gainRule = GainRule::Crossover;
         return;
@@ -111,6 +159,25 @@ void applyEdit(Design& design, const ParameterKey& key, double value, double sol
       c.gainRule = GainRule::MatchHighFrequencyGain;
       return;
     }
+    case Parameter::Structure: {
+      const int kind = static_cast<int>(value);
+      if (kind < 0 || kind > static_cast<int>(ControllerKind::Reset) || kind != value)
+        throw InputError("structure must be one of the controller kinds, got " + formatNumber(value));
+      c = withStructure(c, static_cast<ControllerKind>(kind));
+      return;
+    }
+    case Parameter::CglpPhaseDeg: c.cglpPhaseDeg = value; return;
+    case Parameter::ResetRatio: c.resetRatio = value; return;
+    case Parameter::TamingRatio: c.tamingRatio = value; return;
+    case Parameter::PciWeight: c.pciWeight = value; return;
+    case Parameter::PlacementAfter:
+      c.placement = value != 0.0 ? ResetPlacement::AfterLinearPart : ResetPlacement::BeforeLinearPart;
+      return;
+    case Parameter::ShapingFilter:
+      if (value == 0.0) c.shapingFilter.reset();
+      else if (!c.shapingFilter) c.shapingFilter = shapingLead(0.5 * c.crossoverHz);
+      return;
+    case Parameter::ShapingCornerHz: c.shapingFilter = shapingLead(value); return;
     default: return;
   }
 }

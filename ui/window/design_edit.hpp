@@ -28,6 +28,15 @@ enum class Parameter {
   Stiffness,        ///< stage k, N/m
   DelayMs,          ///< stage delay τ, ms (the design file's delay_s × 1000)
   SettleTime,       ///< scenario: rest after the last move of the tracking reference, s
+  // The structures of DESIGN §3.13.
+  Structure,        ///< the controller's kind, static_cast<int>(ControllerKind) (withStructure)
+  CglpPhaseDeg,     ///< CgLp: its DF phase at ω_c that γ "auto" is solved for
+  ResetRatio,       ///< CgLp: ω_c/ω_r
+  TamingRatio,      ///< CgLp: ω_t/ω_c of its lead
+  PciWeight,        ///< PCI: p, the weight of the Clegg path
+  PlacementAfter,   ///< Reset PID: value ≠ 0 puts Σ_r after Σ_nr, 0 before (eq. rpid1)
+  ShapingFilter,    ///< value ≠ 0: a shaping filter C_s in R's trigger (shapingLead at f_c/2), 0: none
+  ShapingCornerHz,  ///< the corner of the window's shaping filter (replaces C_s by shapingLead)
 };
 
 /// A parameter of one controller (or of the whole design, with an empty controller name).
@@ -42,8 +51,11 @@ struct ParameterKey {
 /// Damping, Stiffness, DelayMs) and the scenario (SettleTime).
 bool isDesignParameter(Parameter p);
 
+/// True if `p` is a parameter of `c`'s structure (the design's own parameters apply to none).
+bool appliesTo(Parameter p, const ControllerSpec& c);
+
 /// The current value of a parameter in `design` (γ "auto" reads as NaN for Gamma, and as 1/0 for
-/// GammaAuto). Throws InputError if the controller does not exist.
+/// GammaAuto; a filter without a zero as NaN for ShapingCornerHz). Throws InputError if the controller does not exist.
 double parameterValue(const Design& design, const ParameterKey& key);
 
 /// Sets a parameter. The design is not validated here (the study does that and reports it).

@@ -4,6 +4,7 @@
 #include <QDockWidget>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMenuBar>
 #include <QProgressBar>
 #include <QScreen>
 #include <QScrollArea>
@@ -16,6 +17,7 @@
 
 #include "figures/figure_helpers.hpp"
 #include "window/autosave.hpp"
+#include "window/controller_actions.hpp"
 #include "window/document.hpp"
 #include "window/landscape_pane.hpp"
 #include "window/metrics_model.hpp"
@@ -82,6 +84,9 @@ MainWindow::MainWindow(QWidget* parent)
   plots_->setErrorReporter([this](const QString& text) { reportError(tr("Export failed"), text); });
 
   buildMenus();
+  auto* controllers = new ControllerActions(
+      document_, panel_, [this](const QString& title, const QString& text) { reportError(title, text); }, this);
+  controllers->addMenuTo(menuBar());
 
   connect(document_, &Document::changed, this, &MainWindow::onDocumentChanged);
   connect(document_, &Document::modifiedChanged, this, &QWidget::setWindowModified);
@@ -233,6 +238,7 @@ void MainWindow::onFastResult(const std::shared_ptr<const LiveResult>& result) {
   figures_.shown = shown;
   figures_.compact = true;
   metrics_->setShown(shown);
+  panel_->setStudy(result->study, result->error ? QString::fromStdString(*result->error) : QString());
   QStringList problems;
   if (result->error) {
     const QString message = QString::fromStdString(*result->error);

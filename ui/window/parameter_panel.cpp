@@ -13,8 +13,10 @@
 #include <filesystem>
 #include <limits>
 
+#include "figures/figures.hpp"
 #include "resetlab/stage_description.hpp"
 #include "window/slider_spin.hpp"
+#include "window/structure_panel.hpp"
 
 namespace resetlab::ui {
 
@@ -44,10 +46,8 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
 
 SliderSpin* ParameterPanel::addControl(QVBoxLayout* layout, const QString& label, double lo, double hi, bool log,
                                        int decimals, const QString& suffix, Parameter p, const QString& help) {
-  auto* control = new SliderSpin(label, lo, hi, log ? SliderSpin::Scale::Log : SliderSpin::Scale::Linear, decimals,
-                                 suffix, this);
-  control->setHelp(help);
-  layout->addWidget(control);
+  auto* control = addSliderSpin(layout, label, lo, hi, log ? SliderSpin::Scale::Log : SliderSpin::Scale::Linear, decimals,
+                                suffix, help, this);
   connect(control, &SliderSpin::edited, this, [this, p](double v) {
     if (updating_) return;
     const std::string controller = isDesignParameter(p) ? std::string() : selectedController();
@@ -61,10 +61,29 @@ SliderSpin* ParameterPanel::addControl(QVBoxLayout* layout, const QString& label
 QWidget* ParameterPanel::buildControllerGroup() {
   auto* group = new QGroupBox(tr("Controller"), this);
   auto* layout = new QVBoxLayout(group);
+  auto* choice = new QHBoxLayout;
   controllerCombo_ = new QComboBox(group);
-  controllerCombo_->setToolTip(tr("The controller whose γ, α, phase margin and frequency ratios the controls below edit."));
-  layout->addWidget(controllerCombo_);
+  controllerCombo_->setToolTip(tr("The controller whose structure, γ, α, phase margin and frequency ratios the controls "
+                                  "below edit."));
+  choice->addWidget(controllerCombo_, 1);
+  auto* add = new QToolButton(group);
+  add->setText(tr("Add…"));
+  add->setToolTip(tr("Add a controller: choose its structure and name (Controller ▸ Add controller…)."));
+  connect(add, &QToolButton::clicked, this, &ParameterPanel::addControllerRequested);
+  choice->addWidget(add);
+  auto* remove = new QToolButton(group);
+  remove->setText(tr("Remove"));
+  remove->setToolTip(tr("Remove the controller being edited from the design (undo brings it back)."));
+  connect(remove, &QToolButton::clicked, this, [this] {
+    if (!selectedController().empty()) Q_EMIT removeControllerRequested(selectedController());
+  });
+  choice->addWidget(remove);
+  layout->addLayout(choice);
   connect(controllerCombo_, &QComboBox::currentIndexChanged, this, [this] { showSelected(); });
+  structure_ = new StructurePanel(group);
+  layout->addWidget(structure_);
+  connect(structure_, &StructurePanel::edited, this, &ParameterPanel::edited);
+  connect(structure_, &StructurePanel::editFinished, this, &ParameterPanel::editFinished);
 
   gamma_ = addControl(layout, tr("γ"), -0.99, 1.0, false, 3, QString(), Parameter::Gamma,
                       tr("Reset factor γ of the reset element Σ_r (A_ρ = γ): when the error e crosses zero the "
@@ -306,9 +325,16 @@ void ParameterPanel::showSelected() {
   if (!c) return;
   updating_ = true;
   const bool reset = c->kind == ControllerKind::ResetPid;
-  for (QWidget* w : std::initializer_list<QWidget*>{gamma_, gammaAuto_, alpha_, derivativeRatio_, matchHf_})
-    w->setEnabled(reset);
-  gammaAuto_->setChecked(reset && !c->gamma);
+  const std::pair<QWidget*, Parameter> controls[] = {
+      {gamma_, Parameter::Gamma},
+      {gammaAuto_, Parameter::GammaAuto},
+      {alpha_, Parameter::Alpha},
+      {integratorRatio_, Parameter::IntegratorRatio},
+      {derivativeRatio_, Parameter::DerivativeRatio},
+      {lowPassRatio_, Parameter::LowPassRatio},
+      {matchHf_, Parameter::GainRuleMatchHf}};
+  for (const auto& [w, p] : controls) w->setEnabled(appliesTo(p, *c));
+  gammaAuto_->setChecked(appliesTo(Parameter::GammaAuto, *c) && !c->gamma);
   gamma_->setValue(c->gamma ? *c->gamma : solvedGamma(c->name));
   alpha_->setValue(c->alpha);
   phaseMargin_->setValue(c->phaseMarginDeg);
@@ -316,16 +342,27 @@ void ParameterPanel::showSelected() {
   derivativeRatio_->setValue(c->ratios.derivative);
   lowPassRatio_->setValue(c->ratios.lowPass);
   matchHf_->setChecked(c->gainRule == GainRule::MatchHighFrequencyGain);
+  const ControllerResult* tuned = study_ ? study_->find(c->name) : nullptr;
+  int index = 0;
+  for (std::size_t i = 0; i < design_.controllers.size(); ++i)
+    if (design_.controllers[i].name == c->name) index = static_cast<int>(i);
+  structure_->showController(*c, tuned, controllerColor(c->name, index), studyError_);
   phaseMargin_->setToolTip(reset && c->gamma ? tr("γ is fixed: the target phase margin is not used until γ is "
                                                   "automatic again.")
                                              : QString());
   updating_ = false;
 }
 
+void ParameterPanel::setStudy(std::shared_ptr<const StudyResult> study, const QString& error) {
+  study_ = std::move(study);
+  studyError_ = error.isEmpty() ? QString() : tr("The design cannot be computed: %1").arg(error);
+  showSelected();
+}
+
 void ParameterPanel::setSolvedGammas(const std::map<std::string, double>& gammas) {
   solvedGammas_ = gammas;
   const ControllerSpec* c = design_.find(selectedController());
-  if (c && c->kind == ControllerKind::ResetPid && !c->gamma) {
+  if (c && appliesTo(Parameter::GammaAuto, *c) && !c->gamma) {
     updating_ = true;
     gamma_->setValue(solvedGamma(c->name));
     updating_ = false;

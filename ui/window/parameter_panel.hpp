@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file parameter_panel.hpp
-/// The parameter panel: the controller being edited (γ with its "auto" toggle, α, target phase
-/// margin, frequency ratios, Kp rule), the crossover of every controller, the stage (collapsible:
+/// The parameter panel: the controller being edited (its structure with that structure's own
+/// parameters and block diagram, structure_panel.hpp; γ with its "auto" toggle, α, target phase
+/// margin, frequency ratios, Kp rule; buttons to add and remove controllers), the crossover of every controller, the stage (collapsible:
 /// the model's m, c, k or a measured FRF with its fitted model, the delay, and which of the two the
 /// analysis uses), the scenario's rest after the last move, and which controllers the plots show.
 /// It emits edits; the document applies them.
 #include <QStringList>
 #include <QWidget>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,7 @@ class QVBoxLayout;
 namespace resetlab::ui {
 
 class SliderSpin;
+class StructurePanel;
 
 class ParameterPanel : public QWidget {
   Q_OBJECT
@@ -43,6 +46,9 @@ public:
   /// What the last study found about the stage: the fit of a measured FRF (shown, and its values
   /// put in the model's disabled controls while the data are used) and the stage's description.
   void setStageResult(const StudyResult& study);
+  /// The last study: the block diagram draws its tuned controllers, or says `error` when the
+  /// design as a whole could not be computed.
+  void setStudy(std::shared_ptr<const StudyResult> study, const QString& error = {});
 
   /// The "analyse on" choice: 0 the model, 1 the measured FRF.
   QComboBox* stageBasisBox() const { return stageBasis_; }
@@ -54,6 +60,7 @@ public:
   void selectController(const std::string& name);
   std::string selectedController() const;
 
+  StructurePanel* structurePanel() const { return structure_; }
   SliderSpin* gammaControl() const { return gamma_; }
   QCheckBox* gammaAutoBox() const { return gammaAuto_; }
   SliderSpin* alphaControl() const { return alpha_; }
@@ -71,6 +78,9 @@ Q_SIGNALS:
   void stageBasisChosen(bool measured);
   /// The user asked to import a measured FRF.
   void importFrfRequested();
+  /// The user asked to add a controller, or to remove the one being edited.
+  void addControllerRequested();
+  void removeControllerRequested(const std::string& controller);
 
 private:
   QWidget* buildControllerGroup();
@@ -84,9 +94,12 @@ private:
   Design design_;
   std::vector<std::string> names_;
   std::map<std::string, double> solvedGammas_;
+  std::shared_ptr<const StudyResult> study_;
+  QString studyError_;
   bool updating_ = false;
 
   QComboBox* controllerCombo_ = nullptr;
+  StructurePanel* structure_ = nullptr;
   SliderSpin* gamma_ = nullptr;
   QCheckBox* gammaAuto_ = nullptr;
   SliderSpin* alpha_ = nullptr;

@@ -107,4 +107,13 @@ int SliderSpin::toSlider(double value) const {
   return static_cast<int>(std::lround(t * kSteps));
 }
 
+SliderSpin* addSliderSpin(QBoxLayout* layout, const QString& label, double minimum, double maximum,
+                          SliderSpin::Scale scale, int decimals, const QString& suffix, const QString& help,
+                          QWidget* parent) {
+  auto* control = new SliderSpin(label, minimum, maximum, scale, decimals, suffix, parent);
+  control->setHelp(help);
+  layout->addWidget(control);
+  return control;
+}
+
 }  // namespace resetlab::ui

@@ -5,6 +5,7 @@
 /// User changes (slider or spin box) emit `edited`; setValue() from code does not.
 #include <QWidget>
 
+class QBoxLayout;
 class QDoubleSpinBox;
 class QLabel;
 class QSlider;
@@ -57,5 +58,10 @@ private:
   Scale scale_;
   bool updating_ = false;
 };
+
+/// A new control with its tooltip `help`, appended to `layout` (the panels' rows).
+SliderSpin* addSliderSpin(QBoxLayout* layout, const QString& label, double minimum, double maximum,
+                          SliderSpin::Scale scale, int decimals, const QString& suffix, const QString& help,
+                          QWidget* parent);
 
 }  // namespace resetlab::ui

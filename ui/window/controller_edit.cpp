@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "window/controller_edit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "resetlab/errors.hpp"
+#include "resetlab/format.hpp"
+#include "resetlab/units.hpp"
+
+namespace resetlab::ui {
+
+namespace {
+
+bool isIdentifier(const std::string& s) {
+  if (s.empty() || s.size() > 64) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-'; });
+}
+
+std::string labelOf(const ControllerSpec& c) { return c.label.empty() ? c.name : c.label; }
+
+}  // namespace
+
+const std::vector<ControllerKind>& choosableStructures() {
+  static const std::vector<ControllerKind> kinds{ControllerKind::Pid, ControllerKind::ResetPid, ControllerKind::Cglp,
+                                                 ControllerKind::Clegg, ControllerKind::Pci};
+  return kinds;
+}
+
+bool isChoosable(ControllerKind kind) {
+  const auto& kinds = choosableStructures();
+  return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
+}
+
+ControllerSpec withStructure(const ControllerSpec& spec, ControllerKind kind) {
+  if (spec.kind == ControllerKind::Reset)
+    throw InputError("'" + spec.name + "' is a general reset chain from its design file; edit its blocks there");
+  if (!isChoosable(kind))
+    throw InputError(std::string("the window does not build a controller of kind ") + toString(kind) +
+                     "; write its blocks in the design file");
+  ControllerSpec out = spec;
+  out.kind = kind;
+  if (kind != ControllerKind::ResetPid) {
+    out.gainRule = GainRule::Crossover;
+    out.reference.clear();
+  }
+  if (kind == ControllerKind::Pid) out.shapingFilter.reset();
+  if (kind == ControllerKind::Clegg && !out.gamma) out.gamma = 0.0;
+  return out;
+}
+
+ControllerSpec newController(ControllerKind kind, const std::string& name, const std::string& label) {
+  ControllerSpec c;
+  c.name = name;
+  c.label = label;
+  c.gamma.reset();
+  return withStructure(c, kind);
+}
+
+Design withController(const Design& design, const ControllerSpec& spec) {
+  if (!isIdentifier(spec.name))
+    throw InputError("a controller's name must be 1–64 lower-case letters, digits, '_' or '-', got '" + spec.name + "'");
+  if (design.find(spec.name)) throw InputError("the design already has a controller named '" + spec.name + "'");
+  if (!isChoosable(spec.kind))
+    throw InputError(std::string("the window does not add a controller of kind ") + toString(spec.kind));
+  Design out = design;
+  out.controllers.push_back(spec);
+  return out;
+}
+
+Design withoutController(const Design& design, const std::string& name) {
+  const ControllerSpec* c = design.find(name);
+  if (!c) throw InputError("the design has no controller named '" + name + "'");
+  if (design.controllers.size() == 1) throw InputError("a design needs at least one controller; '" + name + "' is the last");
+  for (const ControllerSpec& other : design.controllers)
+    if (other.name != name && other.kind == ControllerKind::ResetPid &&
+        other.gainRule == GainRule::MatchHighFrequencyGain && other.reference == name)
+      throw InputError("the Kp of " + labelOf(other) + " matches the high-frequency gain of " + labelOf(*c) +
+                       "; set its Kp rule to |L(jω_c)| = 1 before removing " + labelOf(*c));
+  Design out = design;
+  out.controllers.erase(std::remove_if(out.controllers.begin(), out.controllers.end(),
+                                       [&](const ControllerSpec& s) { return s.name == name; }),
+                        out.controllers.end());
+  return out;
+}
+
+std::string unusedName(const Design& design, const std::string& stem) {
+  if (!design.find(stem)) return stem;
+  for (int i = 2;; ++i) {
+    const std::string name = stem + "_" + std::to_string(i);
+    if (!design.find(name)) return name;
+  }
+}
+
+TransferFunction shapingLead(double cornerHz) {
+  if (!std::isfinite(cornerHz) || cornerHz <= 0.0)
+    throw InputError("the shaping filter's corner must be > 0 Hz, got " + formatNumber(cornerHz));
+  const double w = hzToRadPerSec(cornerHz);
+  return lead(w, 10.0 * w);
+}
+
+double shapingCornerHz(const TransferFunction& shaping) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Complex& z : roots(shaping.num)) lowest = std::min(lowest, std::abs(z));
+  return std::isfinite(lowest) ? radPerSecToHz(lowest) : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace resetlab::ui
