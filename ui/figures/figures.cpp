@@ -39,10 +39,13 @@ QColor controllerColor(const std::string& name, int index) {
   if (name == "pid") return pid;
   if (name == "reset_a") return resetA;
   if (name == "reset_b") return resetB;
-  static const std::array<QColor, 7> palette = {pid, resetA, resetB, QColor(46, 139, 60), QColor(142, 68, 173),
-                                                QColor(140, 86, 75), QColor(23, 150, 170)};
+  // Any other controller takes a colour none of the paper's three has, so that a design that
+  // mixes them with new structures never draws two controllers alike; the fourth controller of a
+  // design is green.
+  static const std::array<QColor, 4> palette = {QColor(46, 139, 60), QColor(142, 68, 173), QColor(140, 86, 75),
+                                                QColor(23, 150, 170)};
   const int n = static_cast<int>(palette.size());
-  return palette[static_cast<std::size_t>(((index % n) + n) % n)];
+  return palette[static_cast<std::size_t>((((index - 3) % n) + n) % n)];
 }
 
 void buildFigure(FigureKind kind, QCustomPlot& plot, const FigureData& data) {

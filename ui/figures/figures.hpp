@@ -31,7 +31,8 @@ inline constexpr FigureKind kPlotGridFigures[] = {FigureKind::OpenLoopBode, Figu
 QString figureTitle(FigureKind kind);  ///< e.g. "Open-loop describing function"
 QString figureFileStem(FigureKind kind);  ///< e.g. "open_loop_bode" (for exported file names)
 
-/// The colour of a controller in every plot: PID, Reset PID A, Reset PID B, then a palette.
+/// The colour of a controller in every plot: PID (dark grey), Reset PID A (blue), Reset PID B
+/// (red-orange) by name, any other by its index in the design from a palette of four others.
 QColor controllerColor(const std::string& name, int index);
 
 /// Fills `plot` with the figure. Never draws NaN as data: non-finite points are dropped.
