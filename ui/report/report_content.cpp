@@ -158,8 +158,13 @@ namespace sections {
 void figures(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber) {
   out.push_back(html::pageBreak());
   out.push_back(html::heading(QStringLiteral("Figures"), 1));
+  const bool others = std::any_of(data.study->controllers.begin(), data.study->controllers.end(), [](const ControllerResult& c) {
+    return c.spec.name != "pid" && c.spec.name != "reset_a" && c.spec.name != "reset_b";
+  });
   out.push_back(html::paragraph(QStringLiteral("<p>The figures of the ResetLab window, drawn by the same code. Colours: PID dark "
-                                               "grey, Reset PID A blue, Reset PID B red-orange.</p>")));
+                                               "grey, Reset PID A blue, Reset PID B red-orange%1.</p>")
+                                    .arg(others ? QStringLiteral("; the other controllers as each figure's legend shows")
+                                                : QString())));
   const FigureData* fd = &data.figures;
   for (FigureKind kind : kPlotGridFigures) {
     ReportBlock b;
@@ -289,6 +294,7 @@ std::vector<ReportBlock> reportBlocks(const ReportData& data, const std::vector<
   std::vector<ReportBlock> out;
   int figureNumber = 1;
   sections::summary(out, data);
+  sections::structures(out, data, figureNumber);
   sections::stage(out, data, figureNumber);
   sections::figures(out, data, figureNumber);
   sections::harmonics(out, data, figureNumber);

@@ -10,6 +10,9 @@ namespace resetlab::ui::sections {
 
 /// Title, provenance, the plant, the parameter and metrics tables, the stability verdicts.
 void summary(std::vector<ReportBlock>& out, const ReportData& data);
+/// Every controller's structure: the Lur'e chain's block diagram as tuned, the structure's
+/// parameters and each block's transfer function, A_ρ and the shaping filter.
+void structures(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
 /// The stage: model or measured FRF, the fitted model of the time domain, the delay, its figure.
 void stage(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
 /// Every window figure (FigureKind) with a caption of computed numbers.

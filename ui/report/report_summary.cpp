@@ -5,6 +5,7 @@
 
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
+#include "figures/structure_names.hpp"
 #include "report/report_data.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
@@ -130,7 +131,7 @@ QString parameters(const StudyResult& study) {
   table.specRow(QStringLiteral("Structure"), [](const ControllerResult& c) {
     if (c.spec.kind == ControllerKind::Pid) return QStringLiteral("PID (eq. pid1)");
     if (c.spec.kind == ControllerKind::ResetPid) return QStringLiteral("Reset PID (eq. rpid1)");
-    return QString::fromLatin1(toString(c.spec.kind));
+    return esc(structureName(c.spec.kind));
   });
   table.specRow(QStringLiteral("Target crossover f_c [Hz]"), [](const ControllerResult& c) { return displayFixed(c.spec.crossoverHz, 1); });
   table.specRow(QStringLiteral("Target phase margin [°]"), [](const ControllerResult& c) { return displayFixed(c.spec.phaseMarginDeg, 1); });
