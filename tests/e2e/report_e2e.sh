@@ -61,6 +61,9 @@ report.pdf
 reset_element_df.png
 sensitivity.png
 stage.png
+structure_pid.png
+structure_reset_a.png
+structure_reset_b.png
 tracking.png"
 actual=$(ls -A "$work/folder" | sort)
 [ "$actual" = "$expected" ] || fail "folder holds: $actual"
