@@ -14,6 +14,7 @@
 
 namespace resetlab::ui {
 
+struct CandidateOverlay;
 struct ControllerCurves;
 
 /// Closed-loop identification results of one controller (sine injected at the sensor).
@@ -40,6 +41,9 @@ struct FigureData {
   /// Window-sized figures: legends name the curves only, since the numbers they would quote are in
   /// the metrics table beside the plots; legends below a plot use its own width.
   bool compact = false;
+  /// A candidate drawn dashed over the figures (the tuner's best so far, candidate_overlay.hpp);
+  /// null: none.
+  std::shared_ptr<const CandidateOverlay> candidate;
 
   bool isShown(const std::string& name) const;
 };

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "figures/figures.hpp"
+#include "figures/candidate_overlay.hpp"
 #include "figures/plot_annotations.hpp"
 #include "figures/plot_layout.hpp"
 
@@ -52,13 +53,14 @@ void buildFigure(FigureKind kind, QCustomPlot& plot, const FigureData& data) {
     return;
   }
   switch (kind) {
-    case FigureKind::OpenLoopBode: buildOpenLoopBode(plot, data); return;
-    case FigureKind::Sensitivity: buildSensitivity(plot, data); return;
-    case FigureKind::Tracking: buildTracking(plot, data); return;
-    case FigureKind::Noise: buildNoise(plot, data); return;
-    case FigureKind::ResetElementDf: buildResetElementDf(plot, data); return;
-    case FigureKind::Stage: buildStage(plot, data); return;
+    case FigureKind::OpenLoopBode: buildOpenLoopBode(plot, data); break;
+    case FigureKind::Sensitivity: buildSensitivity(plot, data); break;
+    case FigureKind::Tracking: buildTracking(plot, data); break;
+    case FigureKind::Noise: buildNoise(plot, data); break;
+    case FigureKind::ResetElementDf: buildResetElementDf(plot, data); break;
+    case FigureKind::Stage: buildStage(plot, data); break;
   }
+  drawCandidateOverlay(kind, plot, data);
 }
 
 }  // namespace resetlab::ui
