@@ -227,7 +227,9 @@ void MainWindow::onFastResult(const std::shared_ptr<const LiveResult>& result) {
   divergedPoints_ = 0;
   std::vector<std::string> shown = panel_->shownControllers();
   if (shown.empty()) shown.push_back(kNoController);
+  std::shared_ptr<const CandidateOverlay> candidate = std::move(figures_.candidate);
   figures_ = FigureData{};
+  figures_.candidate = std::move(candidate);
   figures_.study = result->study.get();
   figures_.curves = result->curves;
   figures_.shown = shown;
@@ -292,6 +294,11 @@ void MainWindow::onShownChanged() {
     stageShownFor_ = nullptr;
     showStageIfVisible();
   }
+}
+
+void MainWindow::showCandidate(std::shared_ptr<const CandidateOverlay> candidate) {
+  figures_.candidate = std::move(candidate);
+  if (current_ && !current_->error) plots_->showData(&figures_);
 }
 
 void MainWindow::showStageIfVisible() {

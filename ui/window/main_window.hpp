@@ -57,6 +57,8 @@ public:
   /// What the plots draw: the result on screen, the identified points streamed since, and the
   /// controllers shown.
   const FigureData& figureData() const { return figures_; }
+  /// Draws `candidate` dashed over the plots (the tuner's best so far); null removes it.
+  void showCandidate(std::shared_ptr<const CandidateOverlay> candidate);
   /// True when the result on screen answers the latest edit.
   bool isUpToDate() const;
   /// The text of the status line and of the message under the metrics table.

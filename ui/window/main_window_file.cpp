@@ -19,6 +19,7 @@
 #include "resetlab/measured_frf.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
+#include "window/optimise_dialog.hpp"
 #include "window/parameter_panel.hpp"
 #include "window/plot_view.hpp"
 #include "window/main_window.hpp"
@@ -62,6 +63,10 @@ void MainWindow::buildMenus() {
   redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(QKeySequence::Redo)});
   edit->addAction(undo);
   edit->addAction(redo);
+
+  QMenu* design = menuBar()->addMenu(tr("&Design"));
+  design->addAction(tr("&Optimise…"), this, [this] { openOptimiseDialog(*this); })
+      ->setStatusTip(tr("Search a controller's parameters for the lowest tracking or precision error on the sampled loop"));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("Reset all plot views"), plots_, &PlotPane::resetViews);

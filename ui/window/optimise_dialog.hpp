@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file optimise_dialog.hpp
+/// Design → Optimise…: the automatic tuner (DESIGN §3.15) on the document's design. The user
+/// states the problem (TuningSettingsForm) and runs it; a TuningRun searches off the UI thread
+/// with the same core tuner as `resetlab tune`, the progress bar shows the evaluations and the
+/// best objective so far, and the best candidate so far is drawn dashed over the window's
+/// figures. Cancel stops the search and leaves the design as it was; Apply replaces the design
+/// by the tuned one as one undoable edit. Bad input and a search that finds no feasible candidate
+/// are explained in the dialog.
+#include <QDialog>
+#include <functional>
+#include <memory>
+
+#include "figures/candidate_overlay.hpp"
+#include "resetlab/autotune.hpp"
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace resetlab::ui {
+
+class Document;
+class MainWindow;
+class TuningRun;
+class TuningSettingsForm;
+struct TuningProgress;
+
+class OptimiseDialog : public QDialog {
+  Q_OBJECT
+
+public:
+  explicit OptimiseDialog(Document* document, QWidget* parent = nullptr);
+  ~OptimiseDialog() override;
+
+  TuningSettingsForm* form() const { return form_; }
+  /// Where the best candidate so far is drawn (the window's figures); called with null to clear.
+  using OverlaySink = std::function<void(std::shared_ptr<const CandidateOverlay>)>;
+  void setOverlaySink(OverlaySink sink) { overlaySink_ = std::move(sink); }
+
+  bool isRunning() const;
+  /// The last finished run (null before one finished, or when it could not start).
+  const AutotuneResult* result() const { return result_.get(); }
+  /// The message under the progress bar (the best so far, the outcome, or what is wrong).
+  QString message() const;
+  QPushButton* runButton() const { return run_; }
+  QPushButton* cancelButton() const { return cancel_; }
+  QPushButton* applyButton() const { return apply_; }
+
+public Q_SLOTS:
+  /// Validates the form and starts a search (refused, with a message, while one runs).
+  void run();
+  /// Stops the running search; the design is not touched.
+  void cancel();
+  /// Replaces the design by the tuned one as one undo step and closes the dialog.
+  void apply();
+  void reject() override;
+
+Q_SIGNALS:
+  /// A search ended (found, not found, cancelled, or it could not start).
+  void runFinished();
+
+private:
+  void onProgress(const TuningProgress& progress);
+  void onFinished(const std::shared_ptr<const AutotuneResult>& result, const QString& error);
+  void showError(const QString& text);
+  void showOverlay(std::shared_ptr<const CandidateOverlay> overlay);
+  void updateButtons();
+
+  Document* document_;
+  TuningSettingsForm* form_;
+  QProgressBar* progress_;
+  QLabel* message_;
+  QPushButton* run_;
+  QPushButton* cancel_;
+  QPushButton* apply_;
+  std::unique_ptr<TuningRun> tuning_;
+  std::shared_ptr<const AutotuneResult> result_;
+  TuningSettings runSettings_;
+  std::shared_ptr<const CandidateOverlay> lastOverlay_;
+  quint64 runSerial_ = 0;  // the document's edit step the run started from
+  quint64 runId_ = 0;      // signals of an earlier run are ignored
+  OverlaySink overlaySink_;
+};
+
+/// Opens the dialog on `window`'s design, window-modal, with the best candidate drawn on its
+/// figures; it deletes itself when closed.
+OptimiseDialog* openOptimiseDialog(MainWindow& window);
+
+}  // namespace resetlab::ui
