@@ -57,6 +57,7 @@ std::unique_ptr<ReportData> computeReportData(const DesignSource& source, const 
   for (std::size_t i = 0; i < curves.size(); ++i)
     if (curves[i]) data->figures.curves[study.controllers[i].spec.name] = curves[i];
   if (options.landscape) data->landscapeImages = renderLandscapeImages(*data);
+  data->tuning = computeReportTuning(source.design, options);
   return data;
 }
 

@@ -6,6 +6,7 @@
 /// and the design landscape of the first Reset PID; plus the curve points and landscape images
 /// the report draws from them.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 
 #include "figures/figure_data.hpp"
 #include "report/report_types.hpp"
+#include "resetlab/autotune.hpp"
 #include "resetlab/design_io.hpp"
 #include "resetlab/design_landscape.hpp"
 
@@ -29,6 +31,12 @@ struct LandscapeImage {
   QString error;
 };
 
+/// The automatic tuner's run of the report (the tuning section), when it has one.
+struct ReportTuning {
+  std::shared_ptr<const AutotuneResult> result;  ///< null if the tuner could not run
+  std::string error;                             ///< why it could not
+};
+
 struct ReportData {
   DesignSource source;
   ReportOptions options;
@@ -37,11 +45,16 @@ struct ReportData {
   std::vector<LandscapeImage> landscapeImages;
   QDateTime date;
   std::string digest;  ///< SHA-256 of source.text
+  std::optional<ReportTuning> tuning;  ///< none: the report has no tuning section
 };
 
 /// Computes the report's data. Controllers that cannot be tuned keep their message; simulations
 /// that diverge are recorded as such. Throws InputError for an invalid design.
 std::unique_ptr<ReportData> computeReportData(const DesignSource& source, const ReportOptions& options);
+
+/// The tuner's run for the report: with options.tuning, else with the design's `tuning` object;
+/// none when neither is given (the tuner does not run).
+std::optional<ReportTuning> computeReportTuning(const Design& design, const ReportOptions& options);
 
 /// The landscape grid shown in reports (γ from −0.9 to 0.9, α from 0.3 to 1.5).
 LandscapeGridSpec reportLandscapeGrid();

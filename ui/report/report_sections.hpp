@@ -18,6 +18,9 @@ void figures(std::vector<ReportBlock>& out, const ReportData& data, int& figureN
 /// identified peaks and the resets counted per period, the bands where the count exceeds two, and
 /// what that means for the paper's conclusions.
 void harmonics(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
+/// The automatic tuner's run (data.tuning): its settings, the tuned design against the starting
+/// one, the constraints at the result and the Pareto front of tracking against precision.
+void tuning(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
 /// The design-landscape images.
 void landscapes(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
 /// The reproduction of the paper: its figures, Table 1 and the list of claims.

@@ -10,6 +10,8 @@
 
 #include <QDateTime>
 
+#include "resetlab/tuning_settings.hpp"
+
 namespace resetlab::ui {
 
 struct ReportOptions {
@@ -17,6 +19,9 @@ struct ReportOptions {
   bool landscape = true;          ///< include the design landscape (phase margin, RMS error over γ, α)
   double pngScale = 2.0;          ///< PNG pixels per PDF unit (1/96 in): 2 gives 192 dpi
   std::optional<QDateTime> date;  ///< the report date (default: SOURCE_DATE_EPOCH if set, else now)
+  /// Run the automatic tuner with these settings and add its section; without them it runs only
+  /// for a design that keeps a `tuning` object, with that object's settings.
+  std::optional<TuningSettings> tuning;
 };
 
 enum class ReportFormat { Pdf, Png, Directory };
