@@ -59,8 +59,9 @@ OptimiseDialog::OptimiseDialog(Document* document, QWidget* parent)
   intro->setWordWrap(true);
   layout->addWidget(intro);
   layout->addWidget(form_);
-  progress_->setFormat(tr("%v / %m evaluations"));
+  progress_->setRange(0, 1);
   progress_->setValue(0);
+  progress_->setFormat(tr("not started"));
   layout->addWidget(progress_);
   message_->setWordWrap(true);
   message_->setTextInteractionFlags(Qt::TextSelectableByMouse);

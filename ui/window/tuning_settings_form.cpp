@@ -96,9 +96,9 @@ QWidget* TuningSettingsForm::buildVariables() {
     rows_[v] = r;
     ++row;
   }
-  auto* note = new QLabel(tr("f_c and the ratios are searched on a log scale, γ, α and the PM on a linear one. "
-                             "γ and the PM target cannot vary together."));
-  note->setWordWrap(true);
+  auto* note = new QLabel(tr("f_c and the ratios on a log scale; γ and the PM target not together."));
+  note->setToolTip(tr("The search maps each variable onto its bounds: f_c and the ratios logarithmically, γ, α and "
+                      "the PM linearly. A varied PM keeps γ \"auto\" (solved for it), so γ cannot vary with it."));
   grid->addWidget(note, row, 0, 1, 3);
   return box;
 }
