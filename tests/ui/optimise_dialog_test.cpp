@@ -163,6 +163,7 @@ void OptimiseDialogTest::cancelStopsWithin100msAndChangesNothing() {
   d.cancel();
   while (finished.count() == 0 && t.elapsed() < 5000) QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
   const qint64 ms = t.elapsed();
+  qInfo("cancel returned in %lld ms", static_cast<long long>(ms));
   QCOMPARE(finished.count(), 1);
   QVERIFY2(ms < 100, qPrintable(QStringLiteral("cancel took %1 ms").arg(ms)));
   QVERIFY(!d.isRunning());
