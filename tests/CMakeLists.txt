@@ -5,8 +5,12 @@ include(GoogleTest)
 file(GLOB RESETLAB_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 add_executable(core_tests ${RESETLAB_CORE_TESTS})
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
-target_link_libraries(core_tests PRIVATE ResetLab::core GTest::gtest GTest::gtest_main resetlab_warnings)
+target_link_libraries(core_tests PRIVATE ResetLab::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
+  resetlab_warnings)
+# The export tests compile the exported C with the system C compiler (the project's C language).
 target_compile_definitions(core_tests PRIVATE
+  RESETLAB_C_COMPILER="${CMAKE_C_COMPILER}"
+  RESETLAB_EXPORT_DRIVER="${CMAKE_CURRENT_SOURCE_DIR}/core/export_driver.c"
   RESETLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   RESETLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources")
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)

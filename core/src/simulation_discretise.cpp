@@ -103,15 +103,11 @@ DiscreteBlock tustinBlock(const TransferFunction& g, double h) {
   return b;
 }
 
-DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& plant, double plantDelay,
-                        double samplingHz) {
+DiscreteLoop discretiseController(const Controller& controller, double samplingHz) {
   requireSampling(samplingHz);
   validate(controller);
   const double h = 1.0 / samplingHz;
   DiscreteLoop d;
-  discretisePlant(plant, h, d);
-  d.boundedPlantStates = d.ap.rows();
-  appendDelay(plantDelay, h, d);
   const StateSpace cs = ss(controller.linearPart);
   if (cs.order() == 0) {
     d.ac = MatrixXd::Zero(0, 0);
@@ -146,6 +142,16 @@ DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& pl
   d.pre = tustinBlock(controller.pre, h);
   d.parallel = tustinBlock(controller.parallel, h);
   if (controller.shapingFilter) d.shaping = tustinBlock(*controller.shapingFilter, h);
+  return d;
+}
+
+DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& plant, double plantDelay,
+                        double samplingHz) {
+  DiscreteLoop d = discretiseController(controller, samplingHz);
+  const double h = 1.0 / samplingHz;
+  discretisePlant(plant, h, d);
+  d.boundedPlantStates = d.ap.rows();
+  appendDelay(plantDelay, h, d);
   return d;
 }
 

@@ -58,6 +58,11 @@ struct DiscreteLoop {
   std::optional<DiscreteBlock> shaping;  ///< C_s on R's trigger
 };
 
+/// Discretises the controller's blocks only (C_pre, C_s, R, C_par, C_pos and `series`), the
+/// plant fields left empty: what the loop runs, and what an exported controller runs. Throws
+/// InputError as simulateClosedLoop.
+DiscreteLoop discretiseController(const Controller& controller, double samplingHz);
+
 /// Discretises the loop of `controller` on `plant` with its delay (s) (simulation.hpp's file
 /// comment). Throws InputError as simulateClosedLoop.
 DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& plant, double plantDelay,
