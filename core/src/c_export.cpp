@@ -217,16 +217,16 @@ std::string exportCSource(const ControllerExport& e, ExportPrecision precision) 
       << "    const " << w.real() << " ur = " << w.sum(out) << ";\n";
     resetUpdate(o, w, r.a, &r.b, "v", "    ");
     if (c.parallel.isZero()) {
-      o << "    const " << w.real() << " sum = ur;\n";
+      o << "    const " << w.real() << " w = ur;\n";
     } else {
       linearBlock(o, w, c.parallel, "parallel", "C_par (Tustin)", "v", "par");
-      o << "    const " << w.real() << " sum = ur + par;\n";
+      o << "    const " << w.real() << " w = ur + par;\n";
     }
   } else {
     o << "    /* no reset element: C_pos takes v */\n    s->e_prev = e;\n"
-      << "    const " << w.real() << " sum = v;\n";
+      << "    const " << w.real() << " w = v;\n";
   }
-  linearBlock(o, w, c.post, "post", "C_pos (Tustin): u = C x + D w, then x <- A x + B w", "sum", "u");
+  linearBlock(o, w, c.post, "post", "C_pos (Tustin): u = C x + D w, then x <- A x + B w", "w", "u");
   o << "    return u;\n}\n\n";
   const ExportedFeedforward& f = e.feedforward;
   o << w.real() << " " << p << "_feedforward(" << w.real() << " position, " << w.real() << " velocity, " << w.real()
