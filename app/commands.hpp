@@ -43,6 +43,7 @@ void addFrfCommand(CLI::App& app, Action& action);
 void addSimulateCommand(CLI::App& app, Action& action);
 void addReportCommand(CLI::App& app, Action& action, const char* program);
 void addTuneCommand(CLI::App& app, Action& action);
+void addExportCommand(CLI::App& app, Action& action);
 void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv);
 
 }  // namespace resetlab::app

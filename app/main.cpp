@@ -68,6 +68,7 @@ int run(int argc, char** argv) {
   addSimulateCommand(app, action);
   addReportCommand(app, action, argc > 0 ? argv[0] : nullptr);
   addTuneCommand(app, action);
+  addExportCommand(app, action);
   addBenchCommand(app, action, argc, argv);
   try {
     app.parse(argc, argv);
