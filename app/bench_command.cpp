@@ -11,6 +11,7 @@
 
 #include "bench_ui.hpp"
 #include "commands.hpp"
+#include "export_bench.hpp"
 #include "resetlab/benchmarks.hpp"
 #include "resetlab/design_io.hpp"
 
@@ -40,7 +41,7 @@ struct Target {
 constexpr Target kTargets[] = {
     {"df_points_per_s", "points/s", 2e7, true},    {"sim_samples_per_s", "samples/s", 1e7, true},
     {"analyze_ms", "ms", 150.0, false},            {"pseudo_sensitivity_ms", "ms", 2.0, false},
-    {"tune_evals_per_s", "evals/s", 2000.0, true},
+    {"tune_evals_per_s", "evals/s", 2000.0, true},    {"export_step_ns", "ns", 50.0, false},
     {"report_paper_ms", "ms", 2000.0, false},
     {"ui_update_p50_ms", "ms", 16.0, false},       {"ui_update_p95_ms", "ms", 16.0, false},
     {"ui_sweep_ms", "ms", 500.0, false},           {"ui_landscape_ms", "ms", 500.0, false},
@@ -69,6 +70,8 @@ void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv) {
       j["analyze_ms"] = measureAnalyzeMs(std::max(o->repeats, 9));
       j["pseudo_sensitivity_ms"] = measurePseudoSensitivityMs(std::max(o->repeats, 9));
       j["tune_evals_per_s"] = measureTuneEvaluationsPerSecond(o->repeats);
+      const std::optional<double> step = measureExportStepNs(o->repeats);
+      j["export_step_ns"] = step ? nlohmann::ordered_json(*step) : nlohmann::ordered_json(nullptr);
       if (!o->skipUi) {
         for (const auto& [key, value] : measureUiBenchmarks(argc, argv, o->repeats)) j[key] = value;
       }
