@@ -294,6 +294,7 @@ std::vector<ReportBlock> reportBlocks(const ReportData& data, const std::vector<
   sections::harmonics(out, data, figureNumber);
   sections::landscapes(out, data, figureNumber);
   if (paper) sections::paper(out, data, *paper);
+  sections::exportedCoefficients(out, data);
   return out;
 }
 

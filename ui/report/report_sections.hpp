@@ -20,6 +20,8 @@ void figures(std::vector<ReportBlock>& out, const ReportData& data, int& figureN
 void harmonics(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
 /// The design-landscape images.
 void landscapes(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
+/// The appendix: the discrete coefficients of each controller, as `resetlab export` writes them.
+void exportedCoefficients(std::vector<ReportBlock>& out, const ReportData& data);
 /// The reproduction of the paper: its figures, Table 1 and the list of claims.
 void paper(std::vector<ReportBlock>& out, const ReportData& data, const std::vector<PaperFigure>& figures);
 

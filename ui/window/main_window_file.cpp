@@ -19,6 +19,7 @@
 #include "resetlab/measured_frf.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
+#include "window/export_dialog.hpp"
 #include "window/parameter_panel.hpp"
 #include "window/plot_view.hpp"
 #include "window/main_window.hpp"
@@ -52,6 +53,9 @@ void MainWindow::buildMenus() {
   file->addAction(tr("Export &report…"), this, &MainWindow::exportReport)
       ->setStatusTip(tr("Write the report of the current design (every figure, the metrics, stability and the "
                         "design landscape) as a PDF, or its summary page as a PNG."));
+  file->addAction(tr("Export &controller…"), this,
+                  [this] { exportControllerWithDialog(this, document_->design(), document_->filePath()); })
+      ->setStatusTip(tr("Write a controller as C99 or JSON for the rig, exactly as the simulation runs it."));
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
