@@ -301,6 +301,7 @@ std::vector<ReportBlock> reportBlocks(const ReportData& data, const std::vector<
   sections::landscapes(out, data, figureNumber);
   if (data.tuning) sections::tuning(out, data, figureNumber);
   if (paper) sections::paper(out, data, *paper);
+  sections::exportedCoefficients(out, data);
   return out;
 }
 
