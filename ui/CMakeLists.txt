@@ -8,6 +8,8 @@ set(CMAKE_AUTORCC ON)
 add_library(resetlab_ui STATIC ${RESETLAB_UI_SOURCES} ${PROJECT_SOURCE_DIR}/resources/resetlab.qrc)
 add_library(ResetLab::ui ALIAS resetlab_ui)
 target_include_directories(resetlab_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# QCustomPlot (with the Qt headers it includes) and Eigen parsed once, not once per file.
+target_precompile_headers(resetlab_ui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/figures/qcustomplot_include.hpp <Eigen/Dense>)
 target_link_libraries(resetlab_ui
   PUBLIC ResetLab::core Qt6::Core Qt6::Gui Qt6::Widgets Qt6::PrintSupport Qt6::OpenGL Qt6::OpenGLWidgets
          Qt6::Svg QCustomPlotQt6::QCustomPlotQt6
