@@ -5,7 +5,6 @@ include(GoogleTest)
 file(GLOB RESETLAB_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 add_executable(core_tests ${RESETLAB_CORE_TESTS})
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
-target_precompile_headers(core_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <complex> <string> <vector>)
 target_link_libraries(core_tests PRIVATE ResetLab::core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json
   resetlab_warnings)
 # The export tests compile the exported C with the system C compiler (the project's C language).

@@ -66,14 +66,15 @@ done
 expect_bad() {
   local want=$1; shift
   local dir=$1; shift
-  local before; before=$(ls -a "$dir" 2> /dev/null | wc -l)
+  # Only files of the export count: /proc gains and loses entries as processes come and go.
+  local before; before=$(ls -a "$dir" 2> /dev/null | grep -c resetlab || true)
   set +e
   "$bin" export "$@" > /dev/null 2> "$work/err.txt"
   local code=$?
   set -e
   [ "$code" = 2 ] || fail "export $* exited $code, expected 2: $(cat "$work/err.txt")"
   grep -qF -- "$want" "$work/err.txt" || fail "export $*: message '$(cat "$work/err.txt")' does not say '$want'"
-  [ "$(ls -a "$dir" 2> /dev/null | wc -l)" = "$before" ] || fail "export $* left files in $dir: $(ls -a "$dir")"
+  [ "$(ls -a "$dir" 2> /dev/null | grep -c resetlab || true)" = "$before" ] || fail "export $* left files in $dir: $(ls -a "$dir")"
 }
 mkdir "$work/empty"
 expect_bad "no controller named 'reset_c'" "$work/empty" --controller reset_c -o "$work/empty"
