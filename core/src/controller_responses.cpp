@@ -17,6 +17,25 @@ std::pair<double, double> responseRange(const Design& design, const PlantRespons
           std::min(hzToRadPerSec(responseStopHz(design)), plant.highestOmega())};
 }
 
+namespace {
+
+// The lead of a block with a reset element: its DF, its base linear twin (A_ρ = I) and its third
+// harmonic, on r.leadOmega.
+void fillResetLead(const Controller& block, ControllerResponses& r) {
+  Controller linear = block;
+  linear.resetElement->aRho.setIdentity();
+  r.leadWithoutReset.resize(r.leadOmega.size());
+  r.leadThirdHarmonic.resize(r.leadOmega.size());
+  for (std::size_t i = 0; i < r.leadOmega.size(); ++i) {
+    const double w = r.leadOmega[i];
+    r.lead[i] = controllerResponse(block, w);
+    r.leadWithoutReset[i] = controllerResponse(linear, w);
+    r.leadThirdHarmonic[i] = controllerResponse(block, w, 3);
+  }
+}
+
+}  // namespace
+
 ControllerResponses controllerResponses(const ControllerResult& c, const Design& design, const PlantResponse& plant) {
   if (!c.ok()) throw DesignError(*c.error);
   ControllerResponses r;
@@ -52,16 +71,7 @@ ControllerResponses controllerResponses(const ControllerResult& c, const Design&
     // The CgLp alone (its shaping filter included), as the reset lead.
     Controller cglp = makeCglp(*c.cglp);
     cglp.shapingFilter = c.controller.shapingFilter;
-    Controller linear = cglp;
-    linear.resetElement->aRho.setIdentity();
-    r.leadWithoutReset.resize(r.leadOmega.size());
-    r.leadThirdHarmonic.resize(r.leadOmega.size());
-    for (std::size_t i = 0; i < r.leadOmega.size(); ++i) {
-      const double w = r.leadOmega[i];
-      r.lead[i] = controllerResponse(cglp, w);
-      r.leadWithoutReset[i] = controllerResponse(linear, w);
-      r.leadThirdHarmonic[i] = controllerResponse(cglp, w, 3);
-    }
+    fillResetLead(cglp, r);
   } else if (c.pid) {
     const TransferFunction l = lead(c.pid->derivativeCorner, c.pid->tamingCorner);
     for (std::size_t i = 0; i < r.leadOmega.size(); ++i) r.lead[i] = l.at(r.leadOmega[i]);
@@ -70,16 +80,7 @@ ControllerResponses controllerResponses(const ControllerResult& c, const Design&
     Controller block = c.controller;
     block.pre = tf({1.0}, {1.0});
     block.linearPart = tf({1.0}, {1.0});
-    Controller linear = block;
-    linear.resetElement->aRho.setIdentity();
-    r.leadWithoutReset.resize(r.leadOmega.size());
-    r.leadThirdHarmonic.resize(r.leadOmega.size());
-    for (std::size_t i = 0; i < r.leadOmega.size(); ++i) {
-      const double w = r.leadOmega[i];
-      r.lead[i] = controllerResponse(block, w);
-      r.leadWithoutReset[i] = controllerResponse(linear, w);
-      r.leadThirdHarmonic[i] = controllerResponse(block, w, 3);
-    }
+    fillResetLead(block, r);
   }
   return r;
 }
