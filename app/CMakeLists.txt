@@ -12,6 +12,9 @@ else()
 endif()
 add_executable(resetlab ${RESETLAB_APP_SOURCES})
 target_link_libraries(resetlab PRIVATE ResetLab::core CLI11::CLI11 nlohmann_json::nlohmann_json resetlab_warnings)
+# CLI11 and nlohmann-json are header-only and every command includes them: parsed once, not once
+# per command.
+target_precompile_headers(resetlab PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
 if(RESETLAB_APP_WITH_UI)
   target_link_libraries(resetlab PRIVATE ResetLab::ui)
   target_compile_definitions(resetlab PRIVATE RESETLAB_WITH_UI=1)

@@ -54,7 +54,7 @@ constexpr Target kTargets[] = {
 void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv) {
   struct Options {
     bool json = false;
-    int repeats = 7;
+    int repeats = 9;
     bool skipUi = false;
   };
   auto o = std::make_shared<Options>();
@@ -68,9 +68,9 @@ void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv) {
       nlohmann::ordered_json j;
       j["df_points_per_s"] = measureDescribingFunctionPointsPerSecond(o->repeats);
       j["sim_samples_per_s"] = measureSimulationSamplesPerSecond(o->repeats);
-      j["analyze_ms"] = measureAnalyzeMs(std::max(o->repeats, 9));
-      j["pseudo_sensitivity_ms"] = measurePseudoSensitivityMs(std::max(o->repeats, 9));
-      j["analyze_frf_ms"] = measureAnalyzeFrfMs(std::max(o->repeats, 9));
+      j["analyze_ms"] = measureAnalyzeMs(o->repeats);
+      j["pseudo_sensitivity_ms"] = measurePseudoSensitivityMs(o->repeats);
+      j["analyze_frf_ms"] = measureAnalyzeFrfMs(o->repeats);
       j["tune_evals_per_s"] = measureTuneEvaluationsPerSecond(o->repeats);
       const std::optional<double> step = measureExportStepNs(o->repeats);
       j["export_step_ns"] = step ? nlohmann::ordered_json(*step) : nlohmann::ordered_json(nullptr);

@@ -31,8 +31,10 @@ inline const char* typeName(const json& j) {
 // Reads one JSON object, remembering its key path for messages and which keys were used.
 class ObjectReader {
 public:
-  ObjectReader(const json& j, std::string path, std::string source) : j_(j), path_(std::move(path)), source_(std::move(source)) {
-    if (!j_.is_object()) error(path_.empty() ? "the design" : path_, "an object", typeName(j_));
+  /// `schema` names the format an unknown key is checked against.
+  ObjectReader(const json& j, std::string path, std::string source, std::string schema = "resetlab.design/1")
+      : j_(j), path_(std::move(path)), source_(std::move(source)), schema_(std::move(schema)) {
+    if (!j_.is_object()) error(path_.empty() ? "the file's top level" : path_, "an object", typeName(j_));
   }
 
   [[noreturn]] void error(const std::string& key, const std::string& expected, const std::string& got) const {
@@ -97,14 +99,14 @@ public:
 
   ObjectReader child(const std::string& k) {
     static const json empty = json::object();
-    return ObjectReader(has(k) ? raw(k) : empty, key(k), source_);
+    return ObjectReader(has(k) ? raw(k) : empty, key(k), source_, schema_);
   }
 
   // Every key present must have been read; an unknown key is an error naming it.
   void finish() const {
     for (auto it = j_.begin(); it != j_.end(); ++it) {
       if (!used_.count(it.key()))
-        throw InputError(source_ + ": unknown key " + key(it.key()) + " (check its spelling against resetlab.design/1)");
+        throw InputError(source_ + ": unknown key " + key(it.key()) + " (check its spelling against " + schema_ + ")");
     }
   }
 
@@ -114,6 +116,7 @@ private:
   const json& j_;
   std::string path_;
   std::string source_;
+  std::string schema_;
   std::set<std::string> used_;
 };
 

@@ -3,9 +3,9 @@
 
 #include <cmath>
 #include <string>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "resetlab/errors.hpp"
+#include "resetlab/state_space.hpp"
 
 namespace resetlab {
 
@@ -71,7 +71,7 @@ MatrixXd thetaD(const ResetElement& r, double omega) {
   const Eigen::Index n = r.order();
   const MatrixXd id = MatrixXd::Identity(n, n);
   const MatrixXd lambda = omega * omega * id + r.A_R * r.A_R;
-  const MatrixXd expA = (r.A_R * (kPi / omega)).exp();
+  const MatrixXd expA = expm(r.A_R * (kPi / omega));
   const MatrixXd delta = id + expA;
   const MatrixXd deltaD = id + r.aRho * expA;
   const MatrixXd lambdaInv = lambda.inverse();
@@ -140,7 +140,7 @@ Eigen::VectorXcd thetaShaped(const ResetElement& r, double omega, int order, dou
   const Eigen::Index n = r.order();
   const MatrixXd id = MatrixXd::Identity(n, n);
   const MatrixXd lambda = omega * omega * id + r.A_R * r.A_R;
-  const MatrixXd expA = (r.A_R * (kPi / omega)).exp();
+  const MatrixXd expA = expm(r.A_R * (kPi / omega));
   const MatrixXd delta = id + expA;
   const MatrixXd deltaRho = id + r.aRho * expA;
   const Eigen::VectorXd zeta = (omega * std::cos(phi) * id + std::sin(phi) * r.A_R) * lambda.partialPivLu().solve(r.B_R);

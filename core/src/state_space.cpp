@@ -138,13 +138,15 @@ bool isHurwitz(const MatrixXd& a) {
   return ev.size() == 0 || ev(0).real() < 0.0;
 }
 
+Eigen::MatrixXd expm(const Eigen::MatrixXd& a) { return a.exp(); }
+
 DiscreteStateSpace c2dZoh(const StateSpace& sys, double h) {
   if (!(h > 0.0)) throw InputError("sample time must be > 0");
   const Eigen::Index n = sys.A.rows(), m = sys.B.cols();
   MatrixXd aug = MatrixXd::Zero(n + m, n + m);
   aug.topLeftCorner(n, n) = sys.A * h;
   aug.topRightCorner(n, m) = sys.B * h;
-  const MatrixXd e = aug.exp();
+  const MatrixXd e = expm(aug);
   return {e.topLeftCorner(n, n), e.topRightCorner(n, m), sys.C, sys.D, h};
 }
 

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -31,11 +32,16 @@ const AutotuneResult& defaultRun() {
   return r;
 }
 
+// Cancel must stop a run within 100 ms (the tuner's contract). Under AddressSanitizer every
+// candidate evaluation runs about ten times slower, so there the tests check that cancel stops the
+// run within ten times that; the optimised build checks the 100 ms.
+constexpr double kCancelWithinMs = RESETLAB_SANITIZED_BUILD ? 1000.0 : 100.0;
+
 TEST(Autotune, FindsTheOptimumOfABruteForceSweep) {
   // Reset PID B at 200 Hz with γ as the only variable: the RMS tracking error has a minimum near
   // γ = −0.75 (24.3 nm) inside [−0.9, −0.5]. The sweep computes it through runStudy on 201 points.
   const Design design = paperDesign();
-  double sweptBest = INFINITY, sweptGamma = 0.0;
+  double sweptBest = std::numeric_limits<double>::infinity(), sweptGamma = 0.0;
   for (int i = 0; i <= 200; ++i) {
     Design d = design;
     const double gamma = -0.9 + 0.4 * i / 200.0;
@@ -156,7 +162,7 @@ TEST(Autotune, CancelStopsWithin100msAndLeavesTheDesignUnchanged) {
   };
   const AutotuneResult r = autotune(design, defaultResetB(100000), options);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cancelledAt).count();
-  EXPECT_LE(ms, 100.0);
+  EXPECT_LE(ms, kCancelWithinMs);
   EXPECT_TRUE(r.cancelled);
   EXPECT_FALSE(r.found);
   EXPECT_LT(seen, 200u);
@@ -182,7 +188,7 @@ TEST(Autotune, CancelFromAnotherThreadDuringTheLocalSearch) {
   const auto returned = std::chrono::steady_clock::now();
   canceller.join();
   const double ms = std::chrono::duration<double, std::milli>(returned - cancelledAt).count();
-  EXPECT_LE(ms, 100.0);
+  EXPECT_LE(ms, kCancelWithinMs);
   EXPECT_TRUE(r.cancelled);
   EXPECT_FALSE(r.found);
   EXPECT_LT(r.evaluations.size(), 1200u);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "resetlab/errors.hpp"
@@ -54,7 +55,7 @@ TEST(Pareto, AgreesWithTheDefinitionOnRandomPoints) {
 }
 
 TEST(Pareto, SkipsNonFiniteAndRejectsMismatchedLengths) {
-  const std::vector<double> x{1, NAN, 0.5}, y{1, 0, INFINITY};
+  const std::vector<double> x{1, std::numeric_limits<double>::quiet_NaN(), 0.5}, y{1, 0, std::numeric_limits<double>::infinity()};
   EXPECT_EQ(paretoFront(x, y), (std::vector<std::size_t>{0}));
   const std::vector<double> shorter{1};
   EXPECT_THROW(paretoFront(x, shorter), InputError);

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# libFuzzer targets (configure with clang: cmake --preset fuzz). Each target links the core with
-# -fsanitize=fuzzer,address,undefined.
+# libFuzzer targets, built by the clang sanitizer build (cmake --preset asan). The core is
+# instrumented for coverage (fuzzer-no-link), which the tests linked against it do not notice;
+# each target links with -fsanitize=fuzzer,address,undefined.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(FATAL_ERROR "RESETLAB_FUZZ needs clang (cmake --preset fuzz)")
+  message(FATAL_ERROR "RESETLAB_FUZZ needs clang (cmake --preset asan)")
 endif()
 target_compile_options(resetlab_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 target_link_options(resetlab_core INTERFACE -fsanitize=address,undefined)

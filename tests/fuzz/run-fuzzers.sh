@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Builds the libFuzzer targets with clang and runs each for a bounded time on its seed corpus.
+# Builds the libFuzzer targets (part of the clang sanitizer build, `cmake --preset asan`) and runs
+# each for a bounded time on its seed corpus.
 # Usage: tests/fuzz/run-fuzzers.sh [BUILD_DIR] [SECONDS_PER_TARGET]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-build=${1:-build/fuzz}
+build=${1:-build/asan}
 seconds=${2:-30}
-cmake --preset fuzz -B "$build" >/dev/null
+[ -f "$build/CMakeCache.txt" ] || cmake --preset asan -B "$build" >/dev/null
 cmake --build "$build" --target fuzz_design_file fuzz_frf_csv -j2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

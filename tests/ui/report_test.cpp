@@ -22,6 +22,7 @@
 #include "report/report_data.hpp"
 #include "resetlab/design_io.hpp"
 #include "resetlab/errors.hpp"
+#include "resetlab/sha256.hpp"
 #include "resetlab/study.hpp"
 #include "test_helpers.hpp"
 
@@ -90,7 +91,6 @@ class ReportTest : public QObject {
 
 private Q_SLOTS:
   void initTestCase();
-  void sha256KnownVectors();
   void goldenMetricsOfThePaperDesign();
   void pdfReport();
   void paperReportHasEveryFigure();
@@ -116,13 +116,6 @@ void ReportTest::initTestCase() {
   plainPages_ = r.pages;
 }
 
-void ReportTest::sha256KnownVectors() {
-  // FIPS 180-2 examples.
-  QCOMPARE(QString::fromStdString(sha256Hex("")),
-           QStringLiteral("e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"));
-  QCOMPARE(QString::fromStdString(sha256Hex("abc")),
-           QStringLiteral("ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"));
-}
 
 void ReportTest::goldenMetricsOfThePaperDesign() {
   QFile f(goldenDir() + QStringLiteral("/paper_design.expected.json"));

@@ -98,7 +98,8 @@ void ReportTuningTest::paretoFigureHoldsOnlyNonDominatedPoints() {
   for (const TuningEvaluation& e : r.evaluations)
     if (e.feasible) feasible.emplace_back(e.metrics.tracking.rms * 1e9, e.metrics.precision.rms * 1e9);
   QVERIFY(feasible.size() >= points.size());
-  for (const auto& [x, y] : points) {
+  for (const auto& point : points) {
+    const double x = point.first, y = point.second;  // named, not bound: clang 14's lambdas cannot capture bindings
     // Each point of the front is a feasible candidate…
     QVERIFY(std::any_of(feasible.begin(), feasible.end(), [&](const auto& q) { return q.first == x && q.second == y; }));
     // …that no feasible candidate beats in both errors.
@@ -109,10 +110,12 @@ void ReportTuningTest::paretoFigureHoldsOnlyNonDominatedPoints() {
   // And every feasible candidate that nothing dominates is on it.
   std::size_t nonDominated = 0;
   std::set<std::pair<double, double>> distinct(feasible.begin(), feasible.end());
-  for (const auto& [x, y] : distinct)
+  for (const auto& point : distinct) {
+    const double x = point.first, y = point.second;
     if (std::none_of(distinct.begin(), distinct.end(),
                      [&](const auto& q) { return q.first <= x && q.second <= y && (q.first < x || q.second < y); }))
       ++nonDominated;
+  }
   QCOMPARE(points.size(), nonDominated);
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "resetlab/study.hpp"
+#include "resetlab/tour.hpp"
 
 namespace resetlab::ui {
 
@@ -44,6 +45,8 @@ struct FigureData {
   /// A candidate drawn dashed over the figures (the tuner's best so far, candidate_overlay.hpp);
   /// null: none.
   std::shared_ptr<const CandidateOverlay> candidate;
+  /// Regions a tour step talks about (tour.hpp), drawn on the figure whose file stem they name.
+  std::vector<TourHighlight> highlights;
 
   bool isShown(const std::string& name) const;
 };

@@ -65,6 +65,24 @@ const SimulationResult* runOf(const ControllerResult& controller, SimulationCase
   return run && !run->t.empty() ? run.get() : nullptr;
 }
 
+int drawHighlights(QCustomPlot& plot, const std::vector<TourHighlight>& highlights, const QString& fileStem) {
+  static const QColor tint(255, 196, 0, 60);
+  static const QColor edge(191, 128, 0);
+  int drawn = 0;
+  for (const TourHighlight& h : highlights) {
+    if (QString::fromStdString(h.figure) != fileStem) continue;
+    const QList<QCPAxisRect*> rects = plot.axisRects();
+    for (int i = 0; i < rects.size(); ++i) {
+      addBand(rects[i], h.from, h.to, tint);
+      if (i == 0) addVerticalMarker(rects[i], h.from, edge, QString::fromStdString(h.label), Qt::DotLine, -1 - drawn);
+      else addVerticalMarker(rects[i], h.from, edge, QString(), Qt::DotLine);
+      addVerticalMarker(rects[i], h.to, edge, QString(), Qt::DotLine);
+    }
+    ++drawn;
+  }
+  return drawn;
+}
+
 QString controllerLabel(const ControllerResult& c) {
   return QString::fromStdString(c.spec.label.empty() ? c.spec.name : c.spec.label);
 }

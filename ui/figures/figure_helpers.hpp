@@ -88,6 +88,14 @@ struct ClosedLoopDrawn {
 ClosedLoopDrawn drawClosedLoopPanel(QCPAxisRect* rect, const FigureData& data, ClosedLoopPanel which, bool legend,
                                     bool frequencyTitle = true);
 
+/// The highlights among `highlights` that name the figure `fileStem`: each a tinted band over its
+/// horizontal range in every axis rect of `plot`, labelled in the top one. Returns how many.
+int drawHighlights(QCustomPlot& plot, const std::vector<TourHighlight>& highlights, const QString& fileStem);
+/// Draws, for every shown reset controller with identified points, the most resets counted in one
+/// period of the identification sweep against its frequency (markers joined by lines), and the
+/// describing function's two per period (dashed). Sets up both axes; `legend` adds one entry per
+/// controller. Returns how many controllers it drew.
+int drawResetCountPanel(QCPAxisRect* rect, const FigureData& data, bool legend, bool frequencyTitle = true);
 /// The graph property that names the controller whose |S_∞| a graph draws (for the hover read-out
 /// of its harmonics).
 inline constexpr char kHarmonicsProperty[] = "resetlab.harmonics";

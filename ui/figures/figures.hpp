@@ -30,6 +30,9 @@ inline constexpr FigureKind kPlotGridFigures[] = {FigureKind::OpenLoopBode, Figu
 
 QString figureTitle(FigureKind kind);  ///< e.g. "Open-loop describing function"
 QString figureFileStem(FigureKind kind);  ///< e.g. "open_loop_bode" (for exported file names)
+/// What the figure shows: its definition, its formula and where it comes from in the paper (the
+/// tooltip of a window plot's title).
+QString figureHelp(FigureKind kind);
 
 /// The colour of a controller in every plot: PID (dark grey), Reset PID A (blue), Reset PID B
 /// (red-orange) by name, any other by its index in the design from a palette of four others.

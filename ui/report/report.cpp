@@ -7,10 +7,7 @@
 
 #include <QApplication>
 #include <QBuffer>
-#include <QCryptographicHash>
 #include <QDir>
-#include <QPageSize>
-#include <QPdfWriter>
 
 #include "figures/atomic_file.hpp"
 #include "figures/paper_figures.hpp"
@@ -26,17 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-QString qpath(const fs::path& p) { return QString::fromStdString(p.string()); }
-
-// Through writeFileAtomically; InputError naming the file and the reason if that fails.
-void writeFile(const fs::path& path, const std::function<bool(QIODevice&)>& write) {
-  const QString why = writeFileAtomically(qpath(path), write);
-  if (!why.isEmpty()) throw InputError("cannot write " + path.string() + ": " + why.toStdString());
-}
-
 void saveImage(const QImage& image, const fs::path& path) {
   // Quality 60: zlib level 3, several times faster than the default for a few percent more bytes.
-  writeFile(path, [&image](QIODevice& file) { return image.save(&file, "PNG", 60); });
+  writeFileOrThrow(path, [&image](QIODevice& file) { return image.save(&file, "PNG", 60); });
 }
 
 void saveImagesInParallel(const std::vector<std::pair<QImage, fs::path>>& images) {
@@ -49,33 +38,8 @@ QString footerText(const ReportData& data) {
            QString::fromStdString(data.digest.substr(0, 12)));
 }
 
-// The PDF of the blocks, written atomically; `painted` sees every figure and image.
-int writePdf(const std::vector<ReportBlock>& blocks, const ReportData& data, const fs::path& path, QCustomPlot& plot,
-             const BlockPainted& painted) {
-  const PageGeometry g;
-  int pageCount = 0;
-  writeFile(path, [&](QIODevice& file) {
-    QPdfWriter writer(&file);
-    writer.setPageSize(QPageSize(QPageSize::A4));
-    writer.setPageMargins(QMarginsF(0, 0, 0, 0));
-    writer.setResolution(96);
-    writer.setTitle(QStringLiteral("ResetLab report: %1").arg(QString::fromStdString(data.study->design.name)));
-    writer.setCreator(QStringLiteral("ResetLab " RESETLAB_VERSION));
-    std::vector<BlockLayout> layout = layoutBlocks(blocks, g, &writer);
-    const std::vector<Page> pages = paginate(blocks, layout, g);
-    pageCount = static_cast<int>(pages.size());
-    QCPPainter painter;
-    if (!painter.begin(&writer)) return false;
-    painter.setMode(QCPPainter::pmVectorized);
-    painter.setMode(QCPPainter::pmNoCaching);
-    const QString footer = footerText(data);
-    for (std::size_t i = 0; i < pages.size(); ++i) {
-      if (i > 0) writer.newPage();
-      paintPage(painter, blocks, layout, pages[i], g, static_cast<int>(i) + 1, pageCount, footer, plot, painted);
-    }
-    return painter.end();
-  });
-  return pageCount;
+QString reportTitle(const ReportData& data) {
+  return QStringLiteral("ResetLab report: %1").arg(QString::fromStdString(data.study->design.name));
 }
 
 QImage renderFirstPage(const std::vector<ReportBlock>& blocks, const ReportData& data, QCustomPlot& plot, double scale) {
@@ -103,11 +67,6 @@ std::string lower(std::string s) {
 }
 
 }  // namespace
-
-std::string sha256Hex(const std::string& text) {
-  const QByteArray digest = QCryptographicHash::hash(QByteArray::fromStdString(text), QCryptographicHash::Sha256);
-  return digest.toHex().toStdString();
-}
 
 ReportFormat reportFormatFor(const fs::path& out) {
   const std::string ext = lower(out.extension().string());
@@ -159,7 +118,7 @@ ReportResult writeReport(const DesignSource& source, const fs::path& out, const 
   plot.resize(800, 600);
   switch (format) {
     case ReportFormat::Pdf:
-      result.pages = writePdf(blocks, *data, out, plot, {});
+      result.pages = writeBlocksPdf(blocks, reportTitle(*data), footerText(*data), out, plot, {});
       result.files.push_back(out);
       break;
     case ReportFormat::Png:
@@ -178,7 +137,7 @@ ReportResult writeReport(const DesignSource& source, const fs::path& out, const 
                               : b.image,
                             file);
       };
-      result.pages = writePdf(blocks, *data, out / "report.pdf", plot, painted);
+      result.pages = writeBlocksPdf(blocks, reportTitle(*data), footerText(*data), out / "report.pdf", plot, painted);
       saveImagesInParallel(images);
       for (const auto& image : images) result.files.push_back(image.second);
       result.files.push_back(out / "report.pdf");

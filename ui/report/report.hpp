@@ -24,7 +24,5 @@ namespace resetlab::ui {
 ReportResult writeReport(const DesignSource& source, const std::filesystem::path& out,
                          const ReportOptions& options = {});
 
-/// SHA-256 of a text as 64 lowercase hex digits.
-std::string sha256Hex(const std::string& text);
 
 }  // namespace resetlab::ui

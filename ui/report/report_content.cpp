@@ -298,6 +298,7 @@ std::vector<ReportBlock> reportBlocks(const ReportData& data, const std::vector<
   sections::stage(out, data, figureNumber);
   sections::figures(out, data, figureNumber);
   sections::harmonics(out, data, figureNumber);
+  sections::shapedTrigger(out, data, figureNumber);
   sections::landscapes(out, data, figureNumber);
   if (data.tuning) sections::tuning(out, data, figureNumber);
   if (paper) sections::paper(out, data, *paper);

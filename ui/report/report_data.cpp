@@ -7,6 +7,7 @@
 #include "figures/figure_curves.hpp"
 #include "report/report.hpp"
 #include "report/report_landscape.hpp"
+#include "resetlab/sha256.hpp"
 
 namespace resetlab::ui {
 

@@ -6,7 +6,12 @@
 #include <QAbstractTextDocumentLayout>
 #include <QFontMetricsF>
 #include <QPaintDevice>
+#include <QPageSize>
+#include <QPdfWriter>
 #include <QTextDocument>
+
+#include "figures/atomic_file.hpp"
+#include "resetlab/errors.hpp"
 
 namespace resetlab::ui {
 
@@ -147,6 +152,38 @@ void paintPage(QCPPainter& painter, const std::vector<ReportBlock>& blocks, std:
   painter.drawText(area, Qt::AlignRight | Qt::AlignTop,
                    QStringLiteral("page %1 of %2").arg(QString::number(pageNumber), QString::number(pageCount)));
   painter.restore();
+}
+
+void writeFileOrThrow(const std::filesystem::path& path, const std::function<bool(QIODevice&)>& write) {
+  const QString why = writeFileAtomically(QString::fromStdString(path.string()), write);
+  if (!why.isEmpty()) throw InputError("cannot write " + path.string() + ": " + why.toStdString());
+}
+
+int writeBlocksPdf(const std::vector<ReportBlock>& blocks, const QString& title, const QString& footer,
+                   const std::filesystem::path& path, QCustomPlot& plot, const BlockPainted& painted) {
+  const PageGeometry g;
+  int pageCount = 0;
+  writeFileOrThrow(path, [&](QIODevice& file) {
+    QPdfWriter writer(&file);
+    writer.setPageSize(QPageSize(QPageSize::A4));
+    writer.setPageMargins(QMarginsF(0, 0, 0, 0));
+    writer.setResolution(96);
+    writer.setTitle(title);
+    writer.setCreator(QStringLiteral("ResetLab " RESETLAB_VERSION));
+    std::vector<BlockLayout> layout = layoutBlocks(blocks, g, &writer);
+    const std::vector<Page> pages = paginate(blocks, layout, g);
+    pageCount = static_cast<int>(pages.size());
+    QCPPainter painter;
+    if (!painter.begin(&writer)) return false;
+    painter.setMode(QCPPainter::pmVectorized);
+    painter.setMode(QCPPainter::pmNoCaching);
+    for (std::size_t i = 0; i < pages.size(); ++i) {
+      if (i > 0) writer.newPage();
+      paintPage(painter, blocks, layout, pages[i], g, static_cast<int>(i) + 1, pageCount, footer, plot, painted);
+    }
+    return painter.end();
+  });
+  return pageCount;
 }
 
 }  // namespace resetlab::ui

@@ -4,6 +4,7 @@
 /// Flows report blocks onto A4 pages and paints them: rich text with QTextDocument, plots with
 /// QCustomPlot::toPainter (vector output on a PDF page), images scaled to the text width. Page
 /// coordinates are 1/96 inch, so point-sized fonts read the same in the PDF and in PNG renders.
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "figures/qcustomplot_include.hpp"
 #include "report/report_content.hpp"
 
+class QIODevice;
 class QTextDocument;
 class QPaintDevice;
 
@@ -57,6 +59,13 @@ void paintPage(QCPPainter& painter, const std::vector<ReportBlock>& blocks, std:
                const Page& page, const PageGeometry& g, int pageNumber, int pageCount, const QString& footer,
                QCustomPlot& plot, const BlockPainted& painted = {});
 
+/// Writes through writeFileAtomically (atomic_file.hpp); InputError naming the file and the reason
+/// if that fails.
+void writeFileOrThrow(const std::filesystem::path& path, const std::function<bool(QIODevice&)>& write);
+/// Writes the blocks as an A4 PDF (vector plots, "footer … page n of m") to `path` atomically;
+/// `painted` sees every figure and image. Returns the page count; throws as writeFileOrThrow.
+int writeBlocksPdf(const std::vector<ReportBlock>& blocks, const QString& title, const QString& footer,
+                   const std::filesystem::path& path, QCustomPlot& plot, const BlockPainted& painted = {});
 /// The plot rendered to an image of `width` × `height` units at `scale` pixels per unit.
 QImage renderPlotImage(QCustomPlot& plot, int width, int height, double scale);
 

@@ -21,6 +21,10 @@ void figures(std::vector<ReportBlock>& out, const ReportData& data, int& figureN
 /// identified peaks and the resets counted per period, the bands where the count exceeds two, and
 /// what that means for the paper's conclusions.
 void harmonics(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
+/// For each controller with a shaping filter whose design also holds it without the filter: the
+/// resets per period, the identified |S| against the DF, the tracking and the precision of both,
+/// and what the filter costs.
+void shapedTrigger(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
 /// The automatic tuner's run (data.tuning): its settings, the tuned design against the starting
 /// one, the constraints at the result and the Pareto front of tracking against precision.
 void tuning(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);

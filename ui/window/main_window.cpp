@@ -25,7 +25,7 @@
 #include "window/parameter_panel.hpp"
 #include "window/plot_pane.hpp"
 #include "window/plot_view.hpp"
-#include "window/plot_view.hpp"
+#include "window/tour_panel.hpp"
 #include "window/recompute_engine.hpp"
 
 namespace resetlab::ui {
@@ -73,6 +73,17 @@ MainWindow::MainWindow(QWidget* parent)
   parameters->setWidget(scroll);
   addDockWidget(Qt::LeftDockWidgetArea, parameters);
   plots_->setSideWidget(buildMetricsPanel());
+
+  tour_ = new TourPanel(this);
+  auto* tourDock = new QDockWidget(tr("Tour of reset control"), this);
+  tourDock->setObjectName(QStringLiteral("tourDock"));
+  tourDock->setWidget(tour_);
+  tourDock->setMinimumWidth(380);
+  addDockWidget(Qt::RightDockWidgetArea, tourDock);
+  tourDock->hide();
+  connect(tour_, &TourPanel::stepShown, tourDock, [tourDock] { tourDock->show(); });
+  connect(tour_, &TourPanel::ended, tourDock, &QDockWidget::hide);
+  tourDock->installEventFilter(tour_);  // closing the dock ends the tour
 
   progress_->setMaximumWidth(220);
   progress_->setFormat(tr("identification %v/%m"));
@@ -233,8 +244,10 @@ void MainWindow::onFastResult(const std::shared_ptr<const LiveResult>& result) {
   std::vector<std::string> shown = panel_->shownControllers();
   if (shown.empty()) shown.push_back(kNoController);
   std::shared_ptr<const CandidateOverlay> candidate = std::move(figures_.candidate);
+  std::vector<TourHighlight> highlights = std::move(figures_.highlights);
   figures_ = FigureData{};
   figures_.candidate = std::move(candidate);
+  figures_.highlights = std::move(highlights);
   figures_.study = result->study.get();
   figures_.curves = result->curves;
   figures_.shown = shown;
@@ -285,7 +298,10 @@ void MainWindow::onIdentificationPoint(quint64 generation, const QString& contro
     status_->setText(tr("%n identification point(s) diverged and are not shown", nullptr, divergedPoints_));
     return;
   }
-  figures_.identified[controller.toStdString()].insert(p);
+  IdentifiedPoints& points = figures_.identified[controller.toStdString()];
+  points.insert(p);
+  if (const ControllerResult* c = current_->study->find(controller.toStdString()); c && c->controller.resetElement)
+    metrics_->setResetCounts(controller.toStdString(), points.hz, points.resetsPerPeriod);
   plots_->identifiedPointsAdded();
 }
 
@@ -304,6 +320,13 @@ void MainWindow::onShownChanged() {
 
 void MainWindow::showCandidate(std::shared_ptr<const CandidateOverlay> candidate) {
   figures_.candidate = std::move(candidate);
+  if (current_ && !current_->error) plots_->showData(&figures_);
+}
+
+void MainWindow::setTourHighlights(std::vector<TourHighlight> highlights, const std::vector<std::string>& figures) {
+  figures_.highlights = std::move(highlights);
+  for (PlotView* v : plots_->views())
+    v->setHighlighted(std::find(figures.begin(), figures.end(), figureFileStem(v->kind()).toStdString()) != figures.end());
   if (current_ && !current_->error) plots_->showData(&figures_);
 }
 

@@ -32,6 +32,7 @@ class PlotPane;
 class PlotView;
 class StatusText;
 class RecentFiles;
+class TourPanel;
 class RecomputeEngine;
 
 class MainWindow : public QMainWindow {
@@ -59,6 +60,14 @@ public:
   const FigureData& figureData() const { return figures_; }
   /// Draws `candidate` dashed over the plots (the tuner's best so far); null removes it.
   void showCandidate(std::shared_ptr<const CandidateOverlay> candidate);
+  /// Draws a tour step's highlights over the plots and frames the plots among `figures` (file
+  /// stems); empty lists remove them.
+  void setTourHighlights(std::vector<TourHighlight> highlights, const std::vector<std::string>& figures = {});
+  /// The guided tour's panel (Help → Tour of reset control), in a dock hidden until a tour starts.
+  TourPanel* tourPanel() const { return tour_; }
+  /// Starts the built-in tour (resources/tour/tour.json) or the tour file `path`; reports a tour
+  /// file that cannot be read or is invalid and keeps the window as it is.
+  bool startTour(const QString& path = {});
   /// True when the result on screen answers the latest edit.
   bool isUpToDate() const;
   /// The text of the status line and of the message under the metrics table.
@@ -78,6 +87,10 @@ public:
 
   /// Opens a design file; on failure reports the loader's message and keeps the current design.
   bool openFile(const QString& path);
+  /// Opens a built-in example (File → Open Example): `name` is a design of the built-in
+  /// resources (builtin_resources.hpp). The window holds it untitled and unmodified, as New does
+  /// with the paper's design.
+  bool openExample(const QString& name);
   /// Saves to `path`; reports a failure.
   bool saveFile(const QString& path);
   /// Writes the report of the current design (ui/report) to `path`; reports a failure.
@@ -141,6 +154,7 @@ private:
   QProgressBar* progress_;
   Autosave* autosave_;
   RecentFiles* recent_ = nullptr;
+  TourPanel* tour_ = nullptr;
   std::shared_ptr<const LiveResult> current_;
   FigureData figures_;  // current_'s study and curves, with the points streamed since
   quint64 shownSerial_ = ~quint64{0};

@@ -14,6 +14,7 @@
 #include <QUndoStack>
 #include <exception>
 
+#include "builtin_resources.hpp"
 #include "report/report.hpp"
 #include "resetlab/design_io.hpp"
 #include "resetlab/measured_frf.hpp"
@@ -27,6 +28,8 @@
 #include "window/plot_pane.hpp"
 #include "window/recent_files.hpp"
 #include "window/status_text.hpp"
+#include "window/tour_panel.hpp"
+#include "resetlab/tour.hpp"
 
 namespace resetlab::ui {
 
@@ -39,6 +42,13 @@ void MainWindow::buildMenus() {
   file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newDesign)
       ->setStatusTip(tr("Start from the paper's design (PID, Reset PID A and B on the fitted stage)."));
   file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::open);
+  QMenu* examples = file->addMenu(tr("Open E&xample"));
+  examples->addAction(tr("The paper's PID, Reset PID A and B"), this, &MainWindow::newDesign);
+  examples->addAction(tr("Reset PID A with a shaping filter in its reset trigger"), this, [this] {
+        if (maybeSave()) openExample(QStringLiteral("remedy_design.json"));
+      })
+      ->setStatusTip(tr("The paper's three controllers and Reset PID A with a filter that removes extra resets per period; "
+                        "compare their resets per period, identified |S|, tracking and precision."));
   QMenu* recentMenu = file->addMenu(tr("Open &Recent"));
   recent_ = new RecentFiles(recentMenu, this);
   connect(recent_, &RecentFiles::openRequested, this, [this](const QString& path) {
@@ -81,7 +91,33 @@ void MainWindow::buildMenus() {
                             "edit and show its points in the S/T plot."));
   connect(identify, &QAction::toggled, this, &MainWindow::setIdentificationEnabled);
   view->addSeparator();
-  for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+  for (QDockWidget* dock : findChildren<QDockWidget*>())
+    if (dock->objectName() != QLatin1String("tourDock")) view->addAction(dock->toggleViewAction());
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&Tour of reset control"), this, [this] { startTour(); })
+      ->setStatusTip(tr("Nine steps through the paper's argument on the live model; your design comes back at the end."));
+  help->addAction(tr("Tour from &file…"), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open tour"), QString(), tr("ResetLab tours (*.json);;All files (*)"));
+        if (!path.isEmpty()) startTour(path);
+      })
+      ->setStatusTip(tr("Run a tour written in the resetlab.tour/1 format (resources/tour/README.md)."));
+}
+
+bool MainWindow::startTour(const QString& path) {
+  try {
+    Tour tour;
+    if (path.isEmpty()) {
+      tour = parseTour(builtinResource(QStringLiteral("tour.json")).toStdString(), "built-in tour");
+    } else {
+      tour = loadTour(path.toStdString());
+    }
+    tour_->start(std::move(tour));
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot start the tour"), tr("The tour was not started; the design is unchanged.\n\n%1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
+  return true;
 }
 
 void MainWindow::updateTitle() {
@@ -112,6 +148,18 @@ bool MainWindow::openFile(const QString& path) {
     return false;
   }
   recent_->add(path);
+  updateTitle();
+  return true;
+}
+
+bool MainWindow::openExample(const QString& name) {
+  try {
+    const QByteArray text = builtinResource(name);
+    document_->reset(parseDesign(text.toStdString(), "built-in example " + name.toStdString()), QString());
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot open example"), tr("The current design is unchanged.\n\n%1").arg(QString::fromStdString(e.what())));
+    return false;
+  }
   updateTitle();
   return true;
 }

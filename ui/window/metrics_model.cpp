@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "resetlab/identification.hpp"
+#include "resetlab/reset_count.hpp"
 #include "resetlab/units.hpp"
 
 namespace resetlab::ui {
@@ -27,6 +29,7 @@ QString metricName(int row) {
     case MetricsModel::TrackingMax: return MetricsModel::tr("Max tracking [nm]");
     case MetricsModel::NoiseRms: return MetricsModel::tr("RMS noise err. [nm]");
     case MetricsModel::NoiseMax: return MetricsModel::tr("Max noise err. [nm]");
+    case MetricsModel::ResetsPerPeriod: return MetricsModel::tr("Resets/period (max)");
     case MetricsModel::BaseLinear: return MetricsModel::tr("Base linear loop");
     case MetricsModel::HBeta: return MetricsModel::tr("H_β condition");
     default: return {};
@@ -34,22 +37,24 @@ QString metricName(int row) {
 }
 
 QString metricHelp(int row) {
+  // Definition, formula, and where it comes from in the paper (or DESIGN.md where the paper is silent).
   switch (row) {
-    case MetricsModel::Kp: return MetricsModel::tr("Proportional gain Kp from the tuning rule.");
-    case MetricsModel::Gamma: return MetricsModel::tr("Reset factor γ (A_ρ) of the reset element; solved for the phase margin when automatic.");
-    case MetricsModel::Crossover: return MetricsModel::tr("First frequency where |L_DF| falls through 1 (0 dB).");
-    case MetricsModel::PhaseMargin: return MetricsModel::tr("180° + ∠L_DF(jω_c) on a continuous phase.");
-    case MetricsModel::GainMargin: return MetricsModel::tr("−20 log|L_DF| where ∠L_DF crosses −180°; none if it never does.");
-    case MetricsModel::Bandwidth: return MetricsModel::tr("First frequency where |T_DF| < −3 dB.");
-    case MetricsModel::PeakSensitivity: return MetricsModel::tr("Maximum of |S_DF| = |1/(1 + L_DF)|.");
-    case MetricsModel::LowFrequencyGain: return MetricsModel::tr("Controller gain |C(jω)| at the low-frequency probe (tracking index).");
-    case MetricsModel::HighFrequencyGain: return MetricsModel::tr("Controller gain |C(jω)| at the high-frequency probe (precision index: noise amplification).");
-    case MetricsModel::TrackingRms: return MetricsModel::tr("RMS of r − y on the triangular reference, after the first move (sampled loop at f_s).");
-    case MetricsModel::TrackingMax: return MetricsModel::tr("Maximum |r − y| on the triangular reference, after the first move.");
-    case MetricsModel::NoiseRms: return MetricsModel::tr("RMS of r − y with r = 0 and uniform sensor noise, over the last window.");
-    case MetricsModel::NoiseMax: return MetricsModel::tr("Maximum |r − y| with r = 0 and uniform sensor noise, over the last window.");
-    case MetricsModel::BaseLinear: return MetricsModel::tr("Whether the base linear closed loop (γ = 1) is Hurwitz.");
-    case MetricsModel::HBeta: return MetricsModel::tr("H_β condition (Beker et al. 2004) for the reset loop; the tooltip of a value gives the reason.");
+    case MetricsModel::Kp: return MetricsModel::tr("Proportional gain Kp, set so that |L_DF(jω_c)| = 1 at the design crossover. Paper: eqs. (pid1), (rpid1).");
+    case MetricsModel::Gamma: return MetricsModel::tr("Reset factor γ: at each zero crossing of e, x_r(t⁺) = γ x_r(t) (A_ρ = γ). Solved for the phase margin when automatic. Paper: eq. (1), Fig. 2.");
+    case MetricsModel::Crossover: return MetricsModel::tr("Gain crossover f_c: the first frequency where |L_DF(j2πf)| falls through 1 (0 dB). Paper: Section 4 (150 Hz for the PID and A, 200 Hz for B).");
+    case MetricsModel::PhaseMargin: return MetricsModel::tr("PM = 180° + ∠L_DF(jω_c), on a continuous phase. Paper: Section 4 (45° for all three controllers).");
+    case MetricsModel::GainMargin: return MetricsModel::tr("GM = −20 log₁₀|L_DF(jω₁₈₀)| where ∠L_DF crosses −180°; none if it never does.");
+    case MetricsModel::Bandwidth: return MetricsModel::tr("Bandwidth: the first frequency where |T_DF| = |L_DF/(1 + L_DF)| falls below −3 dB. Paper: Figs. 12b, 13b.");
+    case MetricsModel::PeakSensitivity: return MetricsModel::tr("Peak |S| = max_ω |1/(1 + L_DF(jω))| in dB, the robustness measure of the DF loop. Paper: Fig. 12.");
+    case MetricsModel::LowFrequencyGain: return MetricsModel::tr("|C_DF(j2πf)| at the low probe (5 Hz by default): the tracking index. Paper: Figs. 7a, 7b.");
+    case MetricsModel::HighFrequencyGain: return MetricsModel::tr("|C_DF(j2πf)| at the high probe (1.5 kHz by default): the noise amplification, the precision index. Paper: Figs. 7a, 7b.");
+    case MetricsModel::TrackingRms: return MetricsModel::tr("e_RMS = √(mean (r − y)²) on the triangular reference, from the end of the first move to the end of the last (sampled loop at f_s). Paper: Fig. 9, Table 1.");
+    case MetricsModel::TrackingMax: return MetricsModel::tr("max |r − y| on the triangular reference over the same window. Paper: Fig. 9, Table 1.");
+    case MetricsModel::NoiseRms: return MetricsModel::tr("√(mean (r − y)²) with r = 0 and uniform sensor noise, over the last window. Paper: Fig. 10, Table 1.");
+    case MetricsModel::NoiseMax: return MetricsModel::tr("max |r − y| with r = 0 and uniform sensor noise, over the last window: the precision. Paper: Fig. 10, Table 1 (max. steady-state error).");
+    case MetricsModel::ResetsPerPeriod: return MetricsModel::tr("Most resets counted in one period of the identification sweep's sensor sine. The describing function and the HOSIDFs assume two: where the count is higher, neither describes the loop. DESIGN §3.11.");
+    case MetricsModel::BaseLinear: return MetricsModel::tr("Whether the base linear closed loop (γ = 1, A_ρ = I) is Hurwitz: all poles of 1 + C_bl P in the left half plane. Paper: stability section; DESIGN §3.7.");
+    case MetricsModel::HBeta: return MetricsModel::tr("H_β condition (Beker et al. 2004): H_β(s) = [βC₀ + C₁](sI − A_cl)⁻¹B₀ strictly positive real for some β, with A_cl Hurwitz. Paper: stability section (its “C₀” is A_cl); the tooltip of a value gives the reason.");
     default: return {};
   }
 }
@@ -64,6 +69,28 @@ QString poleList(const std::vector<std::complex<double>>& poles) {
 }  // namespace
 
 MetricsModel::MetricsModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+MetricsModel::Cell MetricsModel::resetCountCell(std::span<const double> hz, std::span<const int> counts) {
+  Cell cell{std::nullopt, QStringLiteral("—"), QString()};
+  const auto most = std::max_element(counts.begin(), counts.end());
+  if (most == counts.end() || *most < 0) return cell;
+  cell.value = *most;
+  cell.text = QString::number(*most);
+  QStringList bands;
+  for (const DfUnreliableBand& b : dfUnreliableBands(hz, counts))
+    bands << tr("%1–%2 Hz (up to %3)").arg(b.lowHz, 0, 'f', 0).arg(b.highHz, 0, 'f', 0).arg(b.maxResetsPerPeriod);
+  cell.tooltip = bands.isEmpty() ? tr("Two resets per period over the sweep so far: the DF's assumption holds.")
+                                 : tr("More than two resets per period over %1: the DF does not hold there.")
+                                       .arg(bands.join(QStringLiteral(", ")));
+  return cell;
+}
+
+void MetricsModel::setResetCounts(const std::string& controller, std::span<const double> hz, std::span<const int> counts) {
+  const auto it = current_.find(controller);
+  if (it == current_.end()) return;
+  it->second[ResetsPerPeriod] = resetCountCell(hz, counts);
+  Q_EMIT dataChanged(index(ResetsPerPeriod, 1), index(ResetsPerPeriod, columnCount() - 1), {Qt::DisplayRole, Qt::ToolTipRole});
+}
 
 MetricsModel::Column MetricsModel::columnOf(const ControllerResult& c) {
   Column col(RowCount);
@@ -104,6 +131,11 @@ MetricsModel::Column MetricsModel::columnOf(const ControllerResult& c) {
       col[r].text = tr("diverged");
       col[r].tooltip = QString::fromStdString(*c.timeDomainError);
     }
+  }
+  if (c.identification && c.controller.resetElement) {
+    std::vector<double> hz;
+    for (double w : c.identification->omega) hz.push_back(radPerSecToHz(w));
+    col[ResetsPerPeriod] = resetCountCell(hz, c.identification->resetsPerPeriod);
   }
   const StabilityReport& s = c.stability;
   col[BaseLinear].value = s.baseLinearStable ? 1.0 : 0.0;

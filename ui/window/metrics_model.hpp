@@ -10,6 +10,7 @@
 #include <QString>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,7 @@ class MetricsModel : public QAbstractTableModel {
 public:
   enum Row {
     Kp, Gamma, Crossover, PhaseMargin, GainMargin, Bandwidth, PeakSensitivity, LowFrequencyGain,
-    HighFrequencyGain, TrackingRms, TrackingMax, NoiseRms, NoiseMax, BaseLinear, HBeta, RowCount
+    HighFrequencyGain, TrackingRms, TrackingMax, NoiseRms, NoiseMax, ResetsPerPeriod, BaseLinear, HBeta, RowCount
   };
 
   explicit MetricsModel(QObject* parent = nullptr);
@@ -33,6 +34,9 @@ public:
   /// Nothing to show (the design cannot be computed): values become "—".
   void clear();
   void setShown(const std::vector<std::string>& names);
+  /// The identification so far of a reset controller (hz and the most resets in one period at
+  /// each): sets its "Resets/period (max)" cell, with the bands above two in the tooltip.
+  void setResetCounts(const std::string& controller, std::span<const double> hz, std::span<const int> counts);
 
   /// The numeric value of a metric of a controller, if it has one.
   std::optional<double> value(Row row, const std::string& controller) const;
@@ -51,6 +55,7 @@ private:
     QString tooltip;
   };
   using Column = std::vector<Cell>;  // one cell per row
+  static Cell resetCountCell(std::span<const double> hz, std::span<const int> counts);
 
   static Column columnOf(const ControllerResult& c);
   const Cell* cell(Row row, const std::string& controller, bool baseline) const;

@@ -2,6 +2,8 @@
 #include "window/parameter_panel.hpp"
 
 #include <QCheckBox>
+#include <QSignalBlocker>
+#include <algorithm>
 #include <QComboBox>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -380,6 +382,14 @@ std::vector<std::string> ParameterPanel::shownControllers() const {
   for (const std::string& name : names_)
     if (shown_.at(name)->isChecked()) names.push_back(name);
   return names;
+}
+
+void ParameterPanel::setShownControllers(const std::vector<std::string>& names) {
+  for (auto& [name, box] : shown_) {
+    const QSignalBlocker quiet(box);
+    box->setChecked(std::find(names.begin(), names.end(), name) != names.end());
+  }
+  Q_EMIT shownChanged();
 }
 
 void ParameterPanel::selectController(const std::string& name) {

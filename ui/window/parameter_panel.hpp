@@ -55,6 +55,8 @@ public:
 
   /// Controllers whose curves are shown (names); all by default.
   std::vector<std::string> shownControllers() const;
+  /// Shows exactly the named controllers (the others' boxes unticked); one shownChanged.
+  void setShownControllers(const std::vector<std::string>& names);
 
   /// Chooses the controller whose γ, α, phase margin and ratios the panel edits.
   void selectController(const std::string& name);

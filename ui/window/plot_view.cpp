@@ -37,6 +37,7 @@ PlotView::PlotView(FigureKind kind, QWidget* parent)
   QFont bold = title->font();
   bold.setBold(true);
   title->setFont(bold);
+  title->setToolTip(figureHelp(kind));
   layout->addWidget(title);
   layout->addWidget(plot_, 1);
   readout_->setMinimumHeight(readout_->fontMetrics().height());
@@ -70,6 +71,14 @@ PlotView::PlotView(FigureKind kind, QWidget* parent)
   });
   connect(plot_, &QCustomPlot::afterReplot, this, &PlotView::replotted);
   reportError_ = [this](const QString& text) { QMessageBox::critical(this, tr("Export failed"), text); };
+}
+
+void PlotView::setHighlighted(bool highlighted) {
+  if (highlighted == highlighted_) return;
+  highlighted_ = highlighted;
+  setObjectName(highlighted ? QStringLiteral("highlightedPlot") : QString());
+  setStyleSheet(highlighted ? QStringLiteral("QWidget#highlightedPlot { border: 3px solid #e0a000; }") : QString());
+  setAttribute(Qt::WA_StyledBackground, highlighted);
 }
 
 void PlotView::setDraft(bool draft) {

@@ -43,6 +43,10 @@ public:
   /// Back to full quality, with one queued replot (nothing if already there).
   void refine();
 
+  /// Frames the figure (a tour step talks about it) or removes the frame.
+  void setHighlighted(bool highlighted);
+  bool isHighlighted() const { return highlighted_; }
+
   /// Where export errors go (a message box by default).
   void setErrorReporter(std::function<void(const QString&)> reporter) { reportError_ = std::move(reporter); }
   /// Exports to `path` (format from the suffix); reports and returns false on failure.
@@ -77,6 +81,7 @@ private:
   std::vector<QCPRange> defaultRanges_;
   std::vector<QCPRange> userRanges_;
   bool userView_ = false;
+  bool highlighted_ = false;
   bool building_ = false;
   bool draft_ = false;
   std::function<void(const QString&)> reportError_;

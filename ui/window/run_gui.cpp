@@ -6,12 +6,10 @@
 #include <QLocale>
 #include <QMessageBox>
 
+#include "builtin_resources.hpp"
 #include "window/autosave.hpp"
 #include "window/main_window.hpp"
 #include "window/plot_pane.hpp"
-
-// The window icon and the paper design are compiled into the ui library as a Qt resource.
-static void initResources() { Q_INIT_RESOURCE(resetlab); }
 
 namespace resetlab::ui {
 
@@ -20,7 +18,7 @@ int runGui(int& argc, char** argv, const std::string& designPath) {
   QApplication::setOrganizationName(QStringLiteral("ResetLab"));
   QApplication::setApplicationName(QStringLiteral("ResetLab"));
   QApplication::setApplicationVersion(QStringLiteral(RESETLAB_VERSION));
-  initResources();
+  initBuiltinResources();
   QApplication::setWindowIcon(QIcon(QStringLiteral(":/resetlab/icon.svg")));
 
   MainWindow window;

@@ -39,6 +39,9 @@ Eigen::VectorXcd poles(const StateSpace& sys);
 Eigen::VectorXcd sortedEigenvalues(const Eigen::MatrixXd& a);
 /// True if every eigenvalue of A has a negative real part.
 bool isHurwitz(const Eigen::MatrixXd& a);
+/// The matrix exponential e^A (Padé approximation with scaling and squaring, Eigen's
+/// MatrixFunctions), instantiated once here for every caller.
+Eigen::MatrixXd expm(const Eigen::MatrixXd& a);
 
 /// A discrete-time system x⁺ = A x + B u, y = C x + D u with sample time `sampleTime` (s).
 struct DiscreteStateSpace {

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file builtin_resources.hpp
+/// The files compiled into the ui library as a Qt resource (resources/resetlab.qrc): the window
+/// icon, the example designs and the built-in tour.
+#include <QByteArray>
+#include <QString>
+
+namespace resetlab::ui {
+
+/// Registers the resource (once; the window, the report and the tests call it before reading).
+void initBuiltinResources();
+/// The contents of ":/resetlab/<name>". Throws InputError if this build does not have it.
+QByteArray builtinResource(const QString& name);
+
+}  // namespace resetlab::ui
