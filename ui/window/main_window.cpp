@@ -78,10 +78,15 @@ MainWindow::MainWindow(QWidget* parent)
   auto* tourDock = new QDockWidget(tr("Tour of reset control"), this);
   tourDock->setObjectName(QStringLiteral("tourDock"));
   tourDock->setWidget(tour_);
-  tourDock->setMinimumWidth(380);
-  addDockWidget(Qt::RightDockWidgetArea, tourDock);
+  // Beside the parameters, as a tab of their dock: the window keeps its width, and a student
+  // switches to Parameters to move a slider (or lets "Show me" make the edit).
+  addDockWidget(Qt::LeftDockWidgetArea, tourDock);
+  tabifyDockWidget(parameters, tourDock);
   tourDock->hide();
-  connect(tour_, &TourPanel::stepShown, tourDock, [tourDock] { tourDock->show(); });
+  connect(tour_, &TourPanel::stepShown, tourDock, [tourDock] {
+    tourDock->show();
+    tourDock->raise();
+  });
   connect(tour_, &TourPanel::ended, tourDock, &QDockWidget::hide);
   tourDock->installEventFilter(tour_);  // closing the dock ends the tour
 

@@ -281,6 +281,7 @@ void MainWindow::restoreLayout() {
   const QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
   restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  if (QDockWidget* tour = findChild<QDockWidget*>(QStringLiteral("tourDock")); tour && !tour_->isRunning()) tour->hide();
 }
 
 bool MainWindow::maybeSave() {
@@ -293,6 +294,7 @@ bool MainWindow::maybeSave() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  tour_->end();  // the user's design, not a tour step's, is the one to save
   if (!maybeSave()) {
     event->ignore();
     return;
