@@ -11,6 +11,13 @@ target_link_libraries(resetlab_core
   PRIVATE nlohmann_json::nlohmann_json TBB::tbb ${RESETLAB_NLOPT_TARGET} resetlab_warnings)
 target_compile_definitions(resetlab_core PUBLIC RESETLAB_VERSION="${PROJECT_VERSION}")
 set_target_properties(resetlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Eigen and nlohmann-json are header-only and most sources include them: parsed once. Not with
+# GCC 12: with these headers precompiled it reports false -Warray-bounds errors in std::string's
+# inlined copies (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_precompile_headers(resetlab_core PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <complex> <functional> <memory>
+                            <optional> <string> <vector>)
+endif()
 
 # The built-in paper design: resources/paper_design.json compiled into the library.
 set(RESETLAB_PAPER_DESIGN ${PROJECT_SOURCE_DIR}/resources/paper_design.json)

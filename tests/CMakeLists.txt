@@ -14,6 +14,11 @@ target_compile_definitions(core_tests PRIVATE
   RESETLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   RESETLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
   RESETLAB_SANITIZED_BUILD=$<BOOL:${RESETLAB_SANITIZE}>)
+# GoogleTest, Eigen and nlohmann-json parsed once for the 40-odd test files (with clang: see
+# core/CMakeLists.txt for GCC 12).
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_precompile_headers(core_tests PRIVATE <gtest/gtest.h> <Eigen/Dense> <nlohmann/json.hpp>)
+endif()
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 if(RESETLAB_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)

@@ -7,5 +7,6 @@ target_compile_definitions(cli_tests PRIVATE RESETLAB_BINARY="$<TARGET_FILE:rese
   RESETLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   RESETLAB_CLI_HAS_UI=$<BOOL:${RESETLAB_BUILD_UI}>)
 add_dependencies(cli_tests resetlab)
+target_precompile_headers(cli_tests PRIVATE <gtest/gtest.h> <nlohmann/json.hpp>)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 300
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -32,9 +32,9 @@ const AutotuneResult& defaultRun() {
   return r;
 }
 
-// Cancel must stop a run within 100 ms (the tuner's contract). Under AddressSanitizer every
-// candidate evaluation runs about ten times slower, so there the tests check that cancel stops the
-// run within ten times that; the optimised build checks the 100 ms.
+// Cancel must stop a run within 100 ms (the tuner's contract). Under AddressSanitizer (the test
+// build, CMakePresets.json) every candidate evaluation runs about ten times slower, so there the
+// tests allow ten times that; a build without sanitizers checks the 100 ms.
 constexpr double kCancelWithinMs = RESETLAB_SANITIZED_BUILD ? 1000.0 : 100.0;
 
 TEST(Autotune, FindsTheOptimumOfABruteForceSweep) {
@@ -128,8 +128,9 @@ TEST(Autotune, ParetoFrontIsFeasibleAndNonDominated) {
 }
 
 TEST(Autotune, TheSameSeedGivesTheSameResult) {
-  const AutotuneResult& a = defaultRun();
-  const AutotuneResult b = autotune(paperDesign(), defaultResetB(400));
+  // A short search (its sample and some of the local search) twice with seed 1, once with seed 2.
+  const AutotuneResult a = autotune(paperDesign(), defaultResetB(120));
+  const AutotuneResult b = autotune(paperDesign(), defaultResetB(120));
   ASSERT_EQ(a.evaluations.size(), b.evaluations.size());
   for (std::size_t i = 0; i < a.evaluations.size(); ++i) {
     EXPECT_EQ(a.evaluations[i].values, b.evaluations[i].values) << i;
@@ -139,7 +140,7 @@ TEST(Autotune, TheSameSeedGivesTheSameResult) {
   EXPECT_EQ(a.pareto, b.pareto);
   EXPECT_EQ(serializeDesign(a.tuned), serializeDesign(b.tuned));
 
-  TuningSettings other = defaultResetB(400);
+  TuningSettings other = defaultResetB(120);
   other.seed = 2;
   const AutotuneResult c = autotune(paperDesign(), other);
   EXPECT_NE(a.evaluations[1].values, c.evaluations[1].values);

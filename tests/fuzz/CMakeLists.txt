@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# libFuzzer targets, built by the clang sanitizer build (cmake --preset asan). The core is
+# libFuzzer targets, built by the clang sanitizer build of the tests (cmake --preset ci). The core is
 # instrumented for coverage (fuzzer-no-link), which the tests linked against it do not notice;
 # each target links with -fsanitize=fuzzer,address,undefined.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(FATAL_ERROR "RESETLAB_FUZZ needs clang (cmake --preset asan)")
+  message(FATAL_ERROR "RESETLAB_FUZZ needs clang (cmake --preset ci)")
 endif()
 target_compile_options(resetlab_core PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 target_link_options(resetlab_core INTERFACE -fsanitize=address,undefined)

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Builds the libFuzzer targets (part of the clang sanitizer build, `cmake --preset asan`) and runs
+# Builds the libFuzzer targets (part of the test build, `cmake --preset ci`) and runs
 # each for a bounded time on its seed corpus.
 # Usage: tests/fuzz/run-fuzzers.sh [BUILD_DIR] [SECONDS_PER_TARGET]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-build=${1:-build/asan}
+build=${1:-build/ci}
 seconds=${2:-30}
-[ -f "$build/CMakeCache.txt" ] || cmake --preset asan -B "$build" >/dev/null
+[ -f "$build/CMakeCache.txt" ] || cmake --preset ci -B "$build" >/dev/null
 cmake --build "$build" --target fuzz_design_file fuzz_frf_csv -j2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
