@@ -131,7 +131,11 @@ MainWindow::MainWindow(QWidget* parent)
             if (!current_ || current_->generation != generation) return;
             landscape_->setLandscape(l, current_->study->find(landscape_->controller()), error);
           });
-  connect(engine_, &RecomputeEngine::finished, this, [this] { progress_->setVisible(false); });
+  connect(engine_, &RecomputeEngine::finished, this, [this] {
+    progress_->setVisible(false);
+    for (const auto& [name, points] : figures_.identified)
+      if (mostResetsShown_.count(name)) metrics_->setResetCounts(name, points.hz, points.resetsPerPeriod);
+  });
   connect(landscape_, &LandscapePane::controllerChanged, this, [this] {
     landscapeRequestedFor_ = 0;
     requestLandscapeIfVisible();
@@ -246,6 +250,7 @@ void MainWindow::onFastResult(const std::shared_ptr<const LiveResult>& result) {
   shownSerial_ = result->editSerial;
   current_ = result;
   divergedPoints_ = 0;
+  mostResetsShown_.clear();
   std::vector<std::string> shown = panel_->shownControllers();
   if (shown.empty()) shown.push_back(kNoController);
   std::shared_ptr<const CandidateOverlay> candidate = std::move(figures_.candidate);
@@ -303,10 +308,18 @@ void MainWindow::onIdentificationPoint(quint64 generation, const QString& contro
     status_->setText(tr("%n identification point(s) diverged and are not shown", nullptr, divergedPoints_));
     return;
   }
-  IdentifiedPoints& points = figures_.identified[controller.toStdString()];
+  const std::string name = controller.toStdString();
+  IdentifiedPoints& points = figures_.identified[name];
   points.insert(p);
-  if (const ControllerResult* c = current_->study->find(controller.toStdString()); c && c->controller.resetElement)
-    metrics_->setResetCounts(controller.toStdString(), points.hz, points.resetsPerPeriod);
+  // The metrics row follows the sweep when its number changes (a table repaint per point would
+  // slow the plots streaming beside it); the sweep's end writes the bands into its tooltip.
+  if (const ControllerResult* c = current_->study->find(name); c && c->controller.resetElement) {
+    int& shown = mostResetsShown_[name];
+    if (p.resetsPerPeriod > shown) {
+      shown = p.resetsPerPeriod;
+      metrics_->setResetCounts(name, points.hz, points.resetsPerPeriod);
+    }
+  }
   plots_->identifiedPointsAdded();
 }
 

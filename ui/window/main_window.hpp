@@ -9,6 +9,7 @@
 #include <QMainWindow>
 #include <QMessageBox>
 #include <functional>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -160,6 +161,7 @@ private:
   quint64 shownSerial_ = ~quint64{0};
   quint64 landscapeRequestedFor_ = 0;
   int divergedPoints_ = 0;
+  std::map<std::string, int> mostResetsShown_;  // by reset controller: the count its metrics row shows
   bool identificationEnabled_ = true;
   ErrorReporter reportError_;
   SavePrompt savePrompt_;
