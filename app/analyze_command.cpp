@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "resetlab/reset_count.hpp"
 #include "resetlab/analysis_json.hpp"
 #include "resetlab/closed_loop_harmonics.hpp"
 #include "resetlab/errors.hpp"
@@ -67,9 +68,9 @@ void printHuman(const StudyResult& study, std::ostream& out) {
     return formatFixed(toDb(*std::max_element(s.begin(), s.end())), 2);
   });
   row("Max resets per period (sweep)", [](const ControllerResult& c) {
-    if (!c.identification || !c.controller.resetElement) return std::string("—");
-    const std::vector<int>& r = c.identification->resetsPerPeriod;
-    return std::to_string(*std::max_element(r.begin(), r.end()));
+    const std::optional<int> most =
+        c.identification && c.controller.resetElement ? mostResetsPerPeriod(c.identification->resetsPerPeriod) : std::nullopt;
+    return most ? std::to_string(*most) : std::string("—");
   });
   row("Base linear loop", [](const ControllerResult& c) { return std::string(c.stability.baseLinearStable ? "stable" : "unstable"); });
   row("H_β", [](const ControllerResult& c) { return std::string(toString(c.stability.hBeta)); });

@@ -88,8 +88,7 @@ int writeTourFromCommandLine(const std::string& tourFile, const std::string& out
   const auto start = std::chrono::steady_clock::now();
   const HeadlessApplication app(program);
 
-  const Tour tour = tourFile.empty() ? parseTour(ui::builtinResource(QStringLiteral("tour.json")).toStdString(), "built-in tour")
-                                     : loadTour(tourFile);
+  const Tour tour = tourFile.empty() ? ui::builtinTour() : loadTour(tourFile);
   const ui::ReportResult result = ui::writeTourHandout(tour, output);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const std::string& w : result.warnings) std::cerr << "resetlab: warning: " << w << "\n";

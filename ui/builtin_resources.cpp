@@ -23,4 +23,6 @@ QByteArray builtinResource(const QString& name) {
   return file.readAll();
 }
 
+Tour builtinTour() { return parseTour(builtinResource(QStringLiteral("tour.json")).toStdString(), "built-in tour"); }
+
 }  // namespace resetlab::ui

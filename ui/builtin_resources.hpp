@@ -6,11 +6,15 @@
 #include <QByteArray>
 #include <QString>
 
+#include "resetlab/tour.hpp"
+
 namespace resetlab::ui {
 
 /// Registers the resource (once; the window, the report and the tests call it before reading).
 void initBuiltinResources();
 /// The contents of ":/resetlab/<name>". Throws InputError if this build does not have it.
 QByteArray builtinResource(const QString& name);
+/// The built-in tour (resources/tour/tour.json), parsed. Throws InputError.
+Tour builtinTour();
 
 }  // namespace resetlab::ui

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "resetlab/reset_count.hpp"
 #include "resetlab/analysis_json.hpp"
 
 #include <algorithm>
@@ -56,9 +57,7 @@ json harmonicsJson(const ControllerResult& c) {
   json bands = nullptr;
   json bandResets = nullptr;
   if (c.identification) {
-    const std::vector<int>& r = c.identification->resetsPerPeriod;
-    const auto it = std::max_element(r.begin(), r.end());
-    if (it != r.end() && *it >= 0) counted = *it;
+    if (const std::optional<int> most = mostResetsPerPeriod(c.identification->resetsPerPeriod)) counted = *most;
     bands = json::array();
     bandResets = json::array();
     for (const DfUnreliableBand& b : dfUnreliableBands(*c.identification)) {

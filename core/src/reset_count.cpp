@@ -89,6 +89,12 @@ PeriodPeaks peakPerPeriod(std::span<const double> signal, double samplesPerPerio
   return out;
 }
 
+std::optional<int> mostResetsPerPeriod(std::span<const int> maxResetsPerPeriod) {
+  const auto most = std::max_element(maxResetsPerPeriod.begin(), maxResetsPerPeriod.end());
+  if (most == maxResetsPerPeriod.end() || *most < 0) return std::nullopt;
+  return *most;
+}
+
 std::vector<DfUnreliableBand> dfUnreliableBands(std::span<const double> hz, std::span<const int> maxResetsPerPeriod) {
   if (hz.size() != maxResetsPerPeriod.size())
     throw InputError("dfUnreliableBands: " + std::to_string(hz.size()) + " frequencies but " +

@@ -124,7 +124,7 @@ Design applyTry(ObjectReader& r, const Design& d, std::string& description) {
       description += (description.empty() ? "" : ", ") + it.key() + " = " + it.value().dump();
     }
   }
-  description = (d.find(name)->label.empty() ? name : d.find(name)->label) + ": " + description;
+  description = d.find(name)->labelOrName() + ": " + description;
   return parseDesign(design.dump(), r.source() + ": " + r.key("set"));
 }
 
@@ -134,8 +134,7 @@ TourQuestion readQuestion(ObjectReader& r, const Design& d) {
   if (r.has("task")) {
     ObjectReader t = r.child("task");
     q.task = readCondition(t, d);
-    if (q.task->kind == TourCondition::Kind::Increased || q.task->kind == TourCondition::Kind::Decreased ||
-        q.task->kind == TourCondition::Kind::Unchanged)
+    if (q.task->isChange())
       r.error(r.key("task"), "a condition on a measure (above, below, less_than, greater_than)", "a change");
     q.taskHint = r.requiredString("task_hint");
   } else if (r.has("task_hint")) {
@@ -161,9 +160,7 @@ TourQuestion readQuestion(ObjectReader& r, const Design& d) {
     if (!c.has("when")) c.error(c.key("when"), "the condition under which this choice is right", "nothing");
     ObjectReader w = c.child("when");
     choice.when = readCondition(w, d);
-    const bool change = choice.when.kind == TourCondition::Kind::Increased || choice.when.kind == TourCondition::Kind::Decreased ||
-                        choice.when.kind == TourCondition::Kind::Unchanged;
-    if (change && !q.watch) c.error(c.key("when"), "a condition on a measure, or a question with a watch", "a change");
+    if (choice.when.isChange() && !q.watch) c.error(c.key("when"), "a condition on a measure, or a question with a watch", "a change");
     c.finish();
     q.choices.push_back(std::move(choice));
   }

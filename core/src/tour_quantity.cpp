@@ -8,6 +8,7 @@
 #include "resetlab/controller.hpp"
 #include "resetlab/errors.hpp"
 #include "resetlab/format.hpp"
+#include "resetlab/reset_count.hpp"
 #include "resetlab/reset_element.hpp"
 #include "resetlab/tour.hpp"
 #include "resetlab/units.hpp"
@@ -54,11 +55,11 @@ const QuantityInfo& infoOf(TourQuantity q) {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double orNaN(const std::optional<double>& v, double scale = 1.0) { return v ? *v * scale : kNaN; }
+double orNaN(const std::optional<double>& v) { return v ? *v : kNaN; }
 
 std::string labelOf(const StudyResult& study, const std::string& name) {
   const ControllerResult* c = study.find(name);
-  return c && !c->spec.label.empty() ? c->spec.label : name;
+  return c ? c->spec.labelOrName() : name;
 }
 
 std::string valueText(TourQuantity q, double v) {
@@ -66,14 +67,9 @@ std::string valueText(TourQuantity q, double v) {
   return formatFixed(v, infoOf(q).decimals) + infoOf(q).unit;
 }
 
-bool isChange(TourCondition::Kind k) {
-  return k == TourCondition::Kind::Increased || k == TourCondition::Kind::Decreased || k == TourCondition::Kind::Unchanged;
-}
-
 }  // namespace
 
 const char* toString(TourQuantity q) { return infoOf(q).key; }
-const char* unitOf(TourQuantity q) { return infoOf(q).unit; }
 bool needsFrequency(TourQuantity q) { return infoOf(q).frequency; }
 
 TourQuantity parseTourQuantity(const std::string& key) {
@@ -110,9 +106,8 @@ double measureValue(const TourMeasure& m, const StudyResult& study) {
     case TourQuantity::NoiseRmsNm: return c->noise ? c->noise->rms * 1e9 : kNaN;
     case TourQuantity::NoiseMaxNm: return c->noise ? c->noise->max * 1e9 : kNaN;
     case TourQuantity::ResetsPerPeriodMax: {
-      if (!c->identification || c->identification->resetsPerPeriod.empty()) return kNaN;
-      const int most = *std::max_element(c->identification->resetsPerPeriod.begin(), c->identification->resetsPerPeriod.end());
-      return most >= 0 ? most : kNaN;
+      const std::optional<int> most = c->identification ? mostResetsPerPeriod(c->identification->resetsPerPeriod) : std::nullopt;
+      return most ? *most : kNaN;
     }
     case TourQuantity::BaseLinearStable: return c->stability.baseLinearStable ? 1.0 : 0.0;
   }
@@ -126,7 +121,7 @@ std::string describeMeasure(const TourMeasure& m, const StudyResult& study) {
 }
 
 bool holds(const TourCondition& c, const StudyResult& live, const StudyResult* start, const TourQuestion* question) {
-  if (isChange(c.kind)) {
+  if (c.isChange()) {
     if (!start || !question || !question->watch) return false;
     const double before = measureValue(*question->watch, *start), now = measureValue(*question->watch, live);
     if (!std::isfinite(before) || !std::isfinite(now)) return false;
@@ -174,7 +169,7 @@ TourAnswer checkAnswer(const TourQuestion& q, std::size_t chosen, const StudyRes
   }
   std::vector<TourMeasure> compared;
   for (const TourChoice& c : q.choices) {
-    if (isChange(c.when.kind)) continue;
+    if (c.when.isChange()) continue;
     const auto add = [&compared](const TourMeasure& m) {
       if (std::find(compared.begin(), compared.end(), m) == compared.end()) compared.push_back(m);
     };

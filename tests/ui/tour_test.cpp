@@ -69,7 +69,7 @@ void TourTest::stepsThroughTheWholeTourAndRestoresTheUsersDesign() {
   TourPanel& tour = *w.tourPanel();
   QVERIFY(tour.isRunning());
   QVERIFY(w.identificationEnabled());  // the S plot's reset counts need the sweep
-  const Tour expected = parseTour(builtinResource(QStringLiteral("tour.json")).toStdString());
+  const Tour expected = builtinTour();
   QCOMPARE(tour.stepCount(), expected.steps.size());
   for (std::size_t i = 0; i < expected.steps.size(); ++i) {
     const TourStep& step = expected.steps[i];
@@ -164,7 +164,7 @@ void TourTest::aBrokenTourFileIsRefused() {
 }
 
 void TourTest::theHandoutHasOneSectionPerStepDrawnFromTheModel() {
-  const Tour tour = parseTour(builtinResource(QStringLiteral("tour.json")).toStdString());
+  const Tour tour = builtinTour();
   const TourStudies studies = computeTourStudies(tour);
   const std::vector<ReportBlock> blocks = tourHandoutBlocks(tour, studies);
   std::size_t sections = 0, figures = 0, expectedFigures = 0;

@@ -83,9 +83,9 @@ int drawHighlights(QCustomPlot& plot, const std::vector<TourHighlight>& highligh
   return drawn;
 }
 
-QString controllerLabel(const ControllerResult& c) {
-  return QString::fromStdString(c.spec.label.empty() ? c.spec.name : c.spec.label);
-}
+QString controllerLabel(const ControllerSpec& c) { return QString::fromStdString(c.labelOrName()); }
+
+QString controllerLabel(const ControllerResult& c) { return controllerLabel(c.spec); }
 
 std::vector<ShownController> shownControllers(const FigureData& data) {
   std::vector<ShownController> out;

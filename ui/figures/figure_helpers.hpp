@@ -25,7 +25,8 @@ struct ShownController {
 
 /// The study's controllers that data.isShown() accepts, in design order (failed ones included).
 std::vector<ShownController> shownControllers(const FigureData& data);
-/// The label of a controller for legends and captions.
+/// The label of a controller for legends, captions and the window's controls (labelOrName).
+QString controllerLabel(const ControllerSpec& c);
 QString controllerLabel(const ControllerResult& c);
 
 /// Magnitude (dB) and continuous phase (degrees) of a response on a grid in Hz.

@@ -9,6 +9,7 @@
 #include <exception>
 
 #include "figures/display_format.hpp"
+#include "figures/figure_helpers.hpp"
 #include "figures/pareto_figure.hpp"
 #include "figures/tuning_text.hpp"
 #include "report/report_html.hpp"
@@ -178,7 +179,7 @@ void tuning(std::vector<ReportBlock>& out, const ReportData& data, int& figureNu
   }
   const AutotuneResult& r = *t.result;
   const ControllerSpec& start = r.problem.start;
-  const QString name = QString::fromStdString(start.label.empty() ? start.name : start.label);
+  const QString name = controllerLabel(start);
   const QString label = esc(name);
   out.push_back(html::heading(QStringLiteral("Automatic tuning of %1").arg(name), 1));
   out.push_back(html::paragraph(settingsText(r) + variablesTable(r)));

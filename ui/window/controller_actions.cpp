@@ -6,6 +6,7 @@
 #include <QMenuBar>
 #include <exception>
 
+#include "figures/figure_helpers.hpp"
 #include "window/add_controller_dialog.hpp"
 #include "window/controller_edit.hpp"
 #include "window/document.hpp"
@@ -15,7 +16,6 @@ namespace resetlab::ui {
 
 namespace {
 
-QString labelOf(const ControllerSpec& c) { return QString::fromStdString(c.label.empty() ? c.name : c.label); }
 
 }  // namespace
 
@@ -53,7 +53,7 @@ bool ControllerActions::addController(const ControllerSpec& spec) {
     if (reportError_) reportError_(tr("Cannot add the controller"), QString::fromStdString(e.what()));
     return false;
   }
-  document_->replace(after, tr("Add %1").arg(labelOf(spec)));
+  document_->replace(after, tr("Add %1").arg(controllerLabel(spec)));
   panel_->selectController(spec.name);
   return true;
 }
@@ -61,7 +61,7 @@ bool ControllerActions::addController(const ControllerSpec& spec) {
 bool ControllerActions::removeController(const std::string& name) {
   Design after;
   const ControllerSpec* c = document_->design().find(name);
-  const QString label = c ? labelOf(*c) : QString::fromStdString(name);
+  const QString label = c ? controllerLabel(*c) : QString::fromStdString(name);
   try {
     after = withoutController(document_->design(), name);
   } catch (const std::exception& e) {

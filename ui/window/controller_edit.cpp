@@ -18,7 +18,6 @@ bool isIdentifier(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-'; });
 }
 
-std::string labelOf(const ControllerSpec& c) { return c.label.empty() ? c.name : c.label; }
 
 }  // namespace
 
@@ -76,8 +75,8 @@ Design withoutController(const Design& design, const std::string& name) {
   for (const ControllerSpec& other : design.controllers)
     if (other.name != name && other.kind == ControllerKind::ResetPid &&
         other.gainRule == GainRule::MatchHighFrequencyGain && other.reference == name)
-      throw InputError("the Kp of " + labelOf(other) + " matches the high-frequency gain of " + labelOf(*c) +
-                       "; set its Kp rule to |L(jω_c)| = 1 before removing " + labelOf(*c));
+      throw InputError("the Kp of " + other.labelOrName() + " matches the high-frequency gain of " + c->labelOrName() +
+                       "; set its Kp rule to |L(jω_c)| = 1 before removing " + c->labelOrName());
   Design out = design;
   out.controllers.erase(std::remove_if(out.controllers.begin(), out.controllers.end(),
                                        [&](const ControllerSpec& s) { return s.name == name; }),

@@ -186,7 +186,7 @@ std::string editDescription(const Design& design, const ParameterKey& key) {
   std::string text = std::string("Set ") + parameterName(key.parameter);
   if (!isDesignParameter(key.parameter)) {
     const ControllerSpec* c = design.find(key.controller);
-    text += " of " + (c ? (c->label.empty() ? c->name : c->label) : key.controller);
+    text += " of " + (c ? c->labelOrName() : key.controller);
   }
   return text;
 }

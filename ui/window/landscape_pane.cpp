@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 
+#include "figures/figure_helpers.hpp"
 #include "landscape/landscape_widget.hpp"
 
 namespace resetlab::ui {
@@ -58,7 +59,7 @@ LandscapePane::LandscapePane(QWidget* parent)
 void LandscapePane::setDesign(const Design& design) {
   QStringList names;
   for (const ControllerSpec& c : design.controllers)
-    if (c.kind == ControllerKind::ResetPid) names << QString::fromStdString(c.label.empty() ? c.name : c.label);
+    if (c.kind == ControllerKind::ResetPid) names << controllerLabel(c);
   if (names == listed_ && !names.isEmpty()) return;  // nothing to relist (every edit calls this)
   listed_ = names;
   const QString previous = controllerCombo_->currentData().toString();
@@ -66,7 +67,7 @@ void LandscapePane::setDesign(const Design& design) {
   controllerCombo_->clear();
   for (const ControllerSpec& c : design.controllers)
     if (c.kind == ControllerKind::ResetPid)
-      controllerCombo_->addItem(QString::fromStdString(c.label.empty() ? c.name : c.label), QString::fromStdString(c.name));
+      controllerCombo_->addItem(controllerLabel(c), QString::fromStdString(c.name));
   const int keep = controllerCombo_->findData(previous);
   controllerCombo_->setCurrentIndex(keep >= 0 ? keep : 0);
   updating_ = false;

@@ -106,13 +106,7 @@ void MainWindow::buildMenus() {
 
 bool MainWindow::startTour(const QString& path) {
   try {
-    Tour tour;
-    if (path.isEmpty()) {
-      tour = parseTour(builtinResource(QStringLiteral("tour.json")).toStdString(), "built-in tour");
-    } else {
-      tour = loadTour(path.toStdString());
-    }
-    tour_->start(std::move(tour));
+    tour_->start(path.isEmpty() ? builtinTour() : loadTour(path.toStdString()));
   } catch (const std::exception& e) {
     reportError(tr("Cannot start the tour"), tr("The tour was not started; the design is unchanged.\n\n%1").arg(QString::fromStdString(e.what())));
     return false;

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "resetlab/identification.hpp"
 #include "resetlab/reset_count.hpp"
 #include "resetlab/units.hpp"
 
@@ -72,8 +71,8 @@ MetricsModel::MetricsModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 MetricsModel::Cell MetricsModel::resetCountCell(std::span<const double> hz, std::span<const int> counts) {
   Cell cell{std::nullopt, QStringLiteral("—"), QString()};
-  const auto most = std::max_element(counts.begin(), counts.end());
-  if (most == counts.end() || *most < 0) return cell;
+  const std::optional<int> most = mostResetsPerPeriod(counts);
+  if (!most) return cell;
   cell.value = *most;
   cell.text = QString::number(*most);
   QStringList bands;
@@ -132,11 +131,6 @@ MetricsModel::Column MetricsModel::columnOf(const ControllerResult& c) {
       col[r].tooltip = QString::fromStdString(*c.timeDomainError);
     }
   }
-  if (c.identification && c.controller.resetElement) {
-    std::vector<double> hz;
-    for (double w : c.identification->omega) hz.push_back(radPerSecToHz(w));
-    col[ResetsPerPeriod] = resetCountCell(hz, c.identification->resetsPerPeriod);
-  }
   const StabilityReport& s = c.stability;
   col[BaseLinear].value = s.baseLinearStable ? 1.0 : 0.0;
   col[BaseLinear].text = s.baseLinearStable ? tr("stable") : tr("unstable");
@@ -156,7 +150,7 @@ void MetricsModel::setStudy(const StudyResult& study, bool newStep) {
   std::map<std::string, Column> current;
   for (const ControllerResult& c : study.controllers) {
     order.push_back(c.spec.name);
-    labels[c.spec.name] = QString::fromStdString(c.spec.label.empty() ? c.spec.name : c.spec.label);
+    labels[c.spec.name] = QString::fromStdString(c.spec.labelOrName());
     current[c.spec.name] = columnOf(c);
   }
   if (order == order_ && labels == labels_ && !current_.empty()) {

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "figures/figure_helpers.hpp"
 #include "figures/display_format.hpp"
 #include "figures/tuning_text.hpp"
 #include "window/document.hpp"
@@ -36,7 +37,7 @@ QString metricsText(const CandidateMetrics& m) {
 
 QString controllerName(const Design& design, const std::string& name) {
   const ControllerSpec* spec = design.find(name);
-  return QString::fromStdString(spec && !spec->label.empty() ? spec->label : name);
+  return spec ? controllerLabel(*spec) : QString::fromStdString(name);
 }
 
 }  // namespace

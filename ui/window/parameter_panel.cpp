@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <limits>
 
+#include "figures/figure_helpers.hpp"
 #include "figures/figures.hpp"
 #include "resetlab/format.hpp"
 #include "resetlab/stage_description.hpp"
@@ -25,7 +26,6 @@ namespace resetlab::ui {
 
 namespace {
 
-QString labelOf(const ControllerSpec& c) { return QString::fromStdString(c.label.empty() ? c.name : c.label); }
 
 }  // namespace
 
@@ -218,10 +218,10 @@ void ParameterPanel::rebuildControllerRows(const Design& design) {
   controllerCombo_->clear();
   for (const ControllerSpec& c : design.controllers) {
     names_.push_back(c.name);
-    controllerCombo_->addItem(labelOf(c), QString::fromStdString(c.name));
-    auto* control = new SliderSpin(labelOf(c), 10.0, 2000.0, SliderSpin::Scale::Log, 1, tr(" Hz"), this);
+    controllerCombo_->addItem(controllerLabel(c), QString::fromStdString(c.name));
+    auto* control = new SliderSpin(controllerLabel(c), 10.0, 2000.0, SliderSpin::Scale::Log, 1, tr(" Hz"), this);
     control->setHelp(tr("Crossover frequency f_c of %1: Kp makes |L_DF(j2πf_c)| = 1. The paper uses 150 Hz for "
-                        "the PID and Controller A, 200 Hz for Controller B; at most f_s/10.").arg(labelOf(c)));
+                        "the PID and Controller A, 200 Hz for Controller B; at most f_s/10.").arg(controllerLabel(c)));
     crossoverLayout_->addWidget(control);
     const std::string name = c.name;
     connect(control, &SliderSpin::edited, this, [this, name](double v) {
@@ -229,9 +229,9 @@ void ParameterPanel::rebuildControllerRows(const Design& design) {
     });
     connect(control, &SliderSpin::editFinished, this, &ParameterPanel::editFinished);
     crossovers_[name] = control;
-    auto* box = new QCheckBox(labelOf(c), this);
+    auto* box = new QCheckBox(controllerLabel(c), this);
     box->setChecked(true);
-    box->setToolTip(tr("Show %1's curves and metrics (the design is unchanged).").arg(labelOf(c)));
+    box->setToolTip(tr("Show %1's curves and metrics (the design is unchanged).").arg(controllerLabel(c)));
     connect(box, &QCheckBox::toggled, this, &ParameterPanel::shownChanged);
     shownLayout_->addWidget(box);
     shown_[name] = box;
@@ -253,7 +253,7 @@ void ParameterPanel::setDesign(const Design& design) {
   for (const ControllerSpec& c : design.controllers) {
     crossovers_[c.name]->setValue(c.crossoverHz);
     const int i = controllerCombo_->findData(QString::fromStdString(c.name));
-    if (i >= 0) controllerCombo_->setItemText(i, labelOf(c));
+    if (i >= 0) controllerCombo_->setItemText(i, controllerLabel(c));
   }
   const PlantSpec& stage = design.plant;
   const bool measured = stage.kind == PlantKind::MeasuredFrf;

@@ -15,6 +15,7 @@
 #include <climits>
 #include <cstdint>
 
+#include "figures/figure_helpers.hpp"
 #include "resetlab/tuning_problem.hpp"
 
 namespace resetlab::ui {
@@ -180,7 +181,7 @@ void TuningSettingsForm::setDesign(const Design& design) {
   filling_ = true;
   controller_->clear();
   for (const ControllerSpec& c : design.controllers)
-    controller_->addItem(QString::fromStdString(c.label.empty() ? c.name : c.label), QString::fromStdString(c.name));
+    controller_->addItem(controllerLabel(c), QString::fromStdString(c.name));
   filling_ = false;
   if (design.tuning && design.find(design.tuning->controller)) {
     setSettings(*design.tuning);

@@ -72,6 +72,8 @@ struct ControllerSpec {
   std::optional<ResetStructureSpec> structure;  ///< reset: the blocks of the chain
   std::optional<double> kp;          ///< reset: a fixed gain on C_pos; empty: "auto" (crossover)
 
+  /// The label, or the name when it has none: how every front end names the controller.
+  const std::string& labelOrName() const { return label.empty() ? name : label; }
   bool operator==(const ControllerSpec&) const = default;
 };
 

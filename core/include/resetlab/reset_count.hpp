@@ -10,6 +10,7 @@
 /// b_p = ⌈offset + p·f_s/f⌉. Only whole periods count: a partial period at the end is ignored.
 /// Frequencies at this edge are in Hz, as the sweep reports them.
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -59,5 +60,9 @@ struct DfUnreliableBand {
 /// Throws InputError if the lengths differ, a frequency is not finite and > 0, the frequencies do
 /// not increase strictly, or a count is negative.
 std::vector<DfUnreliableBand> dfUnreliableBands(std::span<const double> hz, std::span<const int> maxResetsPerPeriod);
+
+/// The largest of a sweep's reset counts (one per frequency, negative where none was measured);
+/// none if no frequency was measured.
+std::optional<int> mostResetsPerPeriod(std::span<const int> maxResetsPerPeriod);
 
 }  // namespace resetlab

@@ -40,10 +40,9 @@ enum class TourQuantity {
   BaseLinearStable,     ///< 1 if the base linear loop (γ = 1) is Hurwitz, else 0
 };
 
-/// The key of a quantity in the tour file ("phase_margin_deg"), its unit ("°", "" for none), and
-/// whether it needs a frequency (`at_hz`).
+/// The key of a quantity in the tour file ("phase_margin_deg"), and whether it needs a frequency
+/// (`at_hz`).
 const char* toString(TourQuantity q);
-const char* unitOf(TourQuantity q);
 bool needsFrequency(TourQuantity q);
 /// Throws InputError naming the known keys.
 TourQuantity parseTourQuantity(const std::string& key);
@@ -73,6 +72,8 @@ struct TourCondition {
   double value = 0.0;   ///< Above, Below
   std::string other;    ///< Less, Greater
 
+  /// Increased, Decreased or Unchanged: a claim about the question's watched measure.
+  bool isChange() const { return kind == Kind::Increased || kind == Kind::Decreased || kind == Kind::Unchanged; }
   bool operator==(const TourCondition&) const = default;
 };
 
