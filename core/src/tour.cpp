@@ -302,7 +302,12 @@ StudyRequest tourQuestionRequest(const TourQuestion& q) {
 
 StudyRequest tourStudyRequest(const TourStep& step) {
   StudyRequest r = step.question ? tourQuestionRequest(*step.question) : StudyRequest{};
-  r.only.clear();  // the figures draw every controller shown
+  // The controllers shown (all when none is named), and those the question reads.
+  const std::vector<std::string> asked = std::move(r.only);
+  r.only = step.shown;
+  if (!r.only.empty())
+    for (const std::string& name : asked)
+      if (std::find(r.only.begin(), r.only.end(), name) == r.only.end()) r.only.push_back(name);
   r.responses = true;
   const auto shows = [&step](std::initializer_list<const char*> stems) {
     return std::any_of(stems.begin(), stems.end(), [&step](const char* stem) {
@@ -312,7 +317,6 @@ StudyRequest tourStudyRequest(const TourStep& step) {
   r.timeDomain = r.timeDomain || shows({"tracking", "noise"});
   r.identification = r.identification || shows({"sensitivity"});
   r.harmonics = shows({"sensitivity"});
-  if (!step.shown.empty()) r.only = step.shown;
   return r;
 }
 

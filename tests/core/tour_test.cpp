@@ -194,10 +194,25 @@ TEST(Tour, TheStudyRequestAsksForWhatTheQuestionReads) {
     }
     const StudyRequest f = tourStudyRequest(s);
     EXPECT_TRUE(f.responses);
+    // The step's study holds every controller its question reads, shown or not.
+    if (!f.only.empty())
+      for (const std::string& name : r.only) EXPECT_NE(std::find(f.only.begin(), f.only.end(), name), f.only.end()) << s.id;
     if (std::find(s.figures.begin(), s.figures.end(), "sensitivity") != s.figures.end()) {
       EXPECT_TRUE(f.identification);
     }
   }
+}
+
+TEST(Tour, AStepStudyHoldsTheControllersItsQuestionReadsThoughItShowsFewer) {
+  // Shows only Reset PID A, asks about A against the PID: the handout's answer needs the PID's runs.
+  const Tour t = parseTour(tourWith(R"("figures": ["tracking"], "show": ["reset_a"], "question": {"prompt": "?", "choices": [
+      {"text": "a", "when": {"quantity": "tracking_rms_nm", "controller": "reset_a", "less_than": "pid"}},
+      {"text": "b", "when": {"quantity": "tracking_rms_nm", "controller": "reset_a", "greater_than": "pid"}}]})"));
+  const StudyRequest r = tourStudyRequest(t.steps.front());
+  EXPECT_EQ(r.only, (std::vector<std::string>{"reset_a", "pid"}));
+  EXPECT_TRUE(r.timeDomain);
+  const auto study = runStudy(t.steps.front().design, r);
+  EXPECT_TRUE(study->find("pid")->tracking.has_value());
 }
 
 }  // namespace
