@@ -21,17 +21,17 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using detail::Outputs;
 
-std::unique_ptr<ClosedLoopSimulator::Impl> build(const Controller& controller, const MassSpringDamper& plant,
+std::unique_ptr<detail::LoopKernel> build(const Controller& controller, const MassSpringDamper& plant,
                                                  double samplingHz, const SimulationOptions& options) {
   const double divergenceBound = options.divergenceBound;
   if (std::isnan(divergenceBound) || divergenceBound <= 0.0)
     throw InputError("simulation divergence bound must be > 0, got " + formatNumber(divergenceBound));
   const detail::DiscreteLoop loop = detail::discretise(controller, plant, options.plantDelay, samplingHz);
-  std::unique_ptr<ClosedLoopSimulator::Impl> impl = detail::makeSeriesKernel(loop);
-  if (!impl) impl = detail::makeChainKernel(loop);
-  impl->samplingHz = samplingHz;
-  impl->bound = divergenceBound;
-  return impl;
+  std::unique_ptr<detail::LoopKernel> kernel = detail::makeSeriesKernel(loop);
+  if (!kernel) kernel = detail::makeChainKernel(loop);
+  kernel->samplingHz = samplingHz;
+  kernel->bound = divergenceBound;
+  return kernel;
 }
 
 void requireFinite(std::span<const double> v, const char* what) {
@@ -56,12 +56,12 @@ const double* optionalInput(std::span<const double> v, std::size_t count, const 
 
 ClosedLoopSimulator::ClosedLoopSimulator(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
                                          const SimulationOptions& options)
-    : impl_(build(controller, plant, samplingHz, options)) {}
+    : kernel_(build(controller, plant, samplingHz, options)) {}
 
-ClosedLoopSimulator::ClosedLoopSimulator(const ClosedLoopSimulator& other) : impl_(other.impl_->clone()) {}
+ClosedLoopSimulator::ClosedLoopSimulator(const ClosedLoopSimulator& other) : kernel_(other.kernel_->clone()) {}
 
 ClosedLoopSimulator& ClosedLoopSimulator::operator=(const ClosedLoopSimulator& other) {
-  if (this != &other) impl_ = other.impl_->clone();
+  if (this != &other) kernel_ = other.kernel_->clone();
   return *this;
 }
 
@@ -84,19 +84,19 @@ std::size_t ClosedLoopSimulator::advance(std::size_t count, std::span<const doub
   Outputs out;
   out.y = y.empty() ? nullptr : y.data();
   out.reset = resets.empty() ? nullptr : resets.data();
-  return impl_->run(count, r, ff, n, out);
+  return kernel_->run(count, r, ff, n, out);
 }
 
-void ClosedLoopSimulator::restart() { impl_->restart(); }
-double ClosedLoopSimulator::sampleTime() const { return 1.0 / impl_->samplingHz; }
-std::size_t ClosedLoopSimulator::sampleIndex() const { return impl_->k; }
-bool ClosedLoopSimulator::diverged() const { return impl_->diverged; }
-std::optional<double> ClosedLoopSimulator::divergenceTime() const { return impl_->divergenceTime; }
-std::size_t ClosedLoopSimulator::resetCount() const { return impl_->resets; }
+void ClosedLoopSimulator::restart() { kernel_->restart(); }
+double ClosedLoopSimulator::sampleTime() const { return 1.0 / kernel_->samplingHz; }
+std::size_t ClosedLoopSimulator::sampleIndex() const { return kernel_->k; }
+bool ClosedLoopSimulator::diverged() const { return kernel_->diverged; }
+std::optional<double> ClosedLoopSimulator::divergenceTime() const { return kernel_->divergenceTime; }
+std::size_t ClosedLoopSimulator::resetCount() const { return kernel_->resets; }
 
 void simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
                         const SimulationInput& input, const SimulationOptions& options, SimulationResult& result) {
-  const std::unique_ptr<ClosedLoopSimulator::Impl> impl = build(controller, plant, samplingHz, options);
+  const std::unique_ptr<detail::LoopKernel> kernel = build(controller, plant, samplingHz, options);
   const std::size_t count = input.reference.size();
   requireFinite(input.reference, "reference");
   const double* r = count ? input.reference.data() : nullptr;
@@ -119,15 +119,15 @@ void simulateClosedLoop(const Controller& controller, const MassSpringDamper& pl
     out.u = result.u.data();
     out.reset = result.reset.data();
   }
-  const std::size_t done = count ? impl->run(count, r, ff, n, out) : 0;
+  const std::size_t done = count ? kernel->run(count, r, ff, n, out) : 0;
   if (done < count) {
     for (std::vector<double>* v : {&result.t, &result.r, &result.y, &result.e, &result.u})
       if (!v->empty()) v->resize(done);
     if (!result.reset.empty()) result.reset.resize(done);
   }
-  result.diverged = impl->diverged;
-  result.divergenceTime = impl->divergenceTime;
-  result.resetCount = impl->resets;
+  result.diverged = kernel->diverged;
+  result.divergenceTime = kernel->divergenceTime;
+  result.resetCount = kernel->resets;
 }
 
 SimulationResult simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,

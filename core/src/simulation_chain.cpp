@@ -9,6 +9,7 @@
 /// equation with v_k held, and each state advanced with its input of sample k.
 #include <cmath>
 
+#include "resetlab/simulation.hpp"
 #include "simulation_loop.hpp"
 
 namespace resetlab::detail {
@@ -44,7 +45,7 @@ DiscreteBlock postBlock(const DiscreteLoop& d) {
   return b;
 }
 
-class ChainKernel final : public ClosedLoopSimulator::Impl {
+class ChainKernel final : public LoopKernel {
  public:
   explicit ChainKernel(const DiscreteLoop& d)
       : ap_(d.ap),
@@ -67,7 +68,7 @@ class ChainKernel final : public ClosedLoopSimulator::Impl {
         xr_(VectorXd::Zero(d.ar.rows())),
         tr_(xr_) {}
 
-  std::unique_ptr<Impl> clone() const override { return std::make_unique<ChainKernel>(*this); }
+  std::unique_ptr<LoopKernel> clone() const override { return std::make_unique<ChainKernel>(*this); }
 
   void zeroStates() override {
     xp_.setZero();
@@ -112,12 +113,7 @@ class ChainKernel final : public ClosedLoopSimulator::Impl {
         markAt(i);
         break;
       }
-      if (out.t) out.t[i] = static_cast<double>(k + i) / samplingHz;
-      if (out.r) out.r[i] = ri;
-      if (out.y) out.y[i] = y;
-      if (out.e) out.e[i] = ri - y;
-      if (out.u) out.u[i] = u;
-      if (out.reset) out.reset[i] = jump ? 1 : 0;
+      out.write(i, static_cast<double>(k + i) / samplingHz, ri, y, u, jump);
       tp_.noalias() = ap_ * xp_;
       tp_.noalias() += bp_ * u;
       xp_.swap(tp_);
@@ -148,7 +144,7 @@ class ChainKernel final : public ClosedLoopSimulator::Impl {
 
 }  // namespace
 
-std::unique_ptr<ClosedLoopSimulator::Impl> makeChainKernel(const DiscreteLoop& d) {
+std::unique_ptr<LoopKernel> makeChainKernel(const DiscreteLoop& d) {
   return std::make_unique<ChainKernel>(d);
 }
 

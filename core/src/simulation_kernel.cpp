@@ -6,6 +6,7 @@
 /// filter take the dynamic instantiation. Nothing is allocated inside the sample loop.
 #include <cmath>
 
+#include "resetlab/simulation.hpp"
 #include "simulation_loop.hpp"
 
 namespace resetlab::detail {
@@ -55,7 +56,7 @@ bool plantWithin(const Vec<N>& x, Eigen::Index n, double bound) {
 }
 
 template <int NP, int NC, int NR, int NS>
-class Kernel final : public ClosedLoopSimulator::Impl {
+class Kernel final : public LoopKernel {
  public:
   explicit Kernel(const DiscreteLoop& d) {
     ap_ = d.ap;
@@ -88,7 +89,7 @@ class Kernel final : public ClosedLoopSimulator::Impl {
     xs_ = zeros<NS>(NS == 0 ? 0 : d.shaping->order());
   }
 
-  std::unique_ptr<Impl> clone() const override { return std::make_unique<Kernel>(*this); }
+  std::unique_ptr<LoopKernel> clone() const override { return std::make_unique<Kernel>(*this); }
 
   void zeroStates() override {
     xp_.setZero();
@@ -158,12 +159,7 @@ class Kernel final : public ClosedLoopSimulator::Impl {
         markAt(i);
         break;
       }
-      if (out.t) out.t[i] = static_cast<double>(k + i) / samplingHz;
-      if (out.r) out.r[i] = ri;
-      if (out.y) out.y[i] = y;
-      if (out.e) out.e[i] = ri - y;
-      if (out.u) out.u[i] = u;
-      if (out.reset) out.reset[i] = jump ? 1 : 0;
+      out.write(i, static_cast<double>(k + i) / samplingHz, ri, y, u, jump);
       tp.noalias() = ap_ * xp;
       tp.noalias() += bp_ * u;
       xp = tp;
@@ -209,7 +205,7 @@ class Kernel final : public ClosedLoopSimulator::Impl {
 };
 
 template <int NP, int NC>
-std::unique_ptr<ClosedLoopSimulator::Impl> makeWithReset(const DiscreteLoop& d) {
+std::unique_ptr<LoopKernel> makeWithReset(const DiscreteLoop& d) {
   const auto nr = d.ar.rows();
   if (d.shaping) {
     // A shaping filter on a one-state R: fixed sizes up to second order, else the chain kernel.
@@ -225,7 +221,7 @@ std::unique_ptr<ClosedLoopSimulator::Impl> makeWithReset(const DiscreteLoop& d) 
 
 }  // namespace
 
-std::unique_ptr<ClosedLoopSimulator::Impl> makeSeriesKernel(const DiscreteLoop& d) {
+std::unique_ptr<LoopKernel> makeSeriesKernel(const DiscreteLoop& d) {
   if (!d.series) return nullptr;
   if (d.ap.rows() == 2) {
     switch (d.ac.rows()) {

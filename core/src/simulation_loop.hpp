@@ -1,17 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The sampled closed loop of simulation.hpp, inside the core: the discretised loop, the kernel
-// interface behind ClosedLoopSimulator, and the two kernels that implement it —
+// interface behind ClosedLoopSimulator (LoopKernel), and the two kernels that implement it —
 //  - the series kernel (simulation_kernel.cpp) for C_pre = 1 and C_par = 0, the paper's loops,
 //    templated on the state dimensions so that they run on fixed-size matrices;
 //  - the chain kernel (simulation_chain.cpp) for any other chain, on dynamic matrices.
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
 
 #include <Eigen/Dense>
 
-#include "resetlab/simulation.hpp"
+#include "resetlab/controller.hpp"
+#include "resetlab/plant.hpp"
+#include "resetlab/transfer_function.hpp"
 
 namespace resetlab::detail {
 
@@ -23,6 +26,16 @@ struct Outputs {
   double* e = nullptr;
   double* u = nullptr;
   std::uint8_t* reset = nullptr;
+
+  /// Writes sample i of the block where a pointer is set: t, r, y, e = r − y, u and the reset flag.
+  void write(std::size_t i, double time, double reference, double output, double force, bool fired) const {
+    if (t) t[i] = time;
+    if (r) r[i] = reference;
+    if (y) y[i] = output;
+    if (e) e[i] = reference - output;
+    if (u) u[i] = force;
+    if (reset) reset[i] = fired ? 1 : 0;
+  }
 };
 
 /// A SISO linear block discretised by Tustin: x⁺ = a x + b v, w = cᵀx + d v (order 0: w = d v).
@@ -71,12 +84,8 @@ DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& pl
 /// Throws InputError unless f_s is finite and > 0.
 void requireSampling(double samplingHz);
 
-}  // namespace resetlab::detail
-
-namespace resetlab {
-
-/// The state of a simulator and the kernel that advances it.
-struct ClosedLoopSimulator::Impl {
+/// The state of a simulator and the kernel that advances it (ClosedLoopSimulator's).
+struct LoopKernel {
   double samplingHz = 0.0;
   double bound = 1.0;
   std::size_t k = 0;
@@ -85,15 +94,15 @@ struct ClosedLoopSimulator::Impl {
   std::optional<double> divergenceTime;
   std::size_t resets = 0;
 
-  Impl() = default;
-  Impl(const Impl&) = default;
-  Impl& operator=(const Impl&) = delete;
-  virtual ~Impl() = default;
-  virtual std::unique_ptr<Impl> clone() const = 0;
+  LoopKernel() = default;
+  LoopKernel(const LoopKernel&) = default;
+  LoopKernel& operator=(const LoopKernel&) = delete;
+  virtual ~LoopKernel() = default;
+  virtual std::unique_ptr<LoopKernel> clone() const = 0;
   virtual void zeroStates() = 0;
   /// Runs up to `count` samples; any input pointer may be null (zero). Returns the samples run.
   virtual std::size_t run(std::size_t count, const double* r, const double* ff, const double* n,
-                          const detail::Outputs& out) = 0;
+                          const Outputs& out) = 0;
 
   void restart() {
     k = 0;
@@ -109,14 +118,10 @@ struct ClosedLoopSimulator::Impl {
   }
 };
 
-}  // namespace resetlab
-
-namespace resetlab::detail {
-
 /// The series kernel for a loop with `series` set (fixed sizes where it can).
-std::unique_ptr<ClosedLoopSimulator::Impl> makeSeriesKernel(const DiscreteLoop& loop);
+std::unique_ptr<LoopKernel> makeSeriesKernel(const DiscreteLoop& loop);
 /// The chain kernel, for any loop.
-std::unique_ptr<ClosedLoopSimulator::Impl> makeChainKernel(const DiscreteLoop& loop);
+std::unique_ptr<LoopKernel> makeChainKernel(const DiscreteLoop& loop);
 
 /// |x_i| ≤ bound for every entry (false for NaN).
 inline bool within(const Eigen::VectorXd& x, double bound) {

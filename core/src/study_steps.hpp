@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The steps of the study pipeline, in the order runStudy (study.cpp) calls them. Each adds its
+// The steps of the study pipeline, in the order runStudy (run_study.cpp) calls them. Each adds its
 // part to the study being built and takes from `request.previous` what its inputs leave
 // unchanged. Internal to the core: callers ask runStudy.
 #include "resetlab/study.hpp"

@@ -101,11 +101,6 @@ VariableBounds defaultBounds(TuningVariable v, const ControllerSpec& spec, const
   return b;
 }
 
-std::vector<TuningVariable> defaultVariables(ControllerKind kind) {
-  if (kind == ControllerKind::ResetPid) return {TuningVariable::Gamma, TuningVariable::Alpha, TuningVariable::Crossover};
-  return {TuningVariable::Crossover, TuningVariable::PhaseMargin};
-}
-
 TuningProblem resolveTuningProblem(const Design& design, const TuningSettings& settings,
                                    std::optional<double> startGamma) {
   if (settings.controller.empty()) throw InputError("tuning: name the controller to tune");

@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// @file tuning_settings.cpp
-/// Names of the tuner's variables and objectives, and the validation of its settings.
+/// Names of the tuner's variables and objectives, and the variables varied by default.
+/// Their check against a design is design_validation.cpp's.
 #include "resetlab/tuning_settings.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "resetlab/design.hpp"
 #include "resetlab/errors.hpp"
 #include "resetlab/format.hpp"
-#include "resetlab/tuning_problem.hpp"
 
 namespace resetlab {
 
@@ -19,40 +18,6 @@ std::string variableNames() {
   std::string names;
   for (TuningVariable v : kTuningVariables) names += (names.empty() ? "" : ", ") + std::string(toString(v));
   return names;
-}
-
-bool appliesTo(TuningVariable v, ControllerKind kind) {
-  if (kind == ControllerKind::ResetPid) return true;
-  return v != TuningVariable::Gamma && v != TuningVariable::Alpha && v != TuningVariable::DerivativeRatio;
-}
-
-// The range a variable's bounds must lie in, as text for the message; empty if they do.
-std::string outOfRange(TuningVariable v, const VariableBounds& b, const Design& design) {
-  switch (v) {
-    case TuningVariable::Gamma:
-      return b.low > -1.0 && b.high <= 1.0 ? "" : "inside (-1, 1]";
-    case TuningVariable::Crossover:
-      if (!(b.low > 0.0)) return "> 0 Hz";
-      return b.high <= design.samplingHz / 10.0
-                 ? ""
-                 : "at most f_s/10 = " + formatNumber(design.samplingHz / 10.0) + " Hz (a " +
-                       formatNumber(design.samplingHz) + " Hz loop cannot realise more)";
-    case TuningVariable::PhaseMargin:
-      return b.low > 0.0 && b.high < 180.0 ? "" : "inside (0, 180) degrees";
-    case TuningVariable::Alpha:
-    case TuningVariable::IntegratorRatio:
-    case TuningVariable::DerivativeRatio:
-    case TuningVariable::LowPassRatio:
-      return b.low > 0.0 ? "" : "> 0";
-  }
-  return "";
-}
-
-[[noreturn]] void fail(const std::string& key, const std::string& message) { throw InputError(key + ": " + message); }
-
-// The name of a field in messages: "tuning.vary" in a file, "--vary" on the command line.
-std::string field(const std::string& key, const std::string& name, const std::string& option) {
-  return key.empty() ? option : key + "." + name;
 }
 
 }  // namespace
@@ -121,41 +86,9 @@ PrecisionMeasure parsePrecisionMeasure(const std::string& name) {
   throw InputError("precision measure must be rms or max; got '" + name + "'");
 }
 
-void validateTuningSettings(const TuningSettings& s, const Design& design, const std::string& key) {
-  const ControllerSpec* spec = nullptr;
-  if (!s.controller.empty()) {
-    spec = design.find(s.controller);
-    if (!spec) fail(field(key, "controller", "--controller"), "the design has no controller named '" + s.controller + "'");
-  }
-  for (std::size_t i = 0; i < s.vary.size(); ++i) {
-    const TuningVariable v = s.vary[i];
-    if (std::find(s.vary.begin(), s.vary.begin() + static_cast<std::ptrdiff_t>(i), v) != s.vary.begin() + static_cast<std::ptrdiff_t>(i))
-      fail(field(key, "vary", "--vary"), "'" + std::string(toString(v)) + "' is named twice");
-    if (spec && !appliesTo(v, spec->kind))
-      fail(field(key, "vary", "--vary"), "controller '" + spec->name + "' is a PID and has no " + toString(v) +
-                              "; a PID can vary crossover, phase_margin, integrator_ratio, lowpass_ratio");
-  }
-  // No variables named: the defaults of the controller's kind (unknown without a controller).
-  const std::vector<TuningVariable> varied = s.vary.empty() && spec ? defaultVariables(spec->kind) : s.vary;
-  const auto varies = [&](TuningVariable v) {
-    return (s.vary.empty() && !spec) || std::find(varied.begin(), varied.end(), v) != varied.end();
-  };
-  if (varies(TuningVariable::Gamma) && varies(TuningVariable::PhaseMargin))
-    fail(field(key, "vary", "--vary"), "gamma and phase_margin cannot vary together: with γ a number the phase-margin target has no "
-                        "effect (vary phase_margin to keep γ \"auto\", solved for it)");
-  for (const auto& [v, b] : s.bounds) {
-    const std::string k = field(key, "bounds." + std::string(toString(v)), "--bounds " + std::string(toString(v)));
-    if (!varies(v)) fail(k, std::string(toString(v)) + " is not a varied variable; add it to the variables or drop its bounds");
-    if (!std::isfinite(b.low) || !std::isfinite(b.high) || !(b.low < b.high))
-      fail(k, "the bounds " + formatNumber(b.low) + ":" + formatNumber(b.high) + " are empty; expected LOW < HIGH");
-    const std::string range = outOfRange(v, b, design);
-    if (!range.empty())
-      fail(k, "the bounds " + formatNumber(b.low) + ":" + formatNumber(b.high) + " must be " + range);
-  }
-  if (!(s.trackingWeight >= 0.0 && s.trackingWeight <= 1.0))
-    fail(field(key, "weight", "--weight"), "must be in [0, 1], got " + formatNumber(s.trackingWeight));
-  if (s.budget < 10 || s.budget > 1000000)
-    fail(field(key, "budget", "--budget"), "must be a whole number of evaluations in [10, 1000000], got " + std::to_string(s.budget));
+std::vector<TuningVariable> defaultVariables(ControllerKind kind) {
+  if (kind == ControllerKind::ResetPid) return {TuningVariable::Gamma, TuningVariable::Alpha, TuningVariable::Crossover};
+  return {TuningVariable::Crossover, TuningVariable::PhaseMargin};
 }
 
 }  // namespace resetlab

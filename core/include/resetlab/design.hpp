@@ -153,4 +153,17 @@ struct Design {
 /// Checks ranges and cross references; throws InputError naming the key and the expected value.
 void validate(const Design& design);
 
+/// Checks the tuner's `settings` against `design`, naming `key` and the field in the message
+/// ("tuning.vary"; with `key` empty, the command line's option: "--vary"):
+///  - the controller exists (when named);
+///  - each variable applies to its kind (a PID has no γ, α or derivative ratio) and appears once;
+///  - γ and the phase margin are not varied together (with γ a number the PM target has no
+///    effect);
+///  - bounds are given only for varied variables (the defaults of the controller's kind when none
+///    are named), are non-empty (low < high) and inside the variable's range (γ in (−1, 1],
+///    f_c ≤ f_s/10, ratios and α > 0, PM in (0°, 180°));
+///  - w ∈ [0, 1], budget ∈ [10, 10⁶].
+/// Throws InputError.
+void validateTuningSettings(const TuningSettings& settings, const Design& design, const std::string& key = "tuning");
+
 }  // namespace resetlab

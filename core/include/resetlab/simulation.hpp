@@ -77,6 +77,10 @@ SimulationResult simulateClosedLoop(const Controller& controller, const MassSpri
 void simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
                         const SimulationInput& input, const SimulationOptions& options, SimulationResult& result);
 
+namespace detail {
+struct LoopKernel;  ///< simulation_loop.hpp
+}  // namespace detail
+
 /// The same closed loop advanced block by block, for long runs that must be cancellable or that
 /// need only y (the identification sweep). Copies are independent simulators in the same state.
 /// Not thread-safe: use one object per thread.
@@ -109,10 +113,8 @@ class ClosedLoopSimulator {
   std::optional<double> divergenceTime() const;  ///< s
   std::size_t resetCount() const;
 
-  struct Impl;
-
  private:
-  std::unique_ptr<Impl> impl_;
+  std::unique_ptr<detail::LoopKernel> kernel_;  ///< the discretised loop and its state
 };
 
 /// The open-loop response u_r of a reset element alone to a sampled input e_k, with the same

@@ -51,10 +51,6 @@ struct TuningProblem {
 /// twice the start; the phase margin in [30°, 70°]. Each range is widened to hold the start.
 VariableBounds defaultBounds(TuningVariable v, const ControllerSpec& spec, const Design& design);
 
-/// The variables varied when none are named: γ, α and f_c for a Reset PID; f_c and the phase
-/// margin for a PID.
-std::vector<TuningVariable> defaultVariables(ControllerKind kind);
-
 /// Resolves `settings` against `design` (validateTuningSettings first) and fills in the
 /// defaults. `startGamma` is the γ the starting design's controller was tuned to: the start of a
 /// varied γ when the spec says "auto" (empty if it could not be tuned: γ then starts at 0, or

@@ -11,11 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "resetlab/controller.hpp"
 #include "resetlab/tuning_constraint.hpp"
 
 namespace resetlab {
-
-struct Design;
 
 /// A design parameter of one controller the tuner may vary (ControllerSpec, DESIGN §3.5).
 enum class TuningVariable {
@@ -83,14 +82,8 @@ struct TuningSettings {
   bool operator==(const TuningSettings&) const = default;
 };
 
-/// Checks `settings` against `design`, naming `key` and the field in the message ("tuning.vary";
-/// with `key` empty, the command line's option: "--vary"): the
-/// controller exists (when named), each variable applies to its kind (a PID has no γ, α or
-/// derivative ratio) and appears once, γ and the phase margin are not varied together (with γ a
-/// number the PM target has no effect), bounds are given only for varied variables (the
-/// defaults of the controller's kind when none are named), are
-/// non-empty (low < high) and inside the variable's range (γ in (−1, 1], f_c ≤ f_s/10, ratios
-/// and α > 0, PM in (0°, 180°)), w ∈ [0, 1], budget ∈ [10, 10⁶]. Throws InputError.
-void validateTuningSettings(const TuningSettings& settings, const Design& design, const std::string& key = "tuning");
+/// The variables varied when none are named: γ, α and f_c for a Reset PID; f_c and the phase
+/// margin for a PID.
+std::vector<TuningVariable> defaultVariables(ControllerKind kind);
 
 }  // namespace resetlab
