@@ -21,6 +21,13 @@ void validateRequest(const Design& design, const StudyRequest& request) {
   }
   if (request.harmonics && (request.harmonicOrder < 1 || request.harmonicOrder % 2 == 0))
     throw InputError("the highest harmonic order must be odd and >= 1, got " + std::to_string(request.harmonicOrder));
+  if (request.harmonicsHz && request.harmonicsBand)
+    throw InputError("the harmonics take either frequencies or a band around the crossover, not both");
+  if (const auto& band = request.harmonicsBand;
+      band && !(band->fromRatio > 0.0 && band->toRatio > band->fromRatio && std::isfinite(band->toRatio) && band->points >= 2))
+    throw InputError("the harmonics' band around the crossover must run from a ratio > 0 to a larger one over at least 2 "
+                     "points, got " + formatNumber(band->fromRatio) + " to " + formatNumber(band->toRatio) + " over " +
+                     std::to_string(band->points));
   for (const auto* hz : {&request.harmonicsHz, &request.identificationHz}) {
     if (!*hz) continue;
     for (double f : **hz)

@@ -7,6 +7,7 @@
 
 #include "resetlab/closed_loop_harmonics.hpp"
 #include "resetlab/errors.hpp"
+#include "resetlab/units.hpp"
 
 namespace resetlab {
 
@@ -64,13 +65,11 @@ std::vector<ConstraintValue> checkConstraints(const std::vector<TuningConstraint
   return out;
 }
 
-double peakPseudoSensitivityDb(const ControllerResult& c, const PlantResponse& plant) {
+std::optional<double> peakPseudoSensitivityDb(const ControllerResult& c) {
   if (!c.controller.resetElement) return c.metrics.peakSensitivityDb;
-  const LureLoop loop = lureForm(c.controller, plant);
-  const double wc = c.metrics.crossover.value_or(c.crossover);
-  const std::vector<double> omega = logspace(wc * 4.0 / 15.0, 10.0 * wc, 80);
-  const ClosedLoopHarmonics h = closedLoopHarmonics(loop, omega, 15);
-  return toDb(*std::max_element(h.pseudoSensitivity.begin(), h.pseudoSensitivity.end()));
+  if (!c.harmonics || c.harmonics->pseudoSensitivity.empty()) return std::nullopt;
+  const std::vector<double>& s = c.harmonics->pseudoSensitivity;
+  return toDb(*std::max_element(s.begin(), s.end()));
 }
 
 CandidateEvaluator::CandidateEvaluator(const Design& design, const std::string& controller, bool pseudoSensitivity)
@@ -88,6 +87,10 @@ CandidateEvaluator::CandidateEvaluator(const Design& design, const std::string& 
     request_.only.push_back(c.name);
   }
   request_.timeDomain = true;
+  if (pseudoSensitivity_) {
+    request_.harmonics = true;
+    request_.harmonicsBand = kPseudoSensitivityBand;
+  }
   std::shared_ptr<const StudyResult> study = runStudy(reduced_, request_);
   if (study->inputsError) throw InputError("tuning needs the sampled runs, and their inputs cannot be built: " + *study->inputsError);
   start_ = outcomeOf(std::move(study));
@@ -143,11 +146,11 @@ CandidateEvaluator::Outcome CandidateEvaluator::outcomeOf(std::shared_ptr<const 
       m.failure = name_ + ": the sampled runs did not finish";
     }
     if (pseudoSensitivity_ && !out.cancelled) {
-      try {
-        m.peakPseudoSensitivityDb = peakPseudoSensitivityDb(*c, study->plant);
-      } catch (const std::exception& e) {
+      m.peakPseudoSensitivityDb = peakPseudoSensitivityDb(*c);
+      if (!m.peakPseudoSensitivityDb) {
         m.computed = false;
-        m.failure = name_ + ": the pseudo-sensitivity cannot be computed: " + e.what();
+        m.failure = name_ + ": the pseudo-sensitivity cannot be computed" +
+                    (c->harmonicsError ? ": " + *c->harmonicsError : std::string());
       }
     }
   }

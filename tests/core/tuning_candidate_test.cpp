@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "resetlab/closed_loop_harmonics.hpp"
 #include "resetlab/design_io.hpp"
 #include "resetlab/errors.hpp"
 
@@ -121,6 +123,44 @@ TEST(TuningCandidate, PseudoSensitivityOnlyWhenAsked) {
   // A linear controller has no harmonics: |S_∞| = |S_DF|.
   const CandidateMetrics pid = CandidateEvaluator(design, "pid", true).start().metrics;
   EXPECT_EQ(*pid.peakPseudoSensitivityDb, pid.peakSensitivityDb);
+}
+
+// The tuner's |S_∞| is the peak of the closed-loop harmonics (N = 15) over 80 log-spaced
+// frequencies from 4ω_c/15 to 10ω_c, ω_c the controller's crossover: computed here from the
+// harmonics' own function on that grid, beside the pipeline.
+TEST(TuningCandidate, PseudoSensitivityIsThePeakOfTheHarmonicsAroundTheCrossover) {
+  const Design design = paperDesign();
+  std::shared_ptr<const StudyResult> keep;
+  const ControllerResult& b = fullStudyOf(design, "reset_b", keep);
+  const double wc = b.metrics.crossover.value_or(b.crossover);
+  const ClosedLoopHarmonics h =
+      closedLoopHarmonics(lureForm(b.controller, keep->plant), logspace(wc * 4.0 / 15.0, 10.0 * wc, 80), 15);
+  const double peakDb = toDb(*std::max_element(h.pseudoSensitivity.begin(), h.pseudoSensitivity.end()));
+  const CandidateMetrics m = CandidateEvaluator(design, "reset_b", true).start().metrics;
+  ASSERT_TRUE(m.peakPseudoSensitivityDb);
+  EXPECT_NEAR(*m.peakPseudoSensitivityDb, peakDb, 1e-9);
+}
+
+// The band is each controller's own: A at 150 Hz and B at 200 Hz get different grids.
+TEST(TuningCandidate, TheHarmonicsBandFollowsEachCrossover) {
+  StudyRequest request;
+  request.harmonics = true;
+  request.harmonicsBand = CrossoverBand{0.5, 4.0, 9};
+  const std::shared_ptr<const StudyResult> study = runStudy(paperDesign(), request);
+  for (const char* name : {"reset_a", "reset_b"}) {
+    const ControllerResult& c = *study->find(name);
+    ASSERT_TRUE(c.harmonics) << name;
+    const double wc = c.metrics.crossover.value_or(c.crossover);
+    ASSERT_EQ(c.harmonics->omega.size(), 9u) << name;
+    EXPECT_NEAR(c.harmonics->omega.front(), 0.5 * wc, 1e-9 * wc) << name;
+    EXPECT_NEAR(c.harmonics->omega.back(), 4.0 * wc, 1e-9 * wc) << name;
+  }
+  EXPECT_FALSE(study->find("pid")->harmonics);  // a linear controller has none
+  request.harmonicsBand = CrossoverBand{2.0, 1.0, 9};
+  EXPECT_THROW(runStudy(paperDesign(), request), InputError);
+  request.harmonicsBand = CrossoverBand{0.5, 4.0, 9};
+  request.harmonicsHz = std::vector<double>{100.0};
+  EXPECT_THROW(runStudy(paperDesign(), request), InputError);
 }
 
 TEST(TuningCandidate, UnknownControllerIsBadInput) {

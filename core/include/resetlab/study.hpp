@@ -116,6 +116,14 @@ struct LandscapeRequest {
   bool tracking = true;    ///< also simulate the tracking run at every point
 };
 
+/// `points` log-spaced frequencies from `fromRatio`·ω_c to `toRatio`·ω_c, ω_c a controller's
+/// crossover (its measured one, else its design target).
+struct CrossoverBand {
+  double fromRatio = 0.0;
+  double toRatio = 0.0;
+  int points = 0;
+};
+
 /// What a caller asks of runStudy. Tuning and the loop analysis always run.
 struct StudyRequest {
   bool responses = false;       ///< the figures' frequency responses of every controller
@@ -124,6 +132,8 @@ struct StudyRequest {
   int harmonicOrder = kHarmonicOrder;  ///< N: the odd orders 1, 3, …, N
   /// The harmonics' frequencies (Hz) instead of the default grid.
   std::optional<std::vector<double>> harmonicsHz;
+  /// Or a band around each controller's own crossover ω_c instead (the tuner's |S_∞|).
+  std::optional<CrossoverBand> harmonicsBand;
   bool timeDomain = false;      ///< the tracking and noise runs and their summaries
   bool identification = false;  ///< the identification sweep of S and T
   /// The identification frequencies (Hz) instead of the design's grid.

@@ -50,10 +50,14 @@ struct ConstraintValue {
 std::vector<ConstraintValue> checkConstraints(const std::vector<TuningConstraint>& constraints,
                                               const CandidateMetrics& metrics);
 
-/// The peak pseudo-sensitivity |S_∞| of a computed controller in dB: the largest of
-/// closedLoopHarmonics (N = 15) on 80 log-spaced frequencies from 4ω_c/15 (where N = 15 is
-/// within 0.05 dB, closed_loop_harmonics.hpp) to 10ω_c; |S_DF| for a linear controller.
-double peakPseudoSensitivityDb(const ControllerResult& controller, const TransferFunction& plant);
+/// Where the tuner reads the peak pseudo-sensitivity: 80 log-spaced frequencies from 4ω_c/15
+/// (where N = 15 harmonics are within 0.05 dB, closed_loop_harmonics.hpp) to 10ω_c.
+inline constexpr CrossoverBand kPseudoSensitivityBand{4.0 / 15.0, 10.0, 80};
+
+/// The peak pseudo-sensitivity |S_∞| of a computed controller in dB: the largest of its
+/// closed-loop harmonics (the study's, asked on kPseudoSensitivityBand); |S_DF| for a linear
+/// controller; empty for a reset controller without harmonics (harmonicsError says why).
+std::optional<double> peakPseudoSensitivityDb(const ControllerResult& controller);
 
 /// Evaluates candidates for one controller of one design. Built once per tuning run: it runs the
 /// pipeline on the starting design (the tuned controller and the one its gain rule refers to,
