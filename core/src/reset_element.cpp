@@ -66,14 +66,23 @@ void requireFrequencyAndOrder(double omega, int order) {
     throw InputError("describing function needs a frequency > 0, got " + std::to_string(omega));
 }
 
-// Θ_D(ω) for the general n-state element.
-MatrixXd thetaD(const ResetElement& r, double omega) {
+// What the two closed forms (Θ_D here, Θ_{φ,n} of the shaped trigger) share, for the general
+// n-state element over half a period π/ω: Λ = ω²I + A_R², Δ = I + e^{A_R π/ω} and
+// Δ_ρ = I + A_ρ e^{A_R π/ω}.
+struct HalfPeriod {
+  MatrixXd lambda, delta, deltaRho;
+};
+
+HalfPeriod halfPeriod(const ResetElement& r, double omega) {
   const Eigen::Index n = r.order();
   const MatrixXd id = MatrixXd::Identity(n, n);
-  const MatrixXd lambda = omega * omega * id + r.A_R * r.A_R;
   const MatrixXd expA = expm(r.A_R * (kPi / omega));
-  const MatrixXd delta = id + expA;
-  const MatrixXd deltaD = id + r.aRho * expA;
+  return {omega * omega * id + r.A_R * r.A_R, id + expA, id + r.aRho * expA};
+}
+
+// Θ_D(ω) for the general n-state element.
+MatrixXd thetaD(const ResetElement& r, double omega) {
+  const auto [lambda, delta, deltaD] = halfPeriod(r, omega);
   const MatrixXd lambdaInv = lambda.inverse();
   const MatrixXd gammaD = deltaD.partialPivLu().solve(r.aRho * delta * lambdaInv);
   return -(2.0 * omega * omega / kPi) * delta * (gammaD - lambdaInv);
@@ -137,12 +146,8 @@ namespace {
 //   ζ₀ = (ω cos φ I + A_R sin φ) Λ⁻¹ B_R,
 //   Θ_{φ,n} = (−2jω e^{−jnφ}/π) Δ (I − Δ_ρ⁻¹ A_ρ Δ) ζ₀.
 Eigen::VectorXcd thetaShaped(const ResetElement& r, double omega, int order, double phi) {
-  const Eigen::Index n = r.order();
-  const MatrixXd id = MatrixXd::Identity(n, n);
-  const MatrixXd lambda = omega * omega * id + r.A_R * r.A_R;
-  const MatrixXd expA = expm(r.A_R * (kPi / omega));
-  const MatrixXd delta = id + expA;
-  const MatrixXd deltaRho = id + r.aRho * expA;
+  const auto [lambda, delta, deltaRho] = halfPeriod(r, omega);
+  const MatrixXd id = MatrixXd::Identity(r.order(), r.order());
   const Eigen::VectorXd zeta = (omega * std::cos(phi) * id + std::sin(phi) * r.A_R) * lambda.partialPivLu().solve(r.B_R);
   const Eigen::VectorXd jump = delta * (zeta - deltaRho.partialPivLu().solve(r.aRho * delta * zeta));
   return (Complex(0.0, -2.0 * omega / kPi) * std::polar(1.0, -order * phi)) * jump.cast<Complex>();

@@ -64,7 +64,7 @@ void buildResetSignal(QCustomPlot& plot, const FigureData& data) {
   std::vector<double> t(n), e(n);
   for (std::size_t k = 0; k < n; ++k) {
     t[k] = static_cast<double>(k) / fs * 1e3;  // ms
-    e[k] = std::sin(2.0 * kPi * hz * static_cast<double>(k) / fs);
+    e[k] = std::sin(hzToRadPerSec(hz) * static_cast<double>(k) / fs);
   }
   ResetElement linear = reset;
   linear.aRho = Eigen::MatrixXd::Identity(reset.order(), reset.order());
