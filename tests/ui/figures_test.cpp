@@ -13,6 +13,7 @@
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
 #include "figures/figures.hpp"
+#include "figures/plot_style.hpp"
 #include "figures/paper_figures.hpp"
 #include "figures/plot_hover.hpp"
 #include "figures/plot_layout.hpp"

@@ -17,6 +17,7 @@
 #include "figures/block_diagram.hpp"
 #include "figures/display_format.hpp"
 #include "figures/figures.hpp"
+#include "figures/plot_style.hpp"
 #include "figures/structure_names.hpp"
 #include "report/report_content.hpp"
 #include "report/report_data.hpp"

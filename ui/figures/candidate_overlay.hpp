@@ -8,7 +8,7 @@
 #include <string>
 
 #include "figures/figure_data.hpp"
-#include "figures/figures.hpp"
+#include "figures/figure_kind.hpp"
 
 class QCustomPlot;
 

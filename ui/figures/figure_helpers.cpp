@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "figures/figure_helpers.hpp"
-#include "figures/figures.hpp"
 #include "figures/plot_annotations.hpp"
 #include "figures/plot_axes.hpp"
 #include "figures/plot_curves.hpp"

@@ -5,7 +5,6 @@
 #include "figures/plot_annotations.hpp"
 #include "figures/plot_layout.hpp"
 
-#include <array>
 
 
 namespace resetlab::ui {
@@ -63,22 +62,6 @@ QString figureHelp(FigureKind kind) {
                             "mass-spring-damper fitted to it for the time domain.<br><i>Paper: Fig. 8b; DESIGN §3.12.</i>");
   }
   return {};
-}
-
-QColor controllerColor(const std::string& name, int index) {
-  static const QColor pid(45, 45, 45);       // PID: dark grey
-  static const QColor resetA(31, 95, 191);   // Reset PID A: blue
-  static const QColor resetB(224, 82, 28);   // Reset PID B: red-orange
-  if (name == "pid") return pid;
-  if (name == "reset_a") return resetA;
-  if (name == "reset_b") return resetB;
-  // Any other controller takes a colour none of the paper's three has, so that a design that
-  // mixes them with new structures never draws two controllers alike; the fourth controller of a
-  // design is green.
-  static const std::array<QColor, 4> palette = {QColor(46, 139, 60), QColor(142, 68, 173), QColor(140, 86, 75),
-                                                QColor(23, 150, 170)};
-  const int n = static_cast<int>(palette.size());
-  return palette[static_cast<std::size_t>((((index - 3) % n) + n) % n)];
 }
 
 void buildFigure(FigureKind kind, QCustomPlot& plot, const FigureData& data) {

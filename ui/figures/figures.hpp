@@ -9,34 +9,17 @@
 #include <QString>
 
 #include "figures/figure_data.hpp"
+#include "figures/figure_kind.hpp"
 
 class QCustomPlot;
 
 namespace resetlab::ui {
-
-enum class FigureKind {
-  OpenLoopBode,    ///< DF open loop L(jω): magnitude and phase
-  Sensitivity,     ///< S and T from the DF, with identified points
-  Tracking,        ///< tracking error vs time, reference on a second axis
-  Noise,           ///< steady-state error under measurement noise
-  ResetElementDf,  ///< the reset element's DF vs its linear counterpart (paper Fig. 6)
-  Stage,           ///< the stage: model, or measured points with the fitted model (DESIGN §3.12)
-};
-
-/// The figures of the window's plot grid and the report's figure section, in display order (the
-/// stage has a tab and a report section of its own).
-inline constexpr FigureKind kPlotGridFigures[] = {FigureKind::OpenLoopBode, FigureKind::Sensitivity, FigureKind::Tracking,
-                                                 FigureKind::Noise, FigureKind::ResetElementDf};
 
 QString figureTitle(FigureKind kind);  ///< e.g. "Open-loop describing function"
 QString figureFileStem(FigureKind kind);  ///< e.g. "open_loop_bode" (for exported file names)
 /// What the figure shows: its definition, its formula and where it comes from in the paper (the
 /// tooltip of a window plot's title).
 QString figureHelp(FigureKind kind);
-
-/// The colour of a controller in every plot: PID (dark grey), Reset PID A (blue), Reset PID B
-/// (red-orange) by name, any other by its index in the design from a palette of four others.
-QColor controllerColor(const std::string& name, int index);
 
 /// Fills `plot` with the figure. Never draws NaN as data: non-finite points are dropped.
 void buildFigure(FigureKind kind, QCustomPlot& plot, const FigureData& data);

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "figures/plot_style.hpp"
 
+#include <array>
+#include <string>
+
 namespace resetlab::ui {
 
 QColor referenceLineColor() { return QColor(120, 120, 120); }
@@ -33,6 +36,22 @@ QPen curvePen(const QColor& color, double width, Qt::PenStyle style) {
   pen.setJoinStyle(Qt::RoundJoin);
   pen.setCapStyle(Qt::FlatCap);
   return pen;
+}
+
+QColor controllerColor(const std::string& name, int index) {
+  static const QColor pid(45, 45, 45);       // PID: dark grey
+  static const QColor resetA(31, 95, 191);   // Reset PID A: blue
+  static const QColor resetB(224, 82, 28);   // Reset PID B: red-orange
+  if (name == "pid") return pid;
+  if (name == "reset_a") return resetA;
+  if (name == "reset_b") return resetB;
+  // Any other controller takes a colour none of the paper's three has, so that a design that
+  // mixes them with new structures never draws two controllers alike; the fourth controller of a
+  // design is green.
+  static const std::array<QColor, 4> palette = {QColor(46, 139, 60), QColor(142, 68, 173), QColor(140, 86, 75),
+                                                QColor(23, 150, 170)};
+  const int n = static_cast<int>(palette.size());
+  return palette[static_cast<std::size_t>((((index - 3) % n) + n) % n)];
 }
 
 }  // namespace resetlab::ui

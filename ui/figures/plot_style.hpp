@@ -3,6 +3,8 @@
 /// @file plot_style.hpp
 /// The look every ResetLab figure shares: fonts in points (so a figure reads the same on screen,
 /// in a PNG and in a PDF page), neutral colours, the axis style and the curve pens.
+#include <string>
+
 #include <QColor>
 #include <QFont>
 #include <QPen>
@@ -23,6 +25,10 @@ inline constexpr double kReportPlotWidth = 580.0;
 /// Neutral colours: reference lines (0 dB, −180°), reference signals, grid.
 QColor referenceLineColor();
 QColor referenceSignalColor();
+
+/// The colour of a controller in every plot: PID (dark grey), Reset PID A (blue), Reset PID B
+/// (red-orange) by name, any other by its index in the design from a palette of four others.
+QColor controllerColor(const std::string& name, int index);
 
 /// The plot's font at `points`, without ligatures (exported text stays searchable).
 QFont plotFont(const QCustomPlot& plot, double points, bool bold = false);

@@ -5,7 +5,6 @@
 #include <cstdlib>
 
 #include "figures/figure_curves.hpp"
-#include "report/report.hpp"
 #include "report/report_landscape.hpp"
 #include "resetlab/sha256.hpp"
 
@@ -57,7 +56,7 @@ std::unique_ptr<ReportData> computeReportData(const DesignSource& source, const 
   });
   for (std::size_t i = 0; i < curves.size(); ++i)
     if (curves[i]) data->figures.curves[study.controllers[i].spec.name] = curves[i];
-  if (options.landscape) data->landscapeImages = renderLandscapeImages(*data);
+  if (options.landscape) data->landscapeImages = renderLandscapeImages(*data->study);
   data->tuning = computeReportTuning(source.design, options);
   return data;
 }

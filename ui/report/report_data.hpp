@@ -15,21 +15,13 @@
 #include <QString>
 
 #include "figures/figure_data.hpp"
+#include "report/report_landscape.hpp"
 #include "report/report_types.hpp"
 #include "resetlab/autotune.hpp"
 #include "resetlab/design_io.hpp"
 #include "resetlab/design_landscape.hpp"
 
 namespace resetlab::ui {
-
-/// One rendered design-landscape image and what it shows.
-struct LandscapeImage {
-  QString title;
-  QString caption;
-  QString fileStem;
-  QImage image;       ///< null if it could not be rendered (see error)
-  QString error;
-};
 
 /// The automatic tuner's run of the report (the tuning section), when it has one.
 struct ReportTuning {

@@ -7,7 +7,7 @@
 #include <QString>
 #include <QStringList>
 
-#include "report/report_content.hpp"
+#include "report/report_types.hpp"
 
 namespace resetlab::ui::html {
 

@@ -8,6 +8,7 @@
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
 #include "landscape/osmesa_render.hpp"
+#include "resetlab/design_landscape.hpp"
 
 namespace resetlab::ui {
 
@@ -63,11 +64,11 @@ LandscapeGrid landscapeGrid(const DesignLandscape& landscape, LandscapeValue val
   return g;
 }
 
-std::vector<LandscapeImage> renderLandscapeImages(const ReportData& data) {
+std::vector<LandscapeImage> renderLandscapeImages(const StudyResult& study) {
   std::vector<LandscapeImage> images;
-  if (data.study->landscape) {
-    const DesignLandscape& l = *data.study->landscape;
-    const ControllerResult& c = *data.study->find(l.controller);
+  if (study.landscape) {
+    const DesignLandscape& l = *study.landscape;
+    const ControllerResult& c = *study.find(l.controller);
     const QString label = controllerLabel(c);
     const QString stem = QString::fromStdString(c.spec.name);
     const double fc = radPerSecToHz(l.crossover);
@@ -117,7 +118,7 @@ std::vector<LandscapeImage> renderLandscapeImages(const ReportData& data) {
                                    "drawn at %6 nm. The magenta marker is the design: %7, RMS %8 nm.")
                         .arg(displayFixed(r.lo * 1e9, 1), displayFixed(r.hi * 1e9, 1), QString::number(total - r.finite),
                              QString::number(total), QString::number(clipped), displayFixed(clip, 0), marker,
-                             displayFixed(rms, 1), displayFixed(data.study->design.samplingHz / 1e3, 0));
+                             displayFixed(rms, 1), displayFixed(study.design.samplingHz / 1e3, 0));
       images.push_back(std::move(img));
     }
   }

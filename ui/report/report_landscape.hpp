@@ -6,10 +6,22 @@
 #include <limits>
 #include <vector>
 
+#include <QImage>
+#include <QString>
+
 #include "landscape/landscape_data.hpp"
-#include "report/report_data.hpp"
+#include "resetlab/study.hpp"
 
 namespace resetlab::ui {
+
+/// One rendered design-landscape image and what it shows.
+struct LandscapeImage {
+  QString title;
+  QString caption;
+  QString fileStem;
+  QImage image;       ///< null if it could not be rendered (see error)
+  QString error;
+};
 
 /// Which value of a DesignLandscape a grid shows.
 enum class LandscapeValue { PhaseMargin, TrackingRms };
@@ -23,7 +35,7 @@ LandscapeGrid landscapeGrid(const DesignLandscape& landscape, LandscapeValue val
 inline constexpr int kLandscapeImageWidth = 720;
 inline constexpr int kLandscapeImageHeight = 470;
 
-/// Renders every landscape of `data` (two images per Reset PID), with captions.
-std::vector<LandscapeImage> renderLandscapeImages(const ReportData& data);
+/// Renders the landscape of `study` (two images per Reset PID), with captions.
+std::vector<LandscapeImage> renderLandscapeImages(const StudyResult& study);
 
 }  // namespace resetlab::ui

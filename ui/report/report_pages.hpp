@@ -13,7 +13,7 @@
 #include <QString>
 
 #include "figures/qcustomplot_include.hpp"
-#include "report/report_content.hpp"
+#include "report/report_types.hpp"
 
 class QIODevice;
 class QTextDocument;

@@ -4,7 +4,8 @@
 /// The sections of the report, each appending its blocks (report_content.cpp puts them in order).
 #include <vector>
 
-#include "report/report_content.hpp"
+#include "figures/paper_figures.hpp"
+#include "report/report_data.hpp"
 
 namespace resetlab::ui::sections {
 

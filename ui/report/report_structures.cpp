@@ -10,6 +10,7 @@
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
 #include "figures/figures.hpp"
+#include "figures/plot_style.hpp"
 #include "figures/structure_names.hpp"
 #include "report/report_html.hpp"
 #include "report/report_pages.hpp"

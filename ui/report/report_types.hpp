@@ -1,18 +1,37 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file report_types.hpp
-/// What a report is asked for and what it wrote: the options, the output format and the result,
-/// shared by the report's parts and its callers (the command line, the window's export).
+/// What a report is made of, what it is asked for and what it wrote: its blocks, the options,
+/// the output format and the result, shared by the report's parts and its callers (the command
+/// line, the window's export).
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <QDateTime>
+#include <QImage>
+#include <QString>
 
 #include "resetlab/tuning_settings.hpp"
 
+class QCustomPlot;
+
 namespace resetlab::ui {
+
+/// One block of a report's flow: rich text, a plot to build, an image, or a page break.
+struct ReportBlock {
+  enum class Kind { Text, Figure, Image, PageBreak };
+  Kind kind = Kind::Text;
+  QString html;        ///< Text: the rich text; Figure / Image: the caption (rich text)
+  std::function<void(QCustomPlot&)> build;  ///< Figure: fills the plot
+  double aspect = 0.6;  ///< Figure: plot height / width
+  double widthFraction = 1.0;  ///< Figure / Image: share of the text width
+  QImage image;         ///< Image
+  QString fileStem;     ///< Figure / Image: file name (without .png) in a folder report
+  bool keepWithNext = false;  ///< a heading: never the last block of a page
+};
 
 struct ReportOptions {
   bool paper = false;             ///< append the reproduction of the paper's figures and Table 1

@@ -9,7 +9,6 @@
 #include <memory>
 #include <vector>
 
-#include "report/report_content.hpp"
 #include "report/report_types.hpp"
 #include "resetlab/tour.hpp"
 

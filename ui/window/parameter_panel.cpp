@@ -17,6 +17,7 @@
 
 #include "figures/figure_helpers.hpp"
 #include "figures/figures.hpp"
+#include "figures/plot_style.hpp"
 #include "resetlab/format.hpp"
 #include "resetlab/stage_description.hpp"
 #include "window/slider_spin.hpp"
