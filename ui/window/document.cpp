@@ -24,7 +24,7 @@ void Document::edit(const ParameterKey& key, double value, double solvedGamma) {
   const bool merges = top && top->id() == id && static_cast<const DesignEditCommand*>(top)->mergeEpoch() == mergeEpoch_;
   if (!merges) ++editSerial_;
   pushing_ = true;
-  undoStack_.push(new DesignEditCommand(this, design_, std::move(after),
+  undoStack_.push(new DesignEditCommand(applier(), design_, std::move(after),
                                         QString::fromStdString(editDescription(design_, key)), id, mergeEpoch_));
   pushing_ = false;
 }
@@ -33,7 +33,7 @@ void Document::replace(const Design& after, const QString& text) {
   ++editSerial_;
   ++mergeEpoch_;
   pushing_ = true;
-  undoStack_.push(new DesignEditCommand(this, design_, after, text, -1, mergeEpoch_));  // id −1: never merges
+  undoStack_.push(new DesignEditCommand(applier(), design_, after, text, -1, mergeEpoch_));  // id −1: never merges
   pushing_ = false;
 }
 

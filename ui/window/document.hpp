@@ -4,6 +4,8 @@
 /// The design being edited: one resetlab::Design, its file and its undo history. Every edit is a
 /// QUndoCommand on the document's stack; the document emits one `changed` signal whatever changed
 /// it (an edit, undo, redo, new or open).
+#include <functional>
+
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
@@ -57,9 +59,12 @@ Q_SIGNALS:
   void filePathChanged(const QString& path);
 
 private:
-  friend class DesignEditCommand;
-  /// Called by the undo commands.
+  /// Makes `design` the document's (the undo commands' apply).
   void apply(const Design& design);
+  /// apply, for an undo command.
+  std::function<void(const Design&)> applier() {
+    return [this](const Design& design) { apply(design); };
+  }
 
   Design design_;
   QUndoStack undoStack_;

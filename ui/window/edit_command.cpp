@@ -3,22 +3,20 @@
 
 #include <utility>
 
-#include "window/document.hpp"
-
 namespace resetlab::ui {
 
-DesignEditCommand::DesignEditCommand(Document* document, Design before, Design after, const QString& text,
-                                     int mergeId, int mergeEpoch)
+DesignEditCommand::DesignEditCommand(Apply apply, Design before, Design after, const QString& text, int mergeId,
+                                     int mergeEpoch)
     : QUndoCommand(text),
-      document_(document),
+      apply_(std::move(apply)),
       before_(std::move(before)),
       after_(std::move(after)),
       mergeId_(mergeId),
       mergeEpoch_(mergeEpoch) {}
 
-void DesignEditCommand::undo() { document_->apply(before_); }
+void DesignEditCommand::undo() { apply_(before_); }
 
-void DesignEditCommand::redo() { document_->apply(after_); }
+void DesignEditCommand::redo() { apply_(after_); }
 
 bool DesignEditCommand::mergeWith(const QUndoCommand* other) {
   if (other->id() != mergeId_) return false;

@@ -2,19 +2,21 @@
 #pragma once
 /// @file edit_command.hpp
 /// The undo command of one design edit: it keeps the design before and after, so undo restores
-/// it exactly. Consecutive edits of the same control within one merge group merge (mergeWith).
+/// it exactly, and gives each to `apply` (the document's). Consecutive edits of the same control
+/// within one merge group merge (mergeWith).
+#include <functional>
+
 #include <QUndoCommand>
 
 #include "resetlab/design.hpp"
 
 namespace resetlab::ui {
 
-class Document;
-
 class DesignEditCommand : public QUndoCommand {
 public:
-  DesignEditCommand(Document* document, Design before, Design after, const QString& text, int mergeId,
-                    int mergeEpoch);
+  using Apply = std::function<void(const Design&)>;
+
+  DesignEditCommand(Apply apply, Design before, Design after, const QString& text, int mergeId, int mergeEpoch);
 
   void undo() override;
   void redo() override;
@@ -24,7 +26,7 @@ public:
   int mergeEpoch() const { return mergeEpoch_; }
 
 private:
-  Document* document_;
+  Apply apply_;
   Design before_;
   Design after_;
   int mergeId_;
