@@ -17,6 +17,9 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QUndoStack>
+#include <QHeaderView>
+#include <QScreen>
+#include <QTableView>
 #include <QtTest>
 #include <cmath>
 #include <exception>
@@ -116,6 +119,8 @@ private Q_SLOTS:
   void burstOfEditsEndsWithTheLastEdit();
   void exportWritesEachFormatAndReportsFailure();
   void autosaveIsOfferedUntilACleanExit();
+  void theNotesFollowTheShownControllers();
+  void aWideMetricsTableScrollsInsteadOfWideningTheWindow();
 };
 
 void WindowTest::initTestCase() {
@@ -551,4 +556,44 @@ void WindowTest::autosaveIsOfferedUntilACleanExit() {
 }
 
 QTEST_MAIN(WindowTest)
+// The notes under the metrics speak of the controllers the plots and the metrics show: A and B
+// of the paper both have an unstable base linear loop (γ = 1), and hiding B drops its note.
+void WindowTest::theNotesFollowTheShownControllers() {
+  Fixture f(false);
+  MainWindow& w = f.window;
+  QVERIFY(waitUpToDate(w));
+  const QString unstableA = QStringLiteral("Reset PID A: the base linear loop (γ = 1) is unstable");
+  const QString unstableB = QStringLiteral("Reset PID B: the base linear loop (γ = 1) is unstable");
+  QVERIFY2(w.problemsText().contains(unstableA) && w.problemsText().contains(unstableB), qPrintable(w.problemsText()));
+  w.parameterPanel()->setShownControllers({"pid", "reset_a"});
+  QVERIFY(w.problemsText().contains(unstableA));
+  QVERIFY2(!w.problemsText().contains(unstableB), qPrintable(w.problemsText()));
+  w.parameterPanel()->setShownControllers({"pid"});
+  QVERIFY2(w.problemsText().isEmpty(), qPrintable(w.problemsText()));
+  w.parameterPanel()->setShownControllers({"pid", "reset_a", "reset_b"});
+  QVERIFY(w.problemsText().contains(unstableB));
+}
+
+// Four controllers (the remedy example) need a metrics table wider than its share of the screen
+// (40 %): the table stops there and scrolls, with its scroll bar below the last row, so no row is
+// hidden and the table does not push the window past the screen's edge.
+void WindowTest::aWideMetricsTableScrollsInsteadOfWideningTheWindow() {
+  Fixture f(false);
+  MainWindow& w = f.window;
+  QVERIFY(w.openExample(QStringLiteral("remedy_design.json")));
+  QVERIFY(waitUpToDate(w));
+  QTableView* table = nullptr;
+  for (QTableView* t : w.findChildren<QTableView*>())
+    if (t->model() == w.metricsModel()) table = t;
+  QVERIFY(table);
+  const int cap = static_cast<int>(0.4 * table->screen()->availableGeometry().width());
+  const int content = table->horizontalHeader()->length() + 2 * table->frameWidth();
+  QVERIFY2(table->minimumWidth() <= cap, qPrintable(QStringLiteral("%1 > %2").arg(table->minimumWidth()).arg(cap)));
+  QVERIFY(content > cap);  // four controllers: nine columns
+  QCOMPARE(table->horizontalScrollBarPolicy(), Qt::ScrollBarAlwaysOn);
+  const int rows = table->verticalHeader()->length();
+  QVERIFY2(table->viewport()->height() >= rows,
+           qPrintable(QStringLiteral("viewport %1 < rows %2").arg(table->viewport()->height()).arg(rows)));
+}
+
 #include "window_test.moc"

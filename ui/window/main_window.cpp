@@ -8,6 +8,7 @@
 #include <QProgressBar>
 #include <QScreen>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableView>
@@ -33,6 +34,9 @@ namespace resetlab::ui {
 namespace {
 // FigureData::shown treats an empty list as "all": this name matches no controller.
 const std::string kNoController = "(none)";
+// The widest the metrics table grows, as a share of the screen's width: 1800 px give 720, room
+// for the paper's three controllers.
+constexpr double kMetricsScreenShare = 0.4;
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
@@ -217,11 +221,18 @@ void MainWindow::fitMetricsColumns(int first, int last) {
     width = std::max(width, wanted);
     header->resizeSection(c, width);
   }
+  // As wide as its columns, up to a share of the screen: a design with many controllers scrolls
+  // the table instead of pushing the window past the screen's edge.
   const int frame = 2 * metricsView_->frameWidth();
-  const int width = header->length() + frame;
+  const int content = header->length() + frame;
+  const int cap = static_cast<int>(kMetricsScreenShare * metricsView_->screen()->availableGeometry().width());
+  const int width = std::min(content, cap);
   if (width > metricsView_->minimumWidth()) metricsView_->setMinimumWidth(width);
+  const bool scrolls = content > metricsView_->minimumWidth();
+  metricsView_->setHorizontalScrollBarPolicy(scrolls ? Qt::ScrollBarAlwaysOn : Qt::ScrollBarAlwaysOff);
+  const int scrollBar = scrolls ? metricsView_->horizontalScrollBar()->sizeHint().height() : 0;
   const int headerHeight = std::max(header->height(), header->sizeHint().height());
-  metricsView_->setFixedHeight(headerHeight + metricsView_->verticalHeader()->length() + frame);
+  metricsView_->setFixedHeight(headerHeight + metricsView_->verticalHeader()->length() + frame + scrollBar);
 }
 
 QString MainWindow::statusText() const { return status_->text(); }
@@ -264,12 +275,10 @@ void MainWindow::onFastResult(const std::shared_ptr<const LiveResult>& result) {
   figures_.compact = true;
   metrics_->setShown(shown);
   panel_->setStudy(result->study, result->error ? QString::fromStdString(*result->error) : QString());
-  QStringList problems;
   if (result->error) {
     const QString message = QString::fromStdString(*result->error);
     plots_->showMessage(tr("This design cannot be computed:\n%1").arg(message));
     metrics_->clear();
-    problems << message;
     landscape_->setLandscape(nullptr, nullptr, tr("This design cannot be computed."));
     stageView_->showMessage(tr("This design cannot be computed:\n%1").arg(message));
     stageShownFor_ = nullptr;
@@ -278,22 +287,13 @@ void MainWindow::onFastResult(const std::shared_ptr<const LiveResult>& result) {
     stageShownFor_ = nullptr;
     showStageIfVisible();
     panel_->setStageResult(*result->study);
-    if (result->study->stageError) problems << QString::fromStdString(*result->study->stageError);
     metrics_->setStudy(*result->study, newStep);
     std::map<std::string, double> gammas;
-    for (const ControllerResult& c : result->study->controllers) {
+    for (const ControllerResult& c : result->study->controllers)
       if (c.gamma) gammas[c.spec.name] = *c.gamma;
-      if (c.error)
-        problems << tr("%1 cannot be computed: %2").arg(controllerLabel(c), QString::fromStdString(*c.error));
-      if (c.timeDomainError) problems << QString::fromStdString(*c.timeDomainError);
-      if (c.ok() && !c.stability.baseLinearStable && c.controller.resetElement)
-        problems << tr("%1: the base linear loop (γ = 1) is unstable, so H_β cannot certify it; the sampled "
-                       "simulations are the evidence of stability.")
-                        .arg(QString::fromStdString(c.spec.label));
-    }
     panel_->setSolvedGammas(gammas);
   }
-  problems_->setText(problems.join(QLatin1Char('\n')));
+  showProblems(shown);
 
   progress_->setVisible(false);
   status_->setText(tr("Tuned, analysed and simulated in %1 ms").arg(result->computeMs, 0, 'f', 1));
@@ -329,11 +329,35 @@ void MainWindow::onShownChanged() {
   if (shown.empty()) shown.push_back(kNoController);
   metrics_->setShown(shown);
   figures_.shown = shown;
+  showProblems(shown);
   if (!current_->error) {
     plots_->showData(&figures_);
     stageShownFor_ = nullptr;
     showStageIfVisible();
   }
+}
+
+void MainWindow::showProblems(const std::vector<std::string>& shown) {
+  QStringList problems;
+  const auto isShown = [&](const ControllerResult& c) {
+    return std::find(shown.begin(), shown.end(), c.spec.name) != shown.end();
+  };
+  if (current_->error) {
+    problems << QString::fromStdString(*current_->error);
+  } else {
+    const StudyResult& study = *current_->study;
+    if (study.stageError) problems << QString::fromStdString(*study.stageError);
+    for (const ControllerResult& c : study.controllers) {
+      if (!isShown(c)) continue;  // what the plots and the metrics do not show, the notes do not either
+      if (c.error) problems << tr("%1 cannot be computed: %2").arg(controllerLabel(c), QString::fromStdString(*c.error));
+      if (c.timeDomainError) problems << QString::fromStdString(*c.timeDomainError);
+      if (c.ok() && !c.stability.baseLinearStable && c.controller.resetElement)
+        problems << tr("%1: the base linear loop (γ = 1) is unstable, so H_β cannot certify it; the sampled "
+                       "simulations are the evidence of stability.")
+                        .arg(controllerLabel(c));
+    }
+  }
+  problems_->setText(problems.join(QLatin1Char('\n')));
 }
 
 void MainWindow::showCandidate(std::shared_ptr<const CandidateOverlay> candidate) {

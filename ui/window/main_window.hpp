@@ -132,6 +132,9 @@ private:
   void onFastResult(const std::shared_ptr<const LiveResult>& result);
   void onIdentificationPoint(quint64 generation, const QString& controller, const IdentificationPoint& point);
   void onShownChanged();
+  /// The notes under the metrics: why the design or a shown controller cannot be computed, and
+  /// the shown reset controllers whose base linear loop is unstable.
+  void showProblems(const std::vector<std::string>& shown);
   void requestLandscapeIfVisible();
   /// Redraws the Stage tab if it is visible (it is drawn when shown, not on every edit).
   void showStageIfVisible();

@@ -283,10 +283,11 @@ void ParameterPanel::setDesign(const Design& design) {
     stageNote_->setText(tr("Default stage: a fitted stand-in. The paper gives no numbers; these are chosen "
                            "so that its tuning rules return its gains (Kp ≈ 9.24e5 for A, 1.74e6 for B)."));
   else
-    stageNote_->setText(tr("Stage model of this design (the fitted stand-in is m = %1 kg, c = %2 N·s/m, k = %3 N/m).")
-                            .arg(fitted.mass)
-                            .arg(fitted.damping)
-                            .arg(fitted.stiffness));
+    stageNote_->setText(tr("The design's own stage model, not the paper's default stand-in (m = %1 kg, c = %2 N·s/m, "
+                           "k = %3 N/m).")
+                            .arg(QString::fromStdString(formatNumber(fitted.mass)),
+                                 QString::fromStdString(formatNumber(fitted.damping)),
+                                 QString::fromStdString(formatNumber(fitted.stiffness))));
   if (!measured && p.mass > 0 && p.stiffness >= 0 && p.damping >= 0)
     stageSummary_->setText(tr("Resonance %1 Hz, ζ = %2")
                                .arg(radPerSecToHz(p.naturalFrequency()), 0, 'f', 1)
