@@ -86,6 +86,7 @@ private Q_SLOTS:
   void dashedCurvesAreDashedGraphs();
   void reusedLayoutBuildsWhatAFreshPlotBuilds();
   void compactLegendsNameTheCurvesAndFitThePlot();
+  void crossoverMarkersLabelEachFrequencyOnce();
 
 private:
   std::shared_ptr<const StudyResult> study_;
@@ -465,4 +466,36 @@ void FiguresTest::compactLegendsNameTheCurvesAndFitThePlot() {
 }
 
 QTEST_MAIN(FiguresTest)
+// The paper's PID and A share f_c = 150 Hz and B has 200 Hz: the stage figure and the reset-lead
+// figure each draw one line per controller (in both panels), above the grid, and one label per
+// frequency, the two labels on different rows so they never overprint.
+void FiguresTest::crossoverMarkersLabelEachFrequencyOnce() {
+  for (FigureKind kind : {FigureKind::Stage, FigureKind::ResetElementDf}) {
+    QCustomPlot plot;
+    buildFigure(kind, plot, data_);
+    std::vector<const QCPItemText*> labels;
+    int lines = 0;
+    for (int i = 0; i < plot.itemCount(); ++i) {
+      if (auto* t = qobject_cast<QCPItemText*>(plot.item(i)); t && t->text().startsWith(QStringLiteral("f_c ")))
+        labels.push_back(t);
+      if (auto* l = qobject_cast<QCPItemStraightLine*>(plot.item(i)); l && l->pen().style() == Qt::DashLine &&
+                                                                         l->point1->key() == l->point2->key()) {
+        ++lines;
+        // Drawn after the grid: a marker at a decade (100 Hz) must not vanish under its grid line.
+        const QCPGrid* grid = l->clipAxisRect()->axis(QCPAxis::atBottom)->grid();
+        const bool above = l->layer()->index() > grid->layer()->index() ||
+                           (l->layer() == grid->layer() && l->layer()->children().indexOf(l) > l->layer()->children().indexOf(
+                                                                                                   const_cast<QCPGrid*>(grid)));
+        QVERIFY2(above, qPrintable(QStringLiteral("marker on layer %1, grid on %2").arg(l->layer()->name(), grid->layer()->name())));
+      }
+    }
+    QCOMPARE(lines, 6);  // three controllers, two panels
+    QCOMPARE(labels.size(), std::size_t{2});
+    QStringList texts{labels[0]->text(), labels[1]->text()};
+    texts.sort();
+    QCOMPARE(texts, (QStringList{QStringLiteral("f_c 150 Hz"), QStringLiteral("f_c 200 Hz")}));
+    QVERIFY(labels[0]->position->coords().y() != labels[1]->position->coords().y());
+  }
+}
+
 #include "figures_test.moc"

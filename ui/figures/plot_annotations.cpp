@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "figures/plot_annotations.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "figures/display_format.hpp"
 #include "figures/plot_curves.hpp"
 #include "figures/plot_layout.hpp"
 
@@ -39,6 +41,21 @@ void addVerticalMarker(QCPAxisRect* rect, double x, const QColor& color, const Q
   text->setText(label);
   text->setColor(color);
   text->setFont(plotFont(plot, kNoteFontPt));
+}
+
+void addCrossoverMarkers(const std::vector<QCPAxisRect*>& rects, const std::vector<CrossoverMark>& marks, bool labelled) {
+  int row = 0;
+  std::vector<double> labelledHz;
+  for (const CrossoverMark& m : marks) {
+    const bool seen = std::any_of(labelledHz.begin(), labelledHz.end(),
+                                  [hz = m.hz](double x) { return std::abs(x / hz - 1.0) < 1e-9; });
+    const bool label = labelled && !seen;
+    for (std::size_t i = 0; i < rects.size(); ++i)
+      addVerticalMarker(rects[i], m.hz, m.color,
+                        i == 0 && label ? QStringLiteral("f_c %1 Hz").arg(displayFixed(m.hz, 0)) : QString(), Qt::DashLine,
+                        i == 0 && label ? -1 - row++ : 0);
+    labelledHz.push_back(m.hz);
+  }
 }
 
 void addHorizontalLine(QCPAxisRect* rect, double y, const QColor& color, Qt::PenStyle style) {

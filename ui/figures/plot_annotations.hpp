@@ -3,6 +3,8 @@
 /// @file plot_annotations.hpp
 /// What a figure marks beside its curves: vertical and horizontal reference lines, labelled
 /// points, notes, shaded bands, and a message in place of curves.
+#include <vector>
+
 #include <QString>
 
 #include "figures/plot_style.hpp"
@@ -15,6 +17,18 @@ namespace resetlab::ui {
 /// with `labelLeft` (a line near the right edge).
 void addVerticalMarker(QCPAxisRect* rect, double x, const QColor& color, const QString& label = {},
                        Qt::PenStyle style = Qt::DashLine, int labelRow = 0, bool labelLeft = false);
+/// A controller's crossover, for addCrossoverMarkers.
+struct CrossoverMark {
+  double hz = 0.0;
+  QColor color;
+};
+
+/// A dashed line at each crossover across every rect of `rects`. With `labelled`, the first rect
+/// carries one label "f_c 150 Hz" per distinct frequency (in the colour of the first controller
+/// there), the labels stacked up from its bottom so that close crossovers stay readable.
+void addCrossoverMarkers(const std::vector<QCPAxisRect*>& rects, const std::vector<CrossoverMark>& marks,
+                         bool labelled = true);
+
 /// A horizontal line at y across `rect`.
 void addHorizontalLine(QCPAxisRect* rect, double y, const QColor& color, Qt::PenStyle style = Qt::SolidLine);
 /// A filled dot at (x, y) with an optional label placed next to it.

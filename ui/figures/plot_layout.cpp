@@ -81,7 +81,13 @@ std::vector<QCPAxisRect*> resetPlot(QCustomPlot& plot, int rows) {
       // be cut off).
       rect->setMinimumMargins(QMargins(0, 8, 20, 0));
       rect->setProperty(kOwnRectProperty, true);
-      for (QCPAxis* axis : rect->axes()) styleAxis(axis);
+      for (QCPAxis* axis : rect->axes()) {
+        styleAxis(axis);
+        // A new axis rect puts its grids on the current layer ("main"), above the reference lines,
+        // bands and markers of the "grid" layer: a crossover marker at 100 Hz disappeared under
+        // the decade's grid line.
+        axis->grid()->setLayer(QStringLiteral("grid"));
+      }
       rect->axis(QCPAxis::atTop)->setVisible(false);
       rect->axis(QCPAxis::atRight)->setVisible(false);
       rects.push_back(rect);

@@ -25,7 +25,7 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
   const double f0 = responseStartHz();
   const double f1 = responseStopHz(data.study->design);
   std::vector<BodePoints> curves;
-  std::vector<std::pair<double, QColor>> crossovers;
+  std::vector<CrossoverMark> crossovers;
   std::vector<std::pair<CurvePoints, QColor>> harmonics;
   bool anyReset = false;
   for (const ShownController& s : shown) {
@@ -62,7 +62,7 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
                                   .arg(s.label, displayFixed(p.tamingCorner / p.derivativeCorner, 2));
       curves.push_back(std::move(c));
     }
-    crossovers.emplace_back(radPerSecToHz(s.result->crossover), s.color);
+    crossovers.push_back({radPerSecToHz(s.result->crossover), s.color});
   }
   if (!anyReset) {
     drawBode(rects, curves, f0, f1);
@@ -79,15 +79,7 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
                  data.compact ? QStringLiteral("dotted: third harmonic |H₃|")
                               : QStringLiteral("dotted: third harmonic |H₃| of the reset lead"));
   fitValueAxis(rects[0], 10.0, 30.0, -40.0);
-  int row = 0;
-  std::vector<double> labelled;
-  for (const auto& [fc, color] : crossovers) {
-    const bool seen = std::any_of(labelled.begin(), labelled.end(), [f = fc](double x) { return std::abs(x / f - 1.0) < 1e-9; });
-    addVerticalMarker(rects[0], fc, color, seen ? QString() : QStringLiteral("f_c %1 Hz").arg(displayFixed(fc, 0)), Qt::DashLine,
-                      seen ? 0 : -1 - row++);
-    addVerticalMarker(rects[1], fc, color);
-    labelled.push_back(fc);
-  }
+  addCrossoverMarkers(rects, crossovers);
   addHorizontalLine(rects[1], 0.0, referenceLineColor());
   placeLegendBelow(plot, 2, legendWidth(plot, data));
   noteFailures(rects[0], shown, data.compact);

@@ -104,12 +104,11 @@ void buildStage(QCustomPlot& plot, const FigureData& data) {
                                  displayFixed(study.fit->worstPhaseErrorDeg, 2))
                       : QStringLiteral("no fitted model: %1").arg(QString::fromStdString(study.stageError.value_or(""))));
   }
-  for (const ShownController& s : shownControllers(data)) {
-    if (!s.result->ok() || !s.result->metrics.crossover) continue;
-    const double fc = radPerSecToHz(*s.result->metrics.crossover);
-    addVerticalMarker(rects[0], fc, s.color, data.compact ? QString() : s.label + QStringLiteral(" f_c"));
-    addVerticalMarker(rects[1], fc, s.color);
-  }
+  std::vector<CrossoverMark> crossovers;
+  for (const ShownController& s : shownControllers(data))
+    if (s.result->ok() && s.result->metrics.crossover)
+      crossovers.push_back({radPerSecToHz(*s.result->metrics.crossover), s.color});
+  addCrossoverMarkers(rects, crossovers, !data.compact);
   rects[0]->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
   if (!data.compact) placeLegendBelow(plot, 1, legendWidth(plot, data));
 }
