@@ -11,16 +11,6 @@
 
 namespace resetlab::ui {
 
-QString toString(ClaimVerdict v) {
-  switch (v) {
-    case ClaimVerdict::Reproduced: return QStringLiteral("reproduced");
-    case ClaimVerdict::Partly: return QStringLiteral("partly reproduced");
-    case ClaimVerdict::NotReproduced: return QStringLiteral("not reproduced");
-    case ClaimVerdict::NotAvailable: return QStringLiteral("not available");
-  }
-  return {};
-}
-
 namespace paper {
 
 const ControllerResult* computed(const FigureData& data, const char* name) {

@@ -7,44 +7,14 @@
 /// agreeing or not. The design-dependent figures (7, 9, 10, 12, 13 and Table 1) use the design's
 /// controllers named "pid", "reset_a" and "reset_b"; Figs. 2–6 are properties of the reset
 /// elements and use the design's corner frequencies where the paper ties them to a controller.
-#include <functional>
 #include <vector>
 
 #include <QString>
 
 #include "figures/figure_data.hpp"
-
-class QCustomPlot;
+#include "figures/paper_figure.hpp"
 
 namespace resetlab::ui {
-
-/// How ResetLab's result compares with a claim of the paper.
-enum class ClaimVerdict {
-  Reproduced,     ///< ResetLab computes what the paper states
-  Partly,         ///< the direction holds, the size differs (or only part of the claim holds)
-  NotReproduced,  ///< ResetLab computes the opposite, or a clearly different value
-  NotAvailable,   ///< the paper's data are not available (measured FRF, photographs)
-};
-QString toString(ClaimVerdict v);  ///< "reproduced" | "partly reproduced" | "not reproduced" | "not available"
-
-/// One claim of the paper and what ResetLab computes for it.
-struct PaperClaim {
-  QString figure;    ///< "Fig. 7a", "Table 1"
-  QString claim;     ///< the paper's statement, paraphrased
-  QString computed;  ///< what ResetLab computes, with numbers
-  ClaimVerdict verdict = ClaimVerdict::Reproduced;
-};
-
-/// One regenerated figure.
-struct PaperFigure {
-  QString id;        ///< "Fig. 2", "Fig. 7a"
-  QString fileStem;  ///< "paper_fig02_gfore_phase" (exported file names)
-  QString title;     ///< short title
-  QString caption;   ///< "Paper: … ResetLab: …" (plain text)
-  double aspect = 0.62;  ///< preferred height / width
-  std::vector<PaperClaim> claims;
-  std::function<void(QCustomPlot&)> build;  ///< fills a plot; captures `data` by reference
-};
 
 /// The figures in the paper's order (Figs. 2, 3, 4, 5a, 5b, 6a, 6b, 7a, 7b, 8b, 9a, 9b, 10a, 10b,
 /// 12a, 12b, 13a, 13b). `data` (study, tracking, noise and identification of the design's

@@ -9,7 +9,7 @@
 #include <QString>
 
 #include "figures/figure_data.hpp"
-#include "figures/paper_figures.hpp"
+#include "figures/paper_figure.hpp"
 
 namespace resetlab::ui::paper {
 
