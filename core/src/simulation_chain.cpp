@@ -113,7 +113,7 @@ class ChainKernel final : public LoopKernel {
         markAt(i);
         break;
       }
-      out.write(i, static_cast<double>(k + i) / samplingHz, ri, y, u, jump);
+      out.write(i, k + i, samplingHz, ri, y, u, jump);
       tp_.noalias() = ap_ * xp_;
       tp_.noalias() += bp_ * u;
       xp_.swap(tp_);

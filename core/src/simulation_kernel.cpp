@@ -159,7 +159,7 @@ class Kernel final : public LoopKernel {
         markAt(i);
         break;
       }
-      out.write(i, static_cast<double>(k + i) / samplingHz, ri, y, u, jump);
+      out.write(i, k + i, samplingHz, ri, y, u, jump);
       tp.noalias() = ap_ * xp;
       tp.noalias() += bp_ * u;
       xp = tp;

@@ -27,9 +27,11 @@ struct Outputs {
   double* u = nullptr;
   std::uint8_t* reset = nullptr;
 
-  /// Writes sample i of the block where a pointer is set: t, r, y, e = r − y, u and the reset flag.
-  void write(std::size_t i, double time, double reference, double output, double force, bool fired) const {
-    if (t) t[i] = time;
+  /// Writes entry i of the block, the loop's sample `sample` at f_s, where a pointer is set: t, r,
+  /// y, e = r − y, u and the reset flag. The time is computed only when it is recorded.
+  void write(std::size_t i, std::size_t sample, double samplingHz, double reference, double output, double force,
+             bool fired) const {
+    if (t) t[i] = static_cast<double>(sample) / samplingHz;
     if (r) r[i] = reference;
     if (y) y[i] = output;
     if (e) e[i] = reference - output;

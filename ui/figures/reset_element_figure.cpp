@@ -2,8 +2,6 @@
 // The reset lead of each Reset PID, Σ_r·(1 + s/ω_d) with Σ_r = 1/(s/(αω_d) + 1) reset with γ (its
 // DF and its third harmonic), against the same network without reset (γ = 1) and the PID's
 // linear lead (s/ω_d + 1)/(s/ω_t + 1): the paper's Fig. 6.
-#include <algorithm>
-#include <cmath>
 
 #include "figures/display_format.hpp"
 #include "figures/figure_curves.hpp"

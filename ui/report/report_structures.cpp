@@ -9,7 +9,6 @@
 #include "figures/block_diagram.hpp"
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
-#include "figures/figures.hpp"
 #include "figures/plot_style.hpp"
 #include "figures/structure_names.hpp"
 #include "report/report_html.hpp"

@@ -59,9 +59,9 @@ Q_SIGNALS:
   void filePathChanged(const QString& path);
 
 private:
-  /// Makes `design` the document's (the undo commands' apply).
+  /// Makes `design` the document's: what an undo command does on undo and redo.
   void apply(const Design& design);
-  /// apply, for an undo command.
+  /// apply, as the function an undo command holds.
   std::function<void(const Design&)> applier() {
     return [this](const Design& design) { apply(design); };
   }

@@ -16,7 +16,6 @@
 #include <limits>
 
 #include "figures/figure_helpers.hpp"
-#include "figures/figures.hpp"
 #include "figures/plot_style.hpp"
 #include "resetlab/format.hpp"
 #include "resetlab/stage_description.hpp"
