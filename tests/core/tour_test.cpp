@@ -9,10 +9,10 @@
 #include <functional>
 #include <string>
 
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/tour.hpp"
-#include "resetlab/units.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/tour/tour.hpp"
+#include "resetlab/base/units.hpp"
 
 namespace resetlab {
 namespace {
@@ -195,8 +195,9 @@ TEST(Tour, TheStudyRequestAsksForWhatTheQuestionReads) {
     const StudyRequest f = tourStudyRequest(s);
     EXPECT_TRUE(f.responses);
     // The step's study holds every controller its question reads, shown or not.
-    if (!f.only.empty())
+    if (!f.only.empty()) {
       for (const std::string& name : r.only) EXPECT_NE(std::find(f.only.begin(), f.only.end(), name), f.only.end()) << s.id;
+    }
     if (std::find(s.figures.begin(), s.figures.end(), "sensitivity") != s.figures.end()) {
       EXPECT_TRUE(f.identification);
     }
