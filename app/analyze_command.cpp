@@ -5,12 +5,12 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "resetlab/reset_count.hpp"
-#include "resetlab/analysis_json.hpp"
-#include "resetlab/closed_loop_harmonics.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/format.hpp"
-#include "resetlab/stage_description.hpp"
+#include "resetlab/harmonics/reset_count.hpp"
+#include "resetlab/study/analysis_json.hpp"
+#include "resetlab/harmonics/closed_loop_harmonics.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/base/format.hpp"
+#include "resetlab/study/stage_description.hpp"
 #include "text_table.hpp"
 
 namespace resetlab::app {

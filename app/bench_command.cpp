@@ -12,8 +12,8 @@
 #include "bench_ui.hpp"
 #include "commands.hpp"
 #include "export_bench.hpp"
-#include "resetlab/benchmarks.hpp"
-#include "resetlab/design_io.hpp"
+#include "resetlab/bench/benchmarks.hpp"
+#include "resetlab/design/design_io.hpp"
 
 namespace resetlab::app {
 

@@ -17,8 +17,8 @@
 
 #include "headless.hpp"
 #include "report/report.hpp"
-#include "resetlab/benchmarks.hpp"
-#include "resetlab/design_io.hpp"
+#include "resetlab/bench/benchmarks.hpp"
+#include "resetlab/design/design_io.hpp"
 #include "window/ui_benchmark.hpp"
 
 namespace resetlab::app {

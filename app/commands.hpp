@@ -10,7 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "resetlab/study.hpp"
+#include "resetlab/study/study.hpp"
 
 namespace resetlab::app {
 

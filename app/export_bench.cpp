@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "resetlab/benchmarks.hpp"
-#include "resetlab/controller_export.hpp"
-#include "resetlab/design_io.hpp"
+#include "resetlab/bench/benchmarks.hpp"
+#include "resetlab/export/controller_export.hpp"
+#include "resetlab/design/design_io.hpp"
 
 namespace resetlab::app {
 

@@ -6,9 +6,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "resetlab/controller_export.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/export/controller_export.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab::app {
 

@@ -13,11 +13,11 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "resetlab/closed_loop_harmonics.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/identification.hpp"
-#include "resetlab/loop.hpp"
-#include "resetlab/loop_metrics.hpp"
+#include "resetlab/harmonics/closed_loop_harmonics.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/simulation/identification.hpp"
+#include "resetlab/reset/loop.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
 
 namespace resetlab::app {
 

@@ -7,7 +7,7 @@
 
 #include "allocator_tuning.hpp"
 #include "commands.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 #ifdef RESETLAB_WITH_UI
 #include "headless.hpp"

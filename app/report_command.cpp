@@ -12,9 +12,9 @@
 #include "builtin_resources.hpp"
 #include "report/report.hpp"
 #include "report/tour_handout.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/format.hpp"
-#include "resetlab/tour.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/format.hpp"
+#include "resetlab/tour/tour.hpp"
 
 namespace resetlab::app {
 

@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/time_domain.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/simulation/time_domain.hpp"
 
 namespace resetlab::app {
 

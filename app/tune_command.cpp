@@ -8,11 +8,11 @@
 #include <optional>
 
 #include "commands.hpp"
-#include "resetlab/autotune.hpp"
-#include "resetlab/autotune_export.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/format.hpp"
+#include "resetlab/tuning/autotune.hpp"
+#include "resetlab/tuning/autotune_export.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/base/format.hpp"
 #include "tune_summary.hpp"
 
 namespace resetlab::app {

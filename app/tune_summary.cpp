@@ -2,7 +2,7 @@
 // The summary `resetlab tune` prints: what was searched, what was found, and the trade-off.
 #include "tune_summary.hpp"
 
-#include "resetlab/format.hpp"
+#include "resetlab/base/format.hpp"
 #include "text_table.hpp"
 
 namespace resetlab::app {

@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-#include "resetlab/autotune.hpp"
+#include "resetlab/tuning/autotune.hpp"
 
 namespace resetlab::app {
 

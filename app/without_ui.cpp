@@ -2,7 +2,7 @@
 // Stand-ins for the commands that need Qt, in a build configured with RESETLAB_BUILD_UI=OFF.
 #include "bench_ui.hpp"
 #include "commands.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab::app {
 

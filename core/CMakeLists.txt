@@ -1,11 +1,14 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The core library: C++20 + Eigen, no Qt. One concept per file; sources are picked up by glob.
-file(GLOB RESETLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-file(GLOB RESETLAB_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/resetlab/*.hpp)
+# The core library: C++20 + Eigen, no Qt. One folder per concept (src/<concept>/ mirrors
+# include/resetlab/<concept>/), one concept per file; sources are picked up by glob.
+file(GLOB_RECURSE RESETLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+file(GLOB_RECURSE RESETLAB_CORE_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/include/resetlab/*.hpp)
 
 add_library(resetlab_core STATIC ${RESETLAB_CORE_SOURCES} ${RESETLAB_CORE_HEADERS})
 add_library(ResetLab::core ALIAS resetlab_core)
 target_include_directories(resetlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# A concept's private headers (core/src/<concept>/*.hpp), for the few that another concept reads.
+target_include_directories(resetlab_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(resetlab_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json TBB::tbb ${RESETLAB_NLOPT_TARGET} resetlab_warnings)

@@ -4,7 +4,7 @@
 #include <QFile>
 #include <mutex>
 
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 // Q_INIT_RESOURCE declares the resource's initialiser: it must be used outside any namespace.
 static void registerResetlabResource() { Q_INIT_RESOURCE(resetlab); }

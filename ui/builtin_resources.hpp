@@ -6,7 +6,7 @@
 #include <QByteArray>
 #include <QString>
 
-#include "resetlab/tour.hpp"
+#include "resetlab/tour/tour.hpp"
 
 namespace resetlab::ui {
 

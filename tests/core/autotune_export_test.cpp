@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The tuning result as JSON and its Pareto front as CSV.
-#include "resetlab/autotune_export.hpp"
+#include "resetlab/tuning/autotune_export.hpp"
 
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "resetlab/design_io.hpp"
+#include "resetlab/design/design_io.hpp"
 
 namespace resetlab {
 namespace {

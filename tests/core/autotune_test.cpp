@@ -2,7 +2,7 @@
 // The tuner against independent oracles: a brute-force sweep through runStudy, the study of the
 // tuned design, the definition of the Pareto front; and its determinism, cancellation and
 // progress.
-#include "resetlab/autotune.hpp"
+#include "resetlab/tuning/autotune.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <mutex>
 #include <thread>
 
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The statistics `resetlab bench` reports (the measurements themselves are not tested: they time).
-#include "resetlab/benchmarks.hpp"
+#include "resetlab/bench/benchmarks.hpp"
 
 #include <gtest/gtest.h>
 

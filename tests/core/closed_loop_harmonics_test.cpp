@@ -2,7 +2,7 @@
 // Closed-loop harmonics (DESIGN §3.11) against hand-derived HOSISFs from the closed-form SIDFs of
 // DESIGN §3.4, the linear sensitivity, the DF sensitivity of loop.hpp, brute-force sampling of
 // the harmonic sums, and the sampled loop of simulation.hpp.
-#include "resetlab/closed_loop_harmonics.hpp"
+#include "resetlab/harmonics/closed_loop_harmonics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,16 +15,16 @@
 #include <string>
 #include <vector>
 
-#include "resetlab/controller.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/loop.hpp"
-#include "resetlab/reset_count.hpp"
-#include "resetlab/simulation.hpp"
-#include "resetlab/structure_tuning.hpp"
-#include "resetlab/structures.hpp"
-#include "resetlab/study.hpp"
-#include "resetlab/tuning.hpp"
+#include "resetlab/reset/controller.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/reset/loop.hpp"
+#include "resetlab/harmonics/reset_count.hpp"
+#include "resetlab/simulation/simulation.hpp"
+#include "resetlab/structures/structure_tuning.hpp"
+#include "resetlab/structures/structures.hpp"
+#include "resetlab/study/study.hpp"
+#include "resetlab/structures/tuning.hpp"
 #include "test_helpers.hpp"
 
 namespace resetlab {

@@ -12,11 +12,11 @@
 #include <iostream>
 
 #include "exported_c.hpp"
-#include "resetlab/controller_export.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/state_space.hpp"
-#include "resetlab/study.hpp"
-#include "resetlab/trajectory.hpp"
+#include "resetlab/export/controller_export.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/lti/state_space.hpp"
+#include "resetlab/study/study.hpp"
+#include "resetlab/simulation/trajectory.hpp"
 
 namespace resetlab {
 namespace {

@@ -11,10 +11,10 @@
 #include <nlohmann/json.hpp>
 
 #include "exported_c.hpp"
-#include "resetlab/controller_export.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/sha256.hpp"
+#include "resetlab/export/controller_export.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/base/sha256.hpp"
 
 namespace resetlab {
 namespace {

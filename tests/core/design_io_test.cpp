@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "resetlab/design_io.hpp"
+#include "resetlab/design/design_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The design landscape of a Reset PID: its phase margins against the loop written out by hand,
 // the tracking errors, progress, cancellation and bad input; and the cache its owner passes in.
-#include "resetlab/design_landscape.hpp"
+#include "resetlab/study/design_landscape.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <complex>
 #include <thread>
 
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/landscape_cache.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/study/landscape_cache.hpp"
 
 namespace resetlab {
 namespace {

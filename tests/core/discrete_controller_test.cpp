@@ -7,11 +7,11 @@
 #include <cmath>
 #include <complex>
 
-#include "resetlab/controller.hpp"
-#include "resetlab/discrete_controller.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/second_order_sections.hpp"
-#include "resetlab/structures.hpp"
+#include "resetlab/reset/controller.hpp"
+#include "resetlab/simulation/discrete_controller.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/export/second_order_sections.hpp"
+#include "resetlab/structures/structures.hpp"
 
 namespace resetlab {
 namespace {

@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "resetlab/frf_fit.hpp"
-#include "resetlab/frf_stability.hpp"
-#include "resetlab/tuning.hpp"
+#include "resetlab/plant/frf_fit.hpp"
+#include "resetlab/stability/frf_stability.hpp"
+#include "resetlab/structures/tuning.hpp"
 #include "synthetic_frf.hpp"
 
 namespace resetlab {

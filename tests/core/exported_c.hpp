@@ -13,7 +13,7 @@
 
 #include <unistd.h>
 
-#include "resetlab/controller_export.hpp"
+#include "resetlab/export/controller_export.hpp"
 
 namespace resetlab::export_test {
 

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Feedforward forces (DESIGN §3.9) against F = m̂a and F = m̂a + ĉv + k̂x computed by hand.
-#include "resetlab/feedforward.hpp"
+#include "resetlab/simulation/feedforward.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "resetlab/frf_fit.hpp"
+#include "resetlab/plant/frf_fit.hpp"
 
 #include <gtest/gtest.h>
 
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 #include "synthetic_frf.hpp"
 #include "test_helpers.hpp"
 

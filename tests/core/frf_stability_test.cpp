@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "resetlab/frf_stability.hpp"
+#include "resetlab/stability/frf_stability.hpp"
 
 #include <gtest/gtest.h>
 
-#include "resetlab/errors.hpp"
-#include "resetlab/plant.hpp"
-#include "resetlab/tuning.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/plant/plant.hpp"
+#include "resetlab/structures/tuning.hpp"
 #include "synthetic_frf.hpp"
 
 namespace resetlab {

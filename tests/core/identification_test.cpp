@@ -6,7 +6,7 @@
 //    Z{e^{pt}} = z/(z − e^{ph}), so P_d(z) = r₀ + (z − 1)(r₁/(z − e^{p₁h}) + r₂/(z − e^{p₂h}));
 //  - controller, Tustin: C_d(z) = C(s) at s = (2/h)(z − 1)/(z + 1);
 //  - L = C_d P_d at z = e^{jωh}; S = 1/(1 + L), T = L/(1 + L).
-#include "resetlab/identification.hpp"
+#include "resetlab/simulation/identification.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,9 +17,9 @@
 #include <mutex>
 #include <set>
 
-#include "resetlab/controller.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/tuning.hpp"
+#include "resetlab/reset/controller.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/structures/tuning.hpp"
 
 namespace resetlab {
 namespace {

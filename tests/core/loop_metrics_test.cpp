@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Textbook loops with margins derived by hand.
-#include "resetlab/loop_metrics.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
 
 #include <gtest/gtest.h>
 
-#include "resetlab/errors.hpp"
-#include "resetlab/plant.hpp"
-#include "resetlab/tuning.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/plant/plant.hpp"
+#include "resetlab/structures/tuning.hpp"
 
 namespace resetlab {
 namespace {

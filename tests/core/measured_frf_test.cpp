@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "resetlab/measured_frf.hpp"
+#include "resetlab/plant/measured_frf.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "resetlab/errors.hpp"
-#include "resetlab/plant.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/plant/plant.hpp"
 #include "synthetic_frf.hpp"
 #include "test_helpers.hpp"
 

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The portable noise generator: published test values, determinism and the moments of U[−a, a].
-#include "resetlab/measurement_noise.hpp"
+#include "resetlab/simulation/measurement_noise.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The one parallel loop: every index once, exceptions at the caller, cancellation, and nested
 // loops that never run more bodies at once than parallelThreads().
-#include "resetlab/parallel.hpp"
+#include "resetlab/base/parallel.hpp"
 
 #include <gtest/gtest.h>
 

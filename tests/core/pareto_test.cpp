@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The two-objective non-dominated set against a brute-force definition.
-#include "resetlab/pareto.hpp"
+#include "resetlab/tuning/pareto.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

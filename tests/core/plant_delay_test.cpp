@@ -6,11 +6,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "resetlab/controller.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/plant_response.hpp"
-#include "resetlab/study.hpp"
-#include "resetlab/tuning.hpp"
+#include "resetlab/reset/controller.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/plant/plant_response.hpp"
+#include "resetlab/study/study.hpp"
+#include "resetlab/structures/tuning.hpp"
 
 namespace resetlab {
 namespace {

@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
-#include "resetlab/design_io.hpp"
-#include "resetlab/reset_count.hpp"
-#include "resetlab/simulation.hpp"
-#include "resetlab/study.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/harmonics/reset_count.hpp"
+#include "resetlab/simulation/simulation.hpp"
+#include "resetlab/study/study.hpp"
 
 namespace resetlab {
 namespace {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Counting resets and peaks per period of a sampled run, and the bands where the DF does not
 // hold, against hand-made sequences.
-#include "resetlab/reset_count.hpp"
+#include "resetlab/harmonics/reset_count.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "resetlab/errors.hpp"
-#include "resetlab/units.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/base/units.hpp"
 
 namespace resetlab {
 namespace {

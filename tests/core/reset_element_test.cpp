@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Describing-function oracles of DESIGN §3.4 (closed forms from Guo, Wang, Xie 2009 and
 // Saikumar, Heinen, HosseinNia 2021).
-#include "resetlab/reset_element.hpp"
+#include "resetlab/reset/reset_element.hpp"
 
 #include <gtest/gtest.h>
 
-#include "resetlab/errors.hpp"
-#include "resetlab/loop_metrics.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
 #include "test_helpers.hpp"
 
 namespace resetlab {

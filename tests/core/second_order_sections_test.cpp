@@ -7,10 +7,10 @@
 #include <cmath>
 #include <complex>
 
-#include "resetlab/controller_export.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/second_order_sections.hpp"
-#include "resetlab/units.hpp"
+#include "resetlab/export/controller_export.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/export/second_order_sections.hpp"
+#include "resetlab/base/units.hpp"
 
 namespace resetlab {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "resetlab/sha256.hpp"
+#include "resetlab/base/sha256.hpp"
 
 namespace resetlab {
 namespace {

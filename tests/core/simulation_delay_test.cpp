@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "resetlab/controller.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/simulation.hpp"
-#include "resetlab/tuning.hpp"
+#include "resetlab/reset/controller.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/simulation/simulation.hpp"
+#include "resetlab/structures/tuning.hpp"
 
 namespace resetlab {
 namespace {

@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "resetlab/controller.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/reset_element.hpp"
-#include "resetlab/simulation.hpp"
-#include "resetlab/structures.hpp"
+#include "resetlab/reset/controller.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/reset/reset_element.hpp"
+#include "resetlab/simulation/simulation.hpp"
+#include "resetlab/structures/structures.hpp"
 
 namespace resetlab {
 namespace {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The sampled closed loop (DESIGN §3.8) against hand-derived discrete-time oracles.
-#include "resetlab/simulation.hpp"
+#include "resetlab/simulation/simulation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "resetlab/controller.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/reset_element.hpp"
-#include "resetlab/tuning.hpp"
+#include "resetlab/reset/controller.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/reset/reset_element.hpp"
+#include "resetlab/structures/tuning.hpp"
 
 namespace resetlab {
 namespace {

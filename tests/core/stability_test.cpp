@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "resetlab/stability.hpp"
+#include "resetlab/stability/stability.hpp"
 
 #include <gtest/gtest.h>
 
-#include "resetlab/frf_stability.hpp"
-#include "resetlab/loop_metrics.hpp"
-#include "resetlab/plant.hpp"
-#include "resetlab/structures.hpp"
-#include "resetlab/tuning.hpp"
+#include "resetlab/stability/frf_stability.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
+#include "resetlab/plant/plant.hpp"
+#include "resetlab/structures/structures.hpp"
+#include "resetlab/structures/tuning.hpp"
 
 namespace resetlab {
 namespace {

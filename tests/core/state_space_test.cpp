@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "resetlab/state_space.hpp"
+#include "resetlab/lti/state_space.hpp"
 
 #include <gtest/gtest.h>
 
-#include "resetlab/controller.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/plant.hpp"
+#include "resetlab/reset/controller.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/plant/plant.hpp"
 #include "test_helpers.hpp"
 
 namespace resetlab {

@@ -2,13 +2,13 @@
 // The tuning rules of the structures (structure_tuning.hpp) on the default stage, checked by the
 // loop metrics of loop_metrics.hpp (an independent crossing search on the DF loop), by the
 // paper's rule where the two must agree, and by closed forms.
-#include "resetlab/structure_tuning.hpp"
+#include "resetlab/structures/structure_tuning.hpp"
 
 #include <gtest/gtest.h>
 
-#include "resetlab/errors.hpp"
-#include "resetlab/loop_metrics.hpp"
-#include "resetlab/plant.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
+#include "resetlab/plant/plant.hpp"
 
 namespace resetlab {
 namespace {

@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The reset structures of DESIGN §3.13 against closed forms derived by hand: the Clegg integrator
 // of §3.4, the PCI's weights, γ = 1 (A_ρ = I) as the linear network, and the CgLp's limits.
-#include "resetlab/structures.hpp"
+#include "resetlab/structures/structures.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "resetlab/errors.hpp"
-#include "resetlab/loop_metrics.hpp"
-#include "resetlab/tuning.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
+#include "resetlab/structures/tuning.hpp"
 #include "test_helpers.hpp"
 
 namespace resetlab {

@@ -2,7 +2,7 @@
 // The study pipeline: what each part adds, the one summary rule, reuse of an earlier result (it
 // must equal a fresh computation, and reuse exactly what an edit left unchanged), streaming,
 // cancellation and bad requests.
-#include "resetlab/study.hpp"
+#include "resetlab/study/study.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,12 +11,12 @@
 #include <map>
 #include <mutex>
 
-#include "resetlab/closed_loop_harmonics.hpp"
-#include "resetlab/controller_responses.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/design_landscape.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/landscape_cache.hpp"
+#include "resetlab/harmonics/closed_loop_harmonics.hpp"
+#include "resetlab/study/controller_responses.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/study/design_landscape.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/study/landscape_cache.hpp"
 
 namespace resetlab {
 namespace {

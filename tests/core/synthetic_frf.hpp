@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "resetlab/controller.hpp"
-#include "resetlab/loop_metrics.hpp"
-#include "resetlab/measured_frf.hpp"
-#include "resetlab/measurement_noise.hpp"
-#include "resetlab/plant.hpp"
+#include "resetlab/reset/controller.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
+#include "resetlab/plant/measured_frf.hpp"
+#include "resetlab/simulation/measurement_noise.hpp"
+#include "resetlab/plant/plant.hpp"
 
 namespace resetlab::testing {
 

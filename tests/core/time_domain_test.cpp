@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The time-domain experiments and the one rule that summarises their runs (DESIGN §3.8–3.10, §4).
-#include "resetlab/time_domain.hpp"
+#include "resetlab/simulation/time_domain.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

@@ -9,7 +9,7 @@
 // acceleration is a, and the v bound gives t3 ≤ v/a − 2t1 − t2 = 1e-2 − 4.5e-3 = 5.5e-3 s.
 // The move is velocity-limited once x ≥ v(4t1 + 2t2 + t3) = 1e-5·14.5e-3 = 1.45e-7 m; then
 // t4 = x/v − 14.5e-3 s.
-#include "resetlab/trajectory.hpp"
+#include "resetlab/simulation/trajectory.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "resetlab/transfer_function.hpp"
+#include "resetlab/lti/transfer_function.hpp"
 
 #include <gtest/gtest.h>
 
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 #include "test_helpers.hpp"
 
 namespace resetlab {

@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A tuning candidate gives what runStudy gives for the whole design with that spec, and the
 // constraints read it as a control engineer would.
-#include "resetlab/tuning_candidate.hpp"
+#include "resetlab/tuning/tuning_candidate.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "resetlab/closed_loop_harmonics.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/harmonics/closed_loop_harmonics.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Constraint expressions: what parses, what does not and what the message says, and the
 // canonical text reading back to the same constraint.
-#include "resetlab/tuning_constraint.hpp"
+#include "resetlab/design/tuning_constraint.hpp"
 
 #include <gtest/gtest.h>
 
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

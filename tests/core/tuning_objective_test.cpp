@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The normalised objective and the penalised score, by hand.
-#include "resetlab/tuning_objective.hpp"
+#include "resetlab/tuning/tuning_objective.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

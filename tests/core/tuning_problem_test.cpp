@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A tuning problem with its defaults, and the map between the unit cube and the parameters.
-#include "resetlab/tuning_problem.hpp"
+#include "resetlab/tuning/tuning_problem.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The tuner's settings: names, and the checks against a design with their messages.
-#include "resetlab/tuning_settings.hpp"
+#include "resetlab/design/tuning_settings.hpp"
 
 #include <gtest/gtest.h>
 
-#include "resetlab/design.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/design/design.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab {
 namespace {

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's tuning rules on the default stage (DESIGN §3.5, §4): the paper reports
 // Kp = 9.24e5 for Controller A (150 Hz) and 1.74e6 for Controller B (200 Hz), PM = 45°.
-#include "resetlab/tuning.hpp"
+#include "resetlab/structures/tuning.hpp"
 
 #include <gtest/gtest.h>
 
-#include "resetlab/errors.hpp"
-#include "resetlab/loop_metrics.hpp"
-#include "resetlab/plant.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
+#include "resetlab/plant/plant.hpp"
 
 namespace resetlab {
 namespace {

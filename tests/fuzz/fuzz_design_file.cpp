@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <string>
 
-#include "resetlab/errors.hpp"
-#include "resetlab/measured_frf.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/plant/measured_frf.hpp"
 
 namespace {
 

@@ -11,7 +11,7 @@
 
 #include "report/report_content.hpp"
 #include "report/report_data.hpp"
-#include "resetlab/design_io.hpp"
+#include "resetlab/design/design_io.hpp"
 #include "window/export_dialog.hpp"
 
 using namespace resetlab;

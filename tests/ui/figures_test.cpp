@@ -17,8 +17,8 @@
 #include "figures/paper_figures.hpp"
 #include "figures/plot_hover.hpp"
 #include "figures/plot_layout.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/study.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/study/study.hpp"
 #include "test_helpers.hpp"
 
 using namespace resetlab;

@@ -12,7 +12,7 @@
 #include "builtin_resources.hpp"
 #include "report/report_content.hpp"
 #include "report/report_data.hpp"
-#include "resetlab/design_io.hpp"
+#include "resetlab/design/design_io.hpp"
 #include "window/document.hpp"
 #include "window/main_window.hpp"
 #include "window/metrics_model.hpp"

@@ -20,10 +20,10 @@
 #include "report/report.hpp"
 #include "report/report_content.hpp"
 #include "report/report_data.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/sha256.hpp"
-#include "resetlab/study.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/base/sha256.hpp"
+#include "resetlab/study/study.hpp"
 #include "test_helpers.hpp"
 
 using namespace resetlab;

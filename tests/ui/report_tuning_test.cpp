@@ -18,7 +18,7 @@
 #include "report/report.hpp"
 #include "report/report_content.hpp"
 #include "report/report_data.hpp"
-#include "resetlab/design_io.hpp"
+#include "resetlab/design/design_io.hpp"
 
 using namespace resetlab;
 using namespace resetlab::ui;

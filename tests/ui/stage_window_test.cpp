@@ -14,8 +14,8 @@
 #include <cmath>
 
 #include "figures/qcustomplot_include.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/loop_metrics.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
 #include "window/main_window.hpp"

@@ -3,7 +3,7 @@
 // What the Qt tests' closed forms share: complex numbers and π.
 #include <complex>
 
-#include "resetlab/units.hpp"
+#include "resetlab/base/units.hpp"
 
 namespace resetlab::ui::testing {
 

@@ -13,8 +13,8 @@
 
 #include "builtin_resources.hpp"
 #include "report/tour_handout.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/tour.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/tour/tour.hpp"
 #include "window/document.hpp"
 #include "window/main_window.hpp"
 #include "window/parameter_panel.hpp"

@@ -28,8 +28,8 @@
 
 #include "figures/figures.hpp"
 #include "figures/qcustomplot_include.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/study.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/study/study.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
 #include "window/live_result.hpp"

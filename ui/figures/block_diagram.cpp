@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "figures/display_format.hpp"
-#include "resetlab/state_space.hpp"
+#include "resetlab/lti/state_space.hpp"
 
 namespace resetlab::ui {
 

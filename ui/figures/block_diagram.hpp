@@ -12,7 +12,7 @@
 #include <QString>
 #include <vector>
 
-#include "resetlab/controller.hpp"
+#include "resetlab/reset/controller.hpp"
 
 class QPainter;
 

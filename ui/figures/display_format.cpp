@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "resetlab/format.hpp"
+#include "resetlab/base/format.hpp"
 
 namespace resetlab::ui {
 

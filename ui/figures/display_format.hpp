@@ -6,7 +6,7 @@
 /// as superscripts.
 #include <QString>
 
-#include "resetlab/transfer_function.hpp"
+#include "resetlab/lti/transfer_function.hpp"
 
 namespace resetlab::ui {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "figures/figure_helpers.hpp"
-#include "resetlab/closed_loop_harmonics.hpp"
-#include "resetlab/controller_responses.hpp"
+#include "resetlab/harmonics/closed_loop_harmonics.hpp"
+#include "resetlab/study/controller_responses.hpp"
 
 namespace resetlab::ui {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "resetlab/study.hpp"
-#include "resetlab/tour.hpp"
+#include "resetlab/study/study.hpp"
+#include "resetlab/tour/tour.hpp"
 
 namespace resetlab::ui {
 

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "resetlab/loop_metrics.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
 
 namespace resetlab::ui {
 

@@ -12,10 +12,10 @@
 #include "figures/plot_axes.hpp"
 #include "figures/plot_layout.hpp"
 #include "figures/plot_style.hpp"
-#include "resetlab/controller_responses.hpp"
-#include "resetlab/loop_metrics.hpp"
-#include "resetlab/stage_description.hpp"
-#include "resetlab/tuning.hpp"
+#include "resetlab/study/controller_responses.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
+#include "resetlab/study/stage_description.hpp"
+#include "resetlab/structures/tuning.hpp"
 
 namespace resetlab::ui::paper {
 

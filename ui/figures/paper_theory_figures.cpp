@@ -17,8 +17,8 @@
 #include "figures/plot_curves.hpp"
 #include "figures/plot_layout.hpp"
 #include "figures/plot_style.hpp"
-#include "resetlab/loop_metrics.hpp"
-#include "resetlab/reset_element.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
+#include "resetlab/reset/reset_element.hpp"
 
 namespace resetlab::ui::paper {
 

@@ -4,7 +4,7 @@
 /// The trade-off an automatic tuning run found between tracking and precision: the RMS tracking
 /// error against the RMS error under measurement noise (both nm) of every feasible candidate, the
 /// non-dominated ones joined as the Pareto front, the starting design and the best candidate.
-#include "resetlab/autotune.hpp"
+#include "resetlab/tuning/autotune.hpp"
 
 class QCustomPlot;
 

@@ -12,7 +12,7 @@
 #include "figures/plot_curves.hpp"
 #include "figures/plot_layout.hpp"
 #include "figures/plot_style.hpp"
-#include "resetlab/controller_responses.hpp"
+#include "resetlab/study/controller_responses.hpp"
 
 namespace resetlab::ui {
 

@@ -15,8 +15,8 @@
 #include "figures/plot_curves.hpp"
 #include "figures/plot_layout.hpp"
 #include "figures/plot_style.hpp"
-#include "resetlab/closed_loop_harmonics.hpp"
-#include "resetlab/controller_responses.hpp"
+#include "resetlab/harmonics/closed_loop_harmonics.hpp"
+#include "resetlab/study/controller_responses.hpp"
 
 namespace resetlab::ui {
 

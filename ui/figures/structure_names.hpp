@@ -4,7 +4,7 @@
 /// The names of the controller structures as the window and the report show them.
 #include <QString>
 
-#include "resetlab/controller.hpp"
+#include "resetlab/reset/controller.hpp"
 
 namespace resetlab::ui {
 

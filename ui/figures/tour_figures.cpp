@@ -11,7 +11,7 @@
 #include "figures/plot_axes.hpp"
 #include "figures/plot_curves.hpp"
 #include "figures/plot_style.hpp"
-#include "resetlab/simulation.hpp"
+#include "resetlab/simulation/simulation.hpp"
 
 namespace resetlab::ui {
 

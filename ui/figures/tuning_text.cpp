@@ -4,7 +4,7 @@
 #include <QStringList>
 
 #include "figures/display_format.hpp"
-#include "resetlab/autotune.hpp"
+#include "resetlab/tuning/autotune.hpp"
 
 namespace resetlab::ui {
 

@@ -6,7 +6,7 @@
 #include <QString>
 #include <vector>
 
-#include "resetlab/tuning_objective.hpp"
+#include "resetlab/tuning/tuning_objective.hpp"
 
 namespace resetlab::ui {
 

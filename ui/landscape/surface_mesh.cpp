@@ -2,7 +2,7 @@
 #include "surface_mesh.hpp"
 
 #include "colormap.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -14,8 +14,8 @@
 #include "report/report_content.hpp"
 #include "report/report_data.hpp"
 #include "report/report_pages.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab::ui {
 

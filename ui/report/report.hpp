@@ -13,7 +13,7 @@
 #include <string>
 
 #include "report/report_types.hpp"
-#include "resetlab/design_io.hpp"
+#include "resetlab/design/design_io.hpp"
 
 namespace resetlab::ui {
 

@@ -11,7 +11,7 @@
 #include "figures/figures.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
-#include "resetlab/stage_description.hpp"
+#include "resetlab/study/stage_description.hpp"
 
 namespace resetlab::ui {
 

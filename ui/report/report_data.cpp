@@ -6,7 +6,7 @@
 
 #include "figures/figure_curves.hpp"
 #include "report/report_landscape.hpp"
-#include "resetlab/sha256.hpp"
+#include "resetlab/base/sha256.hpp"
 
 namespace resetlab::ui {
 

@@ -17,9 +17,9 @@
 #include "figures/figure_data.hpp"
 #include "report/report_landscape.hpp"
 #include "report/report_types.hpp"
-#include "resetlab/autotune.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/design_landscape.hpp"
+#include "resetlab/tuning/autotune.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/study/design_landscape.hpp"
 
 namespace resetlab::ui {
 

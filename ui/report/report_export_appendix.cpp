@@ -7,8 +7,8 @@
 #include "figures/figure_helpers.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
-#include "resetlab/discrete_controller.hpp"
-#include "resetlab/second_order_sections.hpp"
+#include "resetlab/simulation/discrete_controller.hpp"
+#include "resetlab/export/second_order_sections.hpp"
 
 namespace resetlab::ui::sections {
 

@@ -10,8 +10,8 @@
 #include "figures/plot_layout.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
-#include "resetlab/closed_loop_harmonics.hpp"
-#include "resetlab/trajectory.hpp"
+#include "resetlab/harmonics/closed_loop_harmonics.hpp"
+#include "resetlab/simulation/trajectory.hpp"
 
 namespace resetlab::ui::sections {
 

@@ -8,7 +8,7 @@
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
 #include "landscape/osmesa_render.hpp"
-#include "resetlab/design_landscape.hpp"
+#include "resetlab/study/design_landscape.hpp"
 
 namespace resetlab::ui {
 

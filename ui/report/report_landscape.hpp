@@ -10,7 +10,7 @@
 #include <QString>
 
 #include "landscape/landscape_data.hpp"
-#include "resetlab/study.hpp"
+#include "resetlab/study/study.hpp"
 
 namespace resetlab::ui {
 

@@ -11,7 +11,7 @@
 #include <QTextDocument>
 
 #include "figures/atomic_file.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab::ui {
 

@@ -9,7 +9,7 @@
 #include "report/report_data.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
-#include "resetlab/stage_description.hpp"
+#include "resetlab/study/stage_description.hpp"
 
 namespace resetlab::ui::sections {
 

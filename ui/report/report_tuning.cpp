@@ -14,8 +14,8 @@
 #include "figures/tuning_text.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/stage_description.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/study/stage_description.hpp"
 
 namespace resetlab::ui {
 

@@ -14,7 +14,7 @@
 #include <QImage>
 #include <QString>
 
-#include "resetlab/tuning_settings.hpp"
+#include "resetlab/design/tuning_settings.hpp"
 
 class QCustomPlot;
 

@@ -7,8 +7,8 @@
 #include "report/report_html.hpp"
 #include "report/report_pages.hpp"
 #include "report/tour_text.hpp"
-#include "resetlab/errors.hpp"
-#include "resetlab/parallel.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/base/parallel.hpp"
 
 namespace resetlab::ui {
 

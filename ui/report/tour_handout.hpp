@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "report/report_types.hpp"
-#include "resetlab/tour.hpp"
+#include "resetlab/tour/tour.hpp"
 
 namespace resetlab::ui {
 

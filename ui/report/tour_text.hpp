@@ -6,7 +6,7 @@
 /// step's paragraphs may hold <b>, <i>, <sub> and <sup>; everything else is escaped.
 #include <QString>
 
-#include "resetlab/tour.hpp"
+#include "resetlab/tour/tour.hpp"
 
 namespace resetlab::ui {
 

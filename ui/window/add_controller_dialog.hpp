@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "resetlab/design.hpp"
+#include "resetlab/design/design.hpp"
 
 class QComboBox;
 class QLabel;

@@ -8,7 +8,7 @@
 #include <QStandardPaths>
 #include <exception>
 
-#include "resetlab/design_io.hpp"
+#include "resetlab/design/design_io.hpp"
 #include "window/document.hpp"
 
 namespace resetlab::ui {

@@ -9,7 +9,7 @@
 #include <QWidget>
 #include <optional>
 
-#include "resetlab/controller.hpp"
+#include "resetlab/reset/controller.hpp"
 
 namespace resetlab::ui {
 

@@ -9,7 +9,7 @@
 #include <functional>
 #include <string>
 
-#include "resetlab/design.hpp"
+#include "resetlab/design/design.hpp"
 
 class QAction;
 class QMenuBar;

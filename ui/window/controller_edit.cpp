@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "resetlab/errors.hpp"
-#include "resetlab/format.hpp"
-#include "resetlab/units.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/base/format.hpp"
+#include "resetlab/base/units.hpp"
 
 namespace resetlab::ui {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "resetlab/design.hpp"
+#include "resetlab/design/design.hpp"
 
 namespace resetlab::ui {
 

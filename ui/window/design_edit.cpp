@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "resetlab/errors.hpp"
-#include "resetlab/format.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/base/format.hpp"
 #include "window/controller_edit.hpp"
 
 namespace resetlab::ui {

@@ -6,8 +6,8 @@
 /// design file, angles in degrees.
 #include <string>
 
-#include "resetlab/design.hpp"
-#include "resetlab/frf_fit.hpp"
+#include "resetlab/design/design.hpp"
+#include "resetlab/plant/frf_fit.hpp"
 
 namespace resetlab::ui {
 

@@ -3,8 +3,8 @@
 
 #include <exception>
 
-#include "resetlab/design_io.hpp"
-#include "resetlab/errors.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
 #include "window/edit_command.hpp"
 
 namespace resetlab::ui {

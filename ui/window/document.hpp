@@ -10,7 +10,7 @@
 #include <QString>
 #include <QUndoStack>
 
-#include "resetlab/design.hpp"
+#include "resetlab/design/design.hpp"
 #include "window/design_edit.hpp"
 
 namespace resetlab::ui {

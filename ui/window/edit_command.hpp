@@ -8,7 +8,7 @@
 
 #include <QUndoCommand>
 
-#include "resetlab/design.hpp"
+#include "resetlab/design/design.hpp"
 
 namespace resetlab::ui {
 

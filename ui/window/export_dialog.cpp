@@ -15,7 +15,7 @@
 #include <QSettings>
 #include <exception>
 
-#include "resetlab/errors.hpp"
+#include "resetlab/base/errors.hpp"
 
 namespace resetlab::ui {
 

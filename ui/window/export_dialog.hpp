@@ -7,8 +7,8 @@
 #include <QDialog>
 #include <QString>
 
-#include "resetlab/controller_export.hpp"
-#include "resetlab/design_io.hpp"
+#include "resetlab/export/controller_export.hpp"
+#include "resetlab/design/design_io.hpp"
 
 class QCheckBox;
 class QComboBox;

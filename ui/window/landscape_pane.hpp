@@ -10,8 +10,8 @@
 #include <string>
 
 #include "landscape/landscape_data.hpp"
-#include "resetlab/design_landscape.hpp"
-#include "resetlab/study.hpp"
+#include "resetlab/study/design_landscape.hpp"
+#include "resetlab/study/study.hpp"
 
 class QComboBox;
 class QLabel;

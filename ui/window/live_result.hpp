@@ -13,7 +13,7 @@
 #include <string>
 
 #include "figures/figure_curves.hpp"
-#include "resetlab/study.hpp"
+#include "resetlab/study/study.hpp"
 
 namespace resetlab::ui {
 

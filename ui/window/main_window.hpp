@@ -13,7 +13,7 @@
 #include <memory>
 #include <vector>
 
-#include "resetlab/identification.hpp"
+#include "resetlab/simulation/identification.hpp"
 #include "figures/figure_data.hpp"
 #include "window/live_result.hpp"
 

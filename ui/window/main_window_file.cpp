@@ -16,8 +16,8 @@
 
 #include "builtin_resources.hpp"
 #include "report/report.hpp"
-#include "resetlab/design_io.hpp"
-#include "resetlab/measured_frf.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/plant/measured_frf.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
 #include "window/export_dialog.hpp"
@@ -29,7 +29,7 @@
 #include "window/recent_files.hpp"
 #include "window/status_text.hpp"
 #include "window/tour_panel.hpp"
-#include "resetlab/tour.hpp"
+#include "resetlab/tour/tour.hpp"
 
 namespace resetlab::ui {
 

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "resetlab/reset_count.hpp"
-#include "resetlab/units.hpp"
+#include "resetlab/harmonics/reset_count.hpp"
+#include "resetlab/base/units.hpp"
 
 namespace resetlab::ui {
 

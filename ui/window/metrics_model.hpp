@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "resetlab/study.hpp"
+#include "resetlab/study/study.hpp"
 
 namespace resetlab::ui {
 

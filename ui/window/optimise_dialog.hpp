@@ -13,7 +13,7 @@
 #include <memory>
 
 #include "figures/candidate_overlay.hpp"
-#include "resetlab/autotune.hpp"
+#include "resetlab/tuning/autotune.hpp"
 
 class QLabel;
 class QProgressBar;

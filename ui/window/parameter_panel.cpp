@@ -17,8 +17,8 @@
 
 #include "figures/figure_helpers.hpp"
 #include "figures/plot_style.hpp"
-#include "resetlab/format.hpp"
-#include "resetlab/stage_description.hpp"
+#include "resetlab/base/format.hpp"
+#include "resetlab/study/stage_description.hpp"
 #include "window/slider_spin.hpp"
 #include "window/structure_panel.hpp"
 

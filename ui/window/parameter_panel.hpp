@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "resetlab/design.hpp"
-#include "resetlab/study.hpp"
+#include "resetlab/design/design.hpp"
+#include "resetlab/study/study.hpp"
 #include "window/design_edit.hpp"
 
 class QCheckBox;

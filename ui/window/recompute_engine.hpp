@@ -15,8 +15,8 @@
 #include <memory>
 #include <string>
 
-#include "resetlab/design_landscape.hpp"
-#include "resetlab/identification.hpp"
+#include "resetlab/study/design_landscape.hpp"
+#include "resetlab/simulation/identification.hpp"
 #include "window/live_result.hpp"
 
 class QThread;

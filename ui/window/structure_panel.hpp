@@ -12,7 +12,7 @@
 #include <map>
 #include <string>
 
-#include "resetlab/study.hpp"
+#include "resetlab/study/study.hpp"
 #include "window/design_edit.hpp"
 
 class QCheckBox;

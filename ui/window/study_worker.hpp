@@ -15,8 +15,8 @@
 #include <mutex>
 #include <string>
 
-#include "resetlab/design_landscape.hpp"
-#include "resetlab/landscape_cache.hpp"
+#include "resetlab/study/design_landscape.hpp"
+#include "resetlab/study/landscape_cache.hpp"
 #include "window/live_result.hpp"
 
 namespace resetlab::ui {

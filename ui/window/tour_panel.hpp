@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "figures/qcustomplot_include.hpp"
-#include "resetlab/tour.hpp"
+#include "resetlab/tour/tour.hpp"
 
 class QButtonGroup;
 class QLabel;

@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "figures/candidate_overlay.hpp"
-#include "resetlab/autotune.hpp"
+#include "resetlab/tuning/autotune.hpp"
 
 namespace resetlab::ui {
 

@@ -16,7 +16,7 @@
 #include <cstdint>
 
 #include "figures/figure_helpers.hpp"
-#include "resetlab/tuning_problem.hpp"
+#include "resetlab/tuning/tuning_problem.hpp"
 
 namespace resetlab::ui {
 

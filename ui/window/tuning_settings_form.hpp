@@ -10,8 +10,8 @@
 #include <map>
 #include <vector>
 
-#include "resetlab/design.hpp"
-#include "resetlab/tuning_settings.hpp"
+#include "resetlab/design/design.hpp"
+#include "resetlab/design/tuning_settings.hpp"
 
 class QCheckBox;
 class QComboBox;

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file controller_responses.hpp
+/// The frequency responses the design figures draw for one controller, on log-spaced grids over
+/// the figures' range, from the describing function (continuous time, as in the paper):
+///  - the open loop L_DF(jω) = C_DF(jω)·P(jω), S_DF = 1/(1 + L_DF) and T_DF = L_DF/(1 + L_DF);
+///  - the controller's lead (paper Fig. 6): the Reset PID's reset lead Σ_r·(1 + s/ω_d) as a DF,
+///    the same network without reset (γ = 1) and its third harmonic |H₃(Σ_r)(ω)·(1 + 3jω/ω_d)|;
+///    the PID's linear lead (s/ω_d + 1)/(s/ω_t + 1); for cglp the CgLp (DF, γ = 1, H₃); for clegg
+///    and pci the PID's linear lead; for reset the [R ∥ C_par] block (DF, A_ρ = I, H₃). A shaping
+///    filter is in the reset trigger of each.
+/// runStudy computes them (StudyRequest::responses) and shares them between results while the
+/// controller's tuning, the stage and f_s stay the same.
+#include <vector>
+
+#include "resetlab/study/study.hpp"
+
+namespace resetlab {
+
+/// Points of the loop grid (L, S, T) and of the lead grid.
+inline constexpr int kLoopResponsePoints = 700;
+inline constexpr int kLeadResponsePoints = 600;
+
+/// The figures' frequency range: 1 Hz to min(10 kHz, f_s/2) (for a measured stage, inside its data).
+double responseStartHz();
+double responseStopHz(const Design& design);
+
+struct ControllerResponses {
+  std::vector<double> loopOmega;       ///< rad/s
+  std::vector<Complex> loop;           ///< L_DF(jω)
+  std::vector<Complex> sensitivity;    ///< S_DF(jω)
+  std::vector<Complex> complementary;  ///< T_DF(jω)
+  std::vector<double> leadOmega;       ///< rad/s
+  std::vector<Complex> lead;           ///< the reset lead's DF, or the linear lead (pid, clegg, pci)
+  std::vector<Complex> leadWithoutReset;   ///< reset leads only: the lead at γ = 1 (A_ρ = I)
+  std::vector<Complex> leadThirdHarmonic;  ///< reset leads only: H₃ of the lead at ω
+};
+
+/// The responses of `controller` (which must be ok()) on the design's stage. Throws DesignError
+/// for a controller that could not be tuned.
+ControllerResponses controllerResponses(const ControllerResult& controller, const Design& design,
+                                        const PlantResponse& plant);
+
+/// The figures' range inside the frequencies the stage is known at (rad/s).
+std::pair<double, double> responseRange(const Design& design, const PlantResponse& plant);
+
+}  // namespace resetlab

@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "resetlab/bench/benchmarks.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "resetlab/tuning/autotune.hpp"
+#include "resetlab/harmonics/closed_loop_harmonics.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/base/errors.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
+#include "resetlab/plant/measured_frf.hpp"
+#include "resetlab/simulation/measurement_noise.hpp"
+#include "resetlab/reset/reset_element.hpp"
+#include "resetlab/simulation/simulation.hpp"
+#include "resetlab/study/study.hpp"
+
+namespace resetlab {
+
+namespace {
+
+void requireRepeats(int repeats) {
+  if (repeats < 1) throw InputError("benchmark repeats must be >= 1, got " + std::to_string(repeats));
+}
+
+template <typename F>
+double medianRate(int repeats, double itemsPerRun, F&& body) {
+  std::vector<double> rates;
+  rates.reserve(static_cast<std::size_t>(repeats));
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    body();
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    rates.push_back(itemsPerRun / std::max(elapsed.count(), 1e-12));
+  }
+  return median(std::move(rates));
+}
+
+// The paper's Reset PID A, tuned on the default stage.
+ControllerResult paperResetA() {
+  StudyRequest request;
+  request.only = {"reset_a"};
+  const std::shared_ptr<const StudyResult> study = runStudy(paperDesign(), request);
+  const ControllerResult* a = study->find("reset_a");
+  if (!a || !a->ok()) throw DesignError("the paper design's 'reset_a' could not be tuned");
+  return *a;
+}
+
+}  // namespace
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t mid = values.size() / 2;
+  return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+}
+
+double measureSimulationSamplesPerSecond(int repeats, std::size_t samples) {
+  requireRepeats(repeats);
+  if (samples < 1) throw InputError("benchmark samples must be >= 1");
+  const Design design = paperDesign();
+  const ControllerResult a = paperResetA();
+  SimulationInput in;
+  in.reference.resize(samples);
+  for (std::size_t k = 0; k < samples; ++k)
+    in.reference[k] = 400e-9 * std::sin(hzToRadPerSec(50.0) * static_cast<double>(k) / design.samplingHz);
+  in.noise = uniformWhiteNoise(samples, 50e-9, 1);
+  // One untimed run sizes (and touches) the recording buffers that the timed runs reuse.
+  SimulationResult r;
+  simulateClosedLoop(a.controller, design.plant.model, design.samplingHz, in, {}, r);
+  volatile double sink = 0.0;
+  return medianRate(repeats, static_cast<double>(samples), [&] {
+    simulateClosedLoop(a.controller, design.plant.model, design.samplingHz, in, {}, r);
+    sink = sink + (r.y.empty() ? 0.0 : r.y.back());
+  });
+}
+
+double measureDescribingFunctionPointsPerSecond(int repeats, std::size_t points) {
+  requireRepeats(repeats);
+  if (points < 2) throw InputError("benchmark points must be >= 2");
+  const ResetElement element = gfore(hzToRadPerSec(100.0), 0.5);
+  const std::vector<double> omega = logspace(hzToRadPerSec(0.1), hzToRadPerSec(1e5), static_cast<int>(points));
+  std::vector<Complex> out(points);
+  volatile double sink = 0.0;
+  return medianRate(repeats, static_cast<double>(points), [&] {
+    sidf(element, omega, 1, out);
+    sink = sink + out.back().real();
+  });
+}
+
+double measurePseudoSensitivityMs(int repeats) {
+  requireRepeats(repeats);
+  const LureLoop loop = lureForm(paperResetA().controller, PlantResponse(paperDesign().plant.model.transferFunction()));
+  const std::vector<double> omega = logspace(hzToRadPerSec(1.0), hzToRadPerSec(2000.0), 200);
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(repeats));
+  volatile double sink = 0.0;
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const ClosedLoopHarmonics h = closedLoopHarmonics(loop, omega, 15);
+    const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+    sink = sink + h.pseudoSensitivity.back();
+    times.push_back(elapsed.count());
+  }
+  return median(std::move(times));
+}
+
+double measureAnalyzeFrfMs(int repeats) {
+  requireRepeats(repeats);
+  Design design = paperDesign();
+  constexpr double kDelay = 1e-4;
+  auto frf = std::make_shared<MeasuredFrf>();
+  frf->source = "the default stage, 5000 points";
+  frf->omega = logspace(hzToRadPerSec(1.0), hzToRadPerSec(1e4), 5000);
+  const TransferFunction stage = design.plant.model.transferFunction();
+  for (double w : frf->omega) frf->response.push_back(stage.at(w) * std::exp(Complex(0.0, -w * kDelay)));
+  design.plant.kind = PlantKind::MeasuredFrf;
+  design.plant.frf = std::move(frf);
+  design.plant.frfFile = "default_stage.csv";
+  StudyRequest request;
+  request.harmonics = true;
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(repeats));
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::shared_ptr<const StudyResult> study = runStudy(design, request);
+    const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+    if (study->stageError || !study->fit) throw DesignError("analyze_frf_ms: the 5000-point FRF did not fit");
+    times.push_back(elapsed.count());
+  }
+  return median(std::move(times));
+}
+
+double measureTuneEvaluationsPerSecond(int repeats, int budget) {
+  requireRepeats(repeats);
+  if (budget < 10) throw InputError("benchmark budget must be >= 10, got " + std::to_string(budget));
+  const Design design = paperDesign();
+  TuningSettings settings;
+  settings.controller = "reset_b";
+  settings.budget = budget;
+  std::vector<double> rates;
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const AutotuneResult r = autotune(design, settings);
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    rates.push_back(static_cast<double>(r.evaluations.size()) / std::max(elapsed.count(), 1e-12));
+  }
+  return median(std::move(rates));
+}
+
+}  // namespace resetlab

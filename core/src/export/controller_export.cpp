@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// @file controller_export.cpp
+/// What an export knows about a controller (its C name, gains, discrete blocks, feedforward), and
+/// writing its files all or none.
+#include "resetlab/export/controller_export.hpp"
+
+#include "resetlab/base/errors.hpp"
+#include "resetlab/base/sha256.hpp"
+#include "resetlab/base/text_file.hpp"
+#include "resetlab/base/units.hpp"
+
+namespace resetlab {
+
+namespace {
+
+bool isLetter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+// The gains a rig engineer checks against the design, frequencies in Hz.
+std::vector<ExportParameter> parametersOf(const ControllerResult& c) {
+  std::vector<ExportParameter> p{{"Kp", c.kp}, {"f_c (Hz)", radPerSecToHz(c.crossover)}};
+  if (c.gamma) p.push_back({"gamma", *c.gamma});
+  if (c.resetPid) {
+    p.push_back({"alpha", c.resetPid->alpha});
+    p.push_back({"f_i (Hz)", radPerSecToHz(c.resetPid->integratorCorner)});
+    p.push_back({"f_d (Hz)", radPerSecToHz(c.resetPid->derivativeCorner)});
+    p.push_back({"f_l (Hz)", radPerSecToHz(c.resetPid->lowPassCorner)});
+  }
+  if (c.pid) {
+    p.push_back({"f_i (Hz)", radPerSecToHz(c.pid->integratorCorner)});
+    p.push_back({"f_d (Hz)", radPerSecToHz(c.pid->derivativeCorner)});
+    p.push_back({"f_t (Hz)", radPerSecToHz(c.pid->tamingCorner)});
+    p.push_back({"f_l (Hz)", radPerSecToHz(c.pid->lowPassCorner)});
+  }
+  if (c.cglp) {
+    p.push_back({"CgLp f_r (Hz)", radPerSecToHz(c.cglp->resetCorner)});
+    p.push_back({"CgLp alpha", c.cglp->alpha});
+  }
+  if (c.pciWeight) p.push_back({"PCI weight p", *c.pciWeight});
+  return p;
+}
+
+ExportedFeedforward feedforwardOf(const StudyResult& study) {
+  const FeedforwardSpec& spec = study.design.scenario.feedforward;
+  ExportedFeedforward f;
+  f.kind = spec.kind;
+  if (spec.kind == FeedforwardKind::None) return f;
+  if (!study.simulated)
+    throw DesignError("the feedforward inverts the stage model, and there is none: " +
+                      study.stageError.value_or("the stage could not be modelled"));
+  const MassSpringDamper& m = study.simulated->model;
+  f.mass = spec.mismatch * m.mass;
+  if (spec.kind == FeedforwardKind::Inverse) {
+    f.damping = spec.mismatch * m.damping;
+    f.stiffness = spec.mismatch * m.stiffness;
+  }
+  return f;
+}
+
+}  // namespace
+
+ExportFormat parseExportFormat(const std::string& name) {
+  if (name == "c") return ExportFormat::C;
+  if (name == "json") return ExportFormat::Json;
+  throw InputError("--format must be c or json, got '" + name + "'");
+}
+
+bool isCIdentifier(std::string_view name) {
+  if (name.empty() || !isLetter(name.front())) return false;
+  for (const char c : name)
+    if (!isLetter(c) && !isDigit(c)) return false;
+  return true;
+}
+
+std::string cIdentifierFor(std::string_view name) {
+  std::string out;
+  if (name.empty() || isDigit(name.front())) out.push_back('_');
+  for (const char c : name) out.push_back(isLetter(c) || isDigit(c) ? c : '_');
+  return out;
+}
+
+ControllerExport controllerExport(const StudyResult& study, const std::string& name, const std::string& designText,
+                                  const std::string& cName) {
+  const ControllerResult* c = study.find(name);
+  if (!c) throw InputError("the design has no controller named '" + name + "'");
+  const std::string identifier = cName.empty() ? name : cName;
+  if (!isCIdentifier(identifier)) {
+    throw InputError((cName.empty() ? "controller name '" : "C name '") + identifier +
+                     "' is not a C identifier (ASCII letters, digits and _, not starting with a digit), so it cannot "
+                     "name resetlab_NAME_step; it maps to '" + cIdentifierFor(identifier) +
+                     "': pass --c-name " + cIdentifierFor(identifier) + " to export it under that name");
+  }
+  if (!c->ok()) throw DesignError(*c->error);
+  ControllerExport e;
+  e.name = name;
+  e.cName = identifier;
+  e.label = c->spec.label;
+  e.kind = toString(c->spec.kind);
+  e.designName = study.design.name;
+  e.designSha256 = sha256Hex(designText);
+  e.parameters = parametersOf(*c);
+  e.controller = discreteController(c->controller, study.design.samplingHz);
+  e.feedforward = feedforwardOf(study);
+  return e;
+}
+
+ControllerExport controllerExport(const DesignSource& source, const std::string& name, const std::string& cName) {
+  if (!source.design.find(name)) throw InputError(source.origin + ": the design has no controller named '" + name + "'");
+  StudyRequest request;
+  request.only = {name};
+  const std::shared_ptr<const StudyResult> study = runStudy(source.design, request);
+  return controllerExport(*study, name, source.text, cName);
+}
+
+std::vector<ExportedFile> exportFiles(const ControllerExport& e, ExportFormat format, ExportPrecision precision) {
+  const std::string base = "resetlab_" + e.cName;
+  if (format == ExportFormat::Json) return {{base + ".json", exportJson(e)}};
+  return {{base + ".h", exportCHeader(e, precision)}, {base + ".c", exportCSource(e, precision)}};
+}
+
+std::vector<std::filesystem::path> writeControllerExport(const ControllerExport& e, ExportFormat format,
+                                                         ExportPrecision precision, const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) throw InputError(dir.string() + ": no such folder to export into; nothing was written");
+  if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": not a folder; nothing was written");
+  std::vector<std::pair<fs::path, std::string>> files;
+  std::vector<fs::path> paths;
+  for (ExportedFile& f : exportFiles(e, format, precision)) {
+    paths.push_back(dir / f.fileName);
+    files.emplace_back(paths.back(), std::move(f.contents));
+  }
+  writeFilesAtomically(files);
+  return paths;
+}
+
+}  // namespace resetlab

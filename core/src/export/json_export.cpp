@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// @file json_export.cpp
+/// The JSON form of an exported controller (schema "resetlab.controller/1", resetlab(1)): every
+/// block's discrete matrices, the linear blocks also as second-order sections, R's reset map and
+/// trigger, f_s and the feedforward.
+#include <nlohmann/json.hpp>
+
+#include "resetlab/export/controller_export.hpp"
+#include "resetlab/export/second_order_sections.hpp"
+
+namespace resetlab {
+
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json vector(const Eigen::VectorXd& v) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+  return a;
+}
+
+json matrix(const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) rows.push_back(vector(m.row(i).transpose()));
+  return rows;
+}
+
+json sosJson(const SecondOrderSections& s) {
+  json sections = json::array();
+  for (const SecondOrderSection& q : s.sections)
+    sections.push_back({{"b", {q.b[0], q.b[1], q.b[2]}}, {"a", {q.a[0], q.a[1], q.a[2]}}});
+  return {{"gain", s.gain}, {"sections", sections}};
+}
+
+json linearJson(const DiscreteLinearBlock& b) {
+  return {{"discretisation", "tustin"}, {"order", b.order()}, {"A", matrix(b.a)}, {"B", vector(b.b)},
+          {"C", vector(b.c)},           {"D", b.d},           {"sos", sosJson(secondOrderSections(b))}};
+}
+
+json resetJson(const DiscreteResetBlock& r) {
+  return {{"discretisation", "zoh"}, {"order", r.order()}, {"A", matrix(r.a)}, {"B", vector(r.b)},
+          {"C", vector(r.c)},        {"D", r.d},           {"A_rho", matrix(r.aRho)}};
+}
+
+json feedforwardJson(const ExportedFeedforward& f) {
+  return {{"kind", toString(f.kind)},
+          {"mass_kg", f.mass},
+          {"damping_ns_per_m", f.damping},
+          {"stiffness_n_per_m", f.stiffness},
+          {"formula", "F = mass_kg*a + damping_ns_per_m*v + stiffness_n_per_m*x (each 0 when the kind leaves it out)"}};
+}
+
+}  // namespace
+
+std::string exportJson(const ControllerExport& e) {
+  const DiscreteController& c = e.controller;
+  json parameters = json::object();
+  for (const ExportParameter& p : e.parameters) parameters[p.name] = p.value;
+  json blocks = json::object();
+  blocks["pre"] = linearJson(c.pre);
+  blocks["shaping"] = c.shaping ? linearJson(*c.shaping) : json(nullptr);
+  blocks["reset"] = c.reset ? resetJson(*c.reset) : json(nullptr);
+  blocks["parallel"] = linearJson(c.parallel);
+  blocks["post"] = linearJson(c.post);
+  json j = {
+      {"schema", "resetlab.controller/1"},
+      {"name", e.name},
+      {"c_name", e.cName},
+      {"label", e.label},
+      {"kind", e.kind},
+      {"design", {{"name", e.designName}, {"sha256", e.designSha256}}},
+      {"resetlab_version", e.version},
+      {"sampling_hz", c.samplingHz},
+      {"sample_time_s", 1.0 / c.samplingHz},
+      {"parameters", parameters},
+      {"blocks", blocks},
+      {"trigger", c.reset ? (c.shaping ? "shaping" : "pre") : "none"},
+      {"reset_rule", "reset when s_k*s_{k-1} < 0, or s_k == 0 != s_{k-1}, with s the trigger and s_{-1} = 0: "
+                     "x_r <- A_rho x_r before R's output"},
+      {"order_of_operations",
+       {"v = pre(e)", "s = shaping(v), or v without a shaping filter", "if the reset rule holds: x_r <- A_rho x_r",
+        "u_r = C x_r + D v; x_r <- A x_r + B v", "w = u_r + parallel(v), or w = v without R", "u = post(w)",
+        "u_total = u + feedforward(x_ref, v_ref, a_ref)"}},
+      {"feedforward", feedforwardJson(e.feedforward)},
+  };
+  return j.dump(2) + "\n";
+}
+
+}  // namespace resetlab

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "resetlab/stability/stage_stability.hpp"
+
+#include <cmath>
+
+#include "resetlab/stability/frf_stability.hpp"
+#include "resetlab/lti/loop_metrics.hpp"
+
+namespace resetlab {
+
+namespace {
+
+constexpr int kModelGridPoints = 8000;
+
+// The integrators of a transfer function: its poles at s = 0 (trailing zero coefficients).
+int polesAtOrigin(const TransferFunction& g) {
+  int n = 0;
+  for (auto it = g.den.rbegin(); it != g.den.rend() && *it == 0.0; ++it) ++n;
+  return n;
+}
+
+std::string withSource(const std::string& reason, const PlantResponse& plant) {
+  return reason + (plant.isMeasured() ? " (from the measured FRF)" : " (from the frequency response: the delay has no state space)");
+}
+
+}  // namespace
+
+std::vector<double> stabilityGrid(const PlantResponse& plant) {
+  if (const FrfInterpolant* data = plant.data()) return data->omega();
+  return logspace(hzToRadPerSec(0.01), hzToRadPerSec(1.0e5), kModelGridPoints);
+}
+
+StabilityReport analyseStability(const Controller& controller, const PlantResponse& plant) {
+  if (plant.model() && plant.delay() == 0.0) return analyseStability(controller, *plant.model());
+  const TransferFunction base = baseLinearTransferFunction(controller);
+  int integrators = polesAtOrigin(base);
+  if (const TransferFunction* model = plant.model()) integrators += polesAtOrigin(*model);
+  const std::vector<double> omega = stabilityGrid(plant);
+  std::vector<Complex> loop(omega.size());
+  for (std::size_t i = 0; i < omega.size(); ++i) loop[i] = base.at(omega[i]) * plant.at(omega[i]);
+  StabilityReport report;
+  if (integrators > 1) {
+    report.reason = withSource("the base linear loop has " + std::to_string(integrators) +
+                                   " integrators; the test from data covers at most one: not checked",
+                               plant);
+    return report;
+  }
+  const NyquistReport nyquist = nyquistFromFrf(omega, loop, integrators);
+  if (!controller.resetElement || controller.resetElement->resetStateCount() == 0) {
+    report.baseLinearStable = nyquist.verdict == NyquistVerdict::Stable;
+    report.reason = withSource(std::string(controller.resetElement ? "γ = 1: the loop is its base linear loop: "
+                                                                   : "linear controller: ") + nyquist.reason,
+                               plant);
+    return report;
+  }
+  if (controller.resetElement->resetStateCount() != 1 || controller.resetElement->order() != 1) {
+    report.baseLinearStable = nyquist.verdict == NyquistVerdict::Stable;
+    report.reason = withSource(nyquist.reason + "; more than one reset state: the H_β test covers one reset state", plant);
+    return report;
+  }
+  // The Reset PID's Lur'e blocks (DESIGN §3.11): C_pre = 1, R = Σ_r, C_par = D_R, C_pos = Σ_nr.
+  const StateSpace r = controller.resetElement->baseLinear();
+  std::vector<Complex> reset(omega.size()), post(omega.size()), parallel;
+  const double dR = controller.resetElement->D_R(0, 0);
+  if (dR != 0.0) parallel.assign(omega.size(), Complex(dR));
+  for (std::size_t i = 0; i < omega.size(); ++i) {
+    reset[i] = r.at(omega[i]) - dR;
+    post[i] = controller.linearPart.at(omega[i]) * plant.at(omega[i]);
+  }
+  HBetaFrfBlocks blocks;
+  blocks.omega = omega;
+  blocks.loop = post;
+  blocks.reset = reset;
+  blocks.parallel = parallel;
+  blocks.loopPolesAtOrigin = polesAtOrigin(controller.linearPart) + (plant.model() ? polesAtOrigin(*plant.model()) : 0);
+  report = hBetaFromFrf(blocks, nyquist);
+  report.reason = withSource(report.reason, plant);
+  return report;
+}
+
+}  // namespace resetlab

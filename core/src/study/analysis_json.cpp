@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "resetlab/harmonics/reset_count.hpp"
+#include "resetlab/study/analysis_json.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "resetlab/harmonics/closed_loop_harmonics.hpp"
+#include "resetlab/lti/state_space.hpp"
+
+namespace resetlab {
+
+using json = nlohmann::ordered_json;
+
+namespace {
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json optionalNumber(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
+
+json optionalHz(const std::optional<double>& omega) {
+  return omega ? number(radPerSecToHz(*omega)) : json(nullptr);
+}
+
+json errorSummary(const std::optional<ErrorSummary>& e) {
+  if (!e) return nullptr;
+  return {{"rms_nm", number(e->rms * 1e9)}, {"max_nm", number(e->max * 1e9)}};
+}
+
+json poles(const std::vector<std::complex<double>>& p) {
+  json list = json::array();
+  for (const auto& z : p) list.push_back({number(z.real()), number(z.imag())});
+  return list;
+}
+
+// The closed-loop harmonics of a reset controller: the predicted peak error for a sine
+// (|S_∞|) and, from the identification sweep, the resets counted per period and the bands where
+// the DF does not hold.
+json harmonicsJson(const ControllerResult& c) {
+  json o;
+  json peak = nullptr, peakHz = nullptr, predicted = nullptr, order = nullptr;
+  if (c.harmonics && !c.harmonics->pseudoSensitivity.empty()) {
+    const std::vector<double>& s = c.harmonics->pseudoSensitivity;
+    const auto it = std::max_element(s.begin(), s.end());
+    peak = number(toDb(*it));
+    peakHz = number(radPerSecToHz(c.harmonics->omega[static_cast<std::size_t>(it - s.begin())]));
+    const std::vector<int>& r = c.harmonics->predictedResetsPerPeriod;
+    predicted = *std::max_element(r.begin(), r.end());
+    order = c.harmonics->maxOrder;
+  }
+  o["pseudo_sensitivity_peak_db"] = peak;
+  o["pseudo_sensitivity_peak_hz"] = peakHz;
+  o["harmonic_order"] = order;
+  o["max_predicted_resets_per_period"] = predicted;
+  json counted = nullptr;
+  json bands = nullptr;
+  json bandResets = nullptr;
+  if (c.identification) {
+    if (const std::optional<int> most = mostResetsPerPeriod(c.identification->resetsPerPeriod)) counted = *most;
+    bands = json::array();
+    bandResets = json::array();
+    for (const DfUnreliableBand& b : dfUnreliableBands(*c.identification)) {
+      bands.push_back({number(b.lowHz), number(b.highHz)});
+      bandResets.push_back(b.maxResetsPerPeriod);
+    }
+  }
+  o["max_resets_per_period"] = counted;
+  o["df_unreliable_bands_hz"] = bands;
+  o["df_unreliable_bands_max_resets"] = bandResets;
+  o["error"] = c.harmonicsError ? json(*c.harmonicsError) : json(nullptr);
+  return o;
+}
+
+json transferFunction(const TransferFunction& g) {
+  json num = json::array(), den = json::array();
+  for (double v : g.num) num.push_back(number(v));
+  for (double v : g.den) den.push_back(number(v));
+  return {{"num", num}, {"den", den}};
+}
+
+// The chain C_pre → [R ∥ C_par] → C_pos of the tuned controller (controller.hpp), in rad/s.
+json structureJson(const Controller& c) {
+  json o;
+  o["pre"] = transferFunction(c.pre);
+  if (c.resetElement) {
+    const ResetElement& r = *c.resetElement;
+    json rho = json::array();
+    for (Eigen::Index i = 0; i < r.aRho.rows(); ++i) {
+      json row = json::array();
+      for (Eigen::Index j = 0; j < r.aRho.cols(); ++j) row.push_back(number(r.aRho(i, j)));
+      rho.push_back(row);
+    }
+    o["reset"] = {{"states", r.order()}, {"reset_states", r.resetStateCount()},
+                  {"base_linear", transferFunction(tf(r.baseLinear()))}, {"A_rho", rho}};
+  } else {
+    o["reset"] = nullptr;
+  }
+  o["parallel"] = transferFunction(c.parallel);
+  o["post"] = transferFunction(c.linearPart);
+  o["shaping_filter"] = c.shapingFilter ? transferFunction(*c.shapingFilter) : json(nullptr);
+  return o;
+}
+
+json controllerJson(const ControllerResult& c) {
+  json o;
+  o["label"] = c.spec.label;
+  o["kind"] = toString(c.spec.kind);
+  o["error"] = c.error ? json(*c.error) : json(nullptr);
+  o["design_crossover_hz"] = number(c.spec.crossoverHz);
+  if (!c.ok()) {
+    for (const char* k : {"kp", "gamma", "crossover_hz", "phase_margin_deg", "gain_margin_db", "bandwidth_hz",
+                          "peak_sensitivity_db", "lf_gain_db", "hf_gain_db", "stability", "tracking", "noise"})
+      o[k] = nullptr;
+    return o;
+  }
+  const LoopMetrics& m = c.metrics;
+  o["kp"] = number(c.kp);
+  o["gamma"] = optionalNumber(c.gamma);
+  o["crossover_hz"] = optionalHz(m.crossover);
+  o["phase_margin_deg"] = optionalNumber(m.phaseMarginDeg);
+  o["gain_margin_db"] = optionalNumber(m.gainMarginDb);
+  o["phase_crossover_hz"] = optionalHz(m.phaseCrossover);
+  o["bandwidth_hz"] = optionalHz(m.bandwidth);
+  o["peak_sensitivity_db"] = number(m.peakSensitivityDb);
+  o["peak_sensitivity_hz"] = number(radPerSecToHz(m.peakSensitivityFrequency));
+  o["lf_gain_db"] = number(m.lowFrequencyGainDb);
+  o["hf_gain_db"] = number(m.highFrequencyGainDb);
+  if (c.pid) {
+    o["parameters"] = {{"integrator_hz", number(radPerSecToHz(c.pid->integratorCorner))},
+                       {"derivative_hz", number(radPerSecToHz(c.pid->derivativeCorner))},
+                       {"taming_hz", number(radPerSecToHz(c.pid->tamingCorner))},
+                       {"lowpass_hz", number(radPerSecToHz(c.pid->lowPassCorner))}};
+  } else if (c.resetPid) {
+    o["parameters"] = {{"integrator_hz", number(radPerSecToHz(c.resetPid->integratorCorner))},
+                       {"derivative_hz", number(radPerSecToHz(c.resetPid->derivativeCorner))},
+                       {"reset_corner_hz", number(radPerSecToHz(c.resetPid->alpha * c.resetPid->derivativeCorner))},
+                       {"lowpass_hz", number(radPerSecToHz(c.resetPid->lowPassCorner))},
+                       {"alpha", number(c.resetPid->alpha)},
+                       {"placement", c.resetPid->placement == ResetPlacement::BeforeLinearPart ? "before" : "after"}};
+  }
+  if (c.cglp) {
+    o["parameters"]["cglp"] = {{"reset_corner_hz", number(radPerSecToHz(c.cglp->resetCorner))},
+                               {"gfore_corner_hz", number(radPerSecToHz(c.cglp->alpha * c.cglp->resetCorner))},
+                               {"taming_hz", number(radPerSecToHz(c.cglp->tamingCorner))},
+                               {"alpha", number(c.cglp->alpha)}};
+  }
+  if (c.pciWeight) o["parameters"]["pci_weight"] = number(*c.pciWeight);
+  o["structure"] = structureJson(c.controller);
+  const StabilityReport& s = c.stability;
+  json interval = nullptr;
+  if (s.betaInterval) {
+    interval = {number(s.betaInterval->first), number(s.betaInterval->second)};  // ±∞ → null
+  }
+  o["stability"] = {{"base_linear", s.baseLinearStable},
+                    {"base_linear_rightmost_poles", poles(s.rightmostPoles)},
+                    {"h_beta", toString(s.hBeta)},
+                    {"beta_interval", interval},
+                    {"reason", s.reason}};
+  if (c.controller.resetElement) o["harmonics"] = harmonicsJson(c);
+  o["tracking"] = errorSummary(c.tracking);
+  o["noise"] = errorSummary(c.noise);
+  o["time_domain_error"] = c.timeDomainError ? json(*c.timeDomainError) : json(nullptr);
+  return o;
+}
+
+// The stage: its kind and delay, the data's file and range for a measured FRF, and the model the
+// time domain simulates (for data: the fit, with its worst error over the crossover band).
+json plantJson(const StudyResult& study) {
+  const PlantSpec& spec = study.design.plant;
+  json o;
+  o["kind"] = toString(spec.kind);
+  o["delay_s"] = number(spec.delay);
+  if (spec.kind == PlantKind::MeasuredFrf && spec.frf) {
+    o["file"] = spec.frfFile;
+    o["points"] = spec.frf->omega.size();
+    o["range_hz"] = {number(radPerSecToHz(spec.frf->omega.front())), number(radPerSecToHz(spec.frf->omega.back()))};
+  }
+  json model = nullptr;
+  if (study.simulated) {
+    const MassSpringDamper& m = study.simulated->model;
+    model = {{"mass_kg", number(m.mass)},
+             {"damping_ns_per_m", number(m.damping)},
+             {"stiffness_n_per_m", number(m.stiffness)},
+             {"resonance_hz", number(radPerSecToHz(m.naturalFrequency()))},
+             {"damping_ratio", number(m.dampingRatio())},
+             {"delay_s", number(study.simulated->delay)}};
+  }
+  // The simulated model's parameters at the top level as well (they were the plant's only keys).
+  if (!model.is_null()) {
+    for (const char* k : {"mass_kg", "damping_ns_per_m", "stiffness_n_per_m", "resonance_hz", "damping_ratio"}) o[k] = model[k];
+  }
+  o["simulated_model"] = model;
+  if (study.fit) {
+    const MassSpringDamperFit& f = *study.fit;
+    o["fit"] = {{"band_hz", {number(f.fitBandLowHz), number(f.fitBandHighHz)}},
+                {"band_points", f.bandPoints},
+                {"delay_fitted", f.delayFitted},
+                {"delay_s", number(f.delay)},
+                {"worst_magnitude_error_db", number(f.worstMagnitudeErrorDb)},
+                {"worst_magnitude_error_hz", number(f.worstMagnitudeErrorHz)},
+                {"worst_phase_error_deg", number(f.worstPhaseErrorDeg)},
+                {"worst_phase_error_hz", number(f.worstPhaseErrorHz)}};
+  } else if (spec.kind == PlantKind::MeasuredFrf) {
+    o["fit"] = nullptr;
+  }
+  o["stage_error"] = study.stageError ? json(*study.stageError) : json(nullptr);
+  return o;
+}
+
+}  // namespace
+
+std::string analysisJson(const StudyResult& study) {
+  json doc;
+  doc["schema"] = kAnalysisSchema;
+  doc["design"] = study.design.name;
+  doc["sampling_hz"] = study.design.samplingHz;
+  doc["plant"] = plantJson(study);
+  json controllers = json::object();
+  for (const ControllerResult& c : study.controllers) controllers[c.spec.name] = controllerJson(c);
+  doc["controllers"] = controllers;
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace resetlab
