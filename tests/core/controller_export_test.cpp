@@ -93,8 +93,9 @@ TEST(ControllerExport, JsonHoldsEveryBlock) {
   EXPECT_TRUE(j["blocks"]["shaping"].is_null());
   const auto& r = j["blocks"]["reset"];
   EXPECT_EQ(r["discretisation"], "zoh");
-  EXPECT_EQ(r["A"][0][0].get<double>(), e.controller.reset->a(0, 0));
-  EXPECT_EQ(r["A_rho"][0][0].get<double>(), e.controller.reset->aRho(0, 0));
+  const ElementDescription element = e.controller.element->describe();
+  EXPECT_EQ(r["A"][0][0].get<double>(), element.coefficient("A")->value(0, 0));
+  EXPECT_EQ(r["A_rho"][0][0].get<double>(), element.coefficient("A_rho")->value(0, 0));
   const auto& post = j["blocks"]["post"];
   EXPECT_EQ(post["order"], e.controller.post.order());
   EXPECT_EQ(post["D"].get<double>(), e.controller.post.d);

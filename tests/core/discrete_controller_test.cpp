@@ -32,12 +32,14 @@ ResetPidParameters paperLikeResetPid() {
 TEST(DiscreteController, ResetElementIsTheZeroOrderHoldOfItsFlow) {
   const ResetPidParameters p = paperLikeResetPid();
   const DiscreteController c = discreteController(makeResetPid(p), kFs);
-  ASSERT_TRUE(c.reset);
+  ASSERT_TRUE(c.element);
   const double wr = p.alpha * p.derivativeCorner, h = 1.0 / kFs;
-  ASSERT_EQ(c.reset->order(), 1);
-  EXPECT_NEAR(c.reset->a(0, 0), std::exp(-wr * h), 1e-15);
-  EXPECT_NEAR(c.reset->b[0], 1.0 - std::exp(-wr * h), 1e-15);
-  EXPECT_EQ(c.reset->aRho(0, 0), p.gamma);
+  ASSERT_EQ(c.element->order(), 1);
+  const ElementDescription r = c.element->describe();
+  EXPECT_EQ(r.flow.name, "zoh");
+  EXPECT_NEAR(r.coefficient("A")->value(0, 0), std::exp(-wr * h), 1e-15);
+  EXPECT_NEAR(r.coefficient("B")->value(0, 0), 1.0 - std::exp(-wr * h), 1e-15);
+  EXPECT_EQ(r.coefficient("A_rho")->value(0, 0), p.gamma);
   EXPECT_TRUE(c.pre.isUnity());
   EXPECT_TRUE(c.parallel.isZero());
   EXPECT_FALSE(c.shaping);
@@ -64,7 +66,7 @@ TEST(DiscreteController, ALinearControllerHasNoResetElement) {
   p.tamingCorner = 3000.0;
   p.lowPassCorner = 6000.0;
   const DiscreteController c = discreteController(makePid(p), kFs);
-  EXPECT_FALSE(c.reset);
+  EXPECT_FALSE(c.element);
   EXPECT_EQ(c.post.order(), 3);
   EXPECT_EQ(c.stateCount(), 3);
 }

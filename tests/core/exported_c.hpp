@@ -41,7 +41,7 @@ inline std::filesystem::path compileExport(const ControllerExport& e, ExportPrec
   const std::string commands =
       cc + strict + "-c " + d + "/" + name + ".c -o " + d + "/controller.o > " + d + "/cc.log 2>&1 && " + cc +
       " -std=c99 -pedantic -Wall -Wextra -Werror -O2 -I" + d + " -DCONTROLLER=" + e.cName +
-      " '-DCONTROLLER_HEADER=\"" + name + ".h\"' -DHAS_RESET=" + (e.controller.reset ? "1" : "0") + " " +
+      " '-DCONTROLLER_HEADER=\"" + name + ".h\"' -DHAS_RESET=" + (e.controller.element ? "1" : "0") + " " +
       RESETLAB_EXPORT_DRIVER + " " + d + "/controller.o -o " + d + "/driver >> " + d + "/cc.log 2>&1";
   if (std::system(commands.c_str()) != 0) {
     std::ifstream in(dir / "cc.log");

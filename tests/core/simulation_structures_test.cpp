@@ -233,6 +233,28 @@ TEST(SimulationChain, AChainWithUnitBlocksIsTheSeriesLoop) {
   }
 }
 
+// A linear chain (no R) with C_pre on the chain kernel is C_pos C_pre (controller.hpp, and what
+// the export writes: w = v): the Tustin image of a product is the product of the images, so the
+// series loop with C_pos C_pre gives the same run up to the rounding of another realisation.
+TEST(SimulationChain, ALinearChainIsCPosAfterCPre) {
+  const double wc = 2.0 * kPi * 150.0;
+  Controller chain = makePid({4.6e5, wc / 10.0, wc / 3.0, 3.0 * wc, 7.0 * wc});
+  chain.pre = tf({1.0 / 300.0, 1.0}, {1.0 / 3000.0, 1.0});
+  Controller series = chain;
+  series.pre = tf({1.0}, {1.0});
+  series.linearPart = chain.linearPart * chain.pre;
+  SimulationInput in;
+  for (std::size_t k = 0; k < 4000; ++k) in.reference.push_back(400e-9 * std::sin(2.0 * kPi * 40.0 * static_cast<double>(k) / 20000.0));
+  const SimulationResult a = simulateClosedLoop(series, MassSpringDamper{}, 20000.0, in);
+  const SimulationResult b = simulateClosedLoop(chain, MassSpringDamper{}, 20000.0, in);
+  ASSERT_FALSE(a.diverged);
+  ASSERT_EQ(a.u.size(), b.u.size());
+  double scale = 0.0;
+  for (const double u : a.u) scale = std::max(scale, std::abs(u));
+  ASSERT_GT(scale, 0.0);
+  for (std::size_t k = 0; k < a.u.size(); ++k) ASSERT_NEAR(b.u[k], a.u[k], 1e-9 * scale) << k;
+}
+
 TEST(SimulationChain, ParallelPathAddsToTheResetOutput) {
   // PCI k(p[1/s]₀ + (1 − p)/s) with C_pos = 1 on a plant that does not move, e = 1: between
   // resets both integrators ramp by ZOH / Tustin steps; R: x_k = kh; C_par (Tustin of (1 − p)k/s):

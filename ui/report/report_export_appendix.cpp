@@ -56,12 +56,19 @@ QString coefficientTable(const DiscreteController& c) {
                                  QStringLiteral("Second-order sections")}};
   rows.push_back(linearRow(QStringLiteral("C_pre (Tustin)"), c.pre));
   if (c.shaping) rows.push_back(linearRow(QStringLiteral("C_s (Tustin)"), *c.shaping));
-  if (c.reset) {
-    const DiscreteResetBlock& r = *c.reset;
-    rows.push_back({QStringLiteral("R (ZOH)"), QString::number(r.order()),
-                    QStringLiteral("A = %1<br>B = %2<br>C = %3<br>D = %4<br>A_ρ = %5")
-                        .arg(matrixText(r.a), vectorText(r.b), vectorText(r.c), number(r.d), matrixText(r.aRho)),
-                    QStringLiteral("— (its state is reset)")});
+  if (c.element) {
+    const ElementDescription r = c.element->describe();
+    QStringList coefficients;
+    for (const ElementCoefficient& k : r.coefficients()) {
+      const QString value = k.shape == ElementCoefficient::Shape::Number   ? number(k.value(0, 0))
+                            : k.shape == ElementCoefficient::Shape::Vector ? vectorText(k.value.col(0))
+                                                                           : matrixText(k.value);
+      coefficients << QString::fromStdString(k.name).replace(QStringLiteral("_rho"), QStringLiteral("_ρ")) +
+                          QStringLiteral(" = ") + value;
+    }
+    rows.push_back({QStringLiteral("R (%1)").arg(QString::fromStdString(r.flow.name).toUpper()),
+                    QString::number(c.element->order()), coefficients.join(QStringLiteral("<br>")),
+                    c.element->readsTrigger() ? QStringLiteral("— (its state is reset)") : QStringLiteral("—")});
   }
   rows.push_back(linearRow(QStringLiteral("C_par (Tustin)"), c.parallel));
   rows.push_back(linearRow(QStringLiteral("C_pos (Tustin)"), c.post));

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// @file json_export.cpp
 /// The JSON form of an exported controller (schema "resetlab.controller/1", resetlab(1)): every
-/// block's discrete matrices, the linear blocks also as second-order sections, R's reset map and
-/// trigger, f_s and the feedforward.
+/// block's discrete matrices, the linear blocks also as second-order sections, R's coefficients
+/// and its flow, trigger and jump as it describes them (sampled_element.hpp), f_s and the
+/// feedforward.
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
 #include "resetlab/export/controller_export.hpp"
@@ -38,10 +41,23 @@ json linearJson(const DiscreteLinearBlock& b) {
           {"C", vector(b.c)},           {"D", b.d},           {"sos", sosJson(secondOrderSections(b))}};
 }
 
-json resetJson(const DiscreteResetBlock& r) {
-  return {{"discretisation", "zoh"}, {"order", r.order()}, {"A", matrix(r.a)}, {"B", vector(r.b)},
-          {"C", vector(r.c)},        {"D", r.d},           {"A_rho", matrix(r.aRho)}};
+json coefficientJson(const ElementCoefficient& k) {
+  switch (k.shape) {
+    case ElementCoefficient::Shape::Number: return k.value(0, 0);
+    case ElementCoefficient::Shape::Vector: return vector(k.value.col(0));
+    case ElementCoefficient::Shape::Matrix: return matrix(k.value);
+  }
+  return nullptr;
 }
+
+// R's block: its discretisation (the flow's name), order and every coefficient by name.
+json elementJson(const SampledElement& r, const ElementDescription& d) {
+  json j = {{"discretisation", d.flow.name}, {"order", r.order()}};
+  for (const ElementCoefficient& k : d.coefficients()) j[k.name] = coefficientJson(k);
+  return j;
+}
+
+json partJson(const ElementPart& p) { return {{"name", p.name}, {"law", p.law}}; }
 
 json feedforwardJson(const ExportedFeedforward& f) {
   return {{"kind", toString(f.kind)},
@@ -55,14 +71,23 @@ json feedforwardJson(const ExportedFeedforward& f) {
 
 std::string exportJson(const ControllerExport& e) {
   const DiscreteController& c = e.controller;
+  const std::optional<ElementDescription> r = c.element ? std::optional(c.element->describe()) : std::nullopt;
+  const bool triggered = c.element && c.element->readsTrigger();
   json parameters = json::object();
   for (const ExportParameter& p : e.parameters) parameters[p.name] = p.value;
   json blocks = json::object();
   blocks["pre"] = linearJson(c.pre);
   blocks["shaping"] = c.shaping ? linearJson(*c.shaping) : json(nullptr);
-  blocks["reset"] = c.reset ? resetJson(*c.reset) : json(nullptr);
+  blocks["reset"] = r ? elementJson(*c.element, *r) : json(nullptr);
   blocks["parallel"] = linearJson(c.parallel);
   blocks["post"] = linearJson(c.post);
+  json steps = {"v = pre(e)"};
+  if (triggered) steps.push_back("s = shaping(v), or v without a shaping filter");
+  if (r)
+    for (const std::string& step : r->steps()) steps.push_back(step);
+  for (const char* step : {"w = u_r + parallel(v), or w = v without R", "u = post(w)",
+                           "u_total = u + feedforward(x_ref, v_ref, a_ref)"})
+    steps.push_back(step);
   json j = {
       {"schema", "resetlab.controller/1"},
       {"name", e.name},
@@ -75,13 +100,11 @@ std::string exportJson(const ControllerExport& e) {
       {"sample_time_s", 1.0 / c.samplingHz},
       {"parameters", parameters},
       {"blocks", blocks},
-      {"trigger", c.reset ? (c.shaping ? "shaping" : "pre") : "none"},
-      {"reset_rule", "reset when s_k*s_{k-1} < 0, or s_k == 0 != s_{k-1}, with s the trigger and s_{-1} = 0: "
-                     "x_r <- A_rho x_r before R's output"},
-      {"order_of_operations",
-       {"v = pre(e)", "s = shaping(v), or v without a shaping filter", "if the reset rule holds: x_r <- A_rho x_r",
-        "u_r = C x_r + D v; x_r <- A x_r + B v", "w = u_r + parallel(v), or w = v without R", "u = post(w)",
-        "u_total = u + feedforward(x_ref, v_ref, a_ref)"}},
+      {"trigger", triggered ? (c.shaping ? "shaping" : "pre") : "none"},
+      {"reset_rule", r ? r->rule : std::string("none")},
+      {"element", r ? json{{"flow", partJson(r->flow)}, {"trigger", partJson(r->trigger)}, {"jump", partJson(r->jump)}}
+                    : json(nullptr)},
+      {"order_of_operations", steps},
       {"feedforward", feedforwardJson(e.feedforward)},
   };
   return j.dump(2) + "\n";

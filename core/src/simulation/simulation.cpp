@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// @file simulation.cpp
-/// The sampled closed loop of DESIGN §3.8: the public simulator over the kernels of
-/// simulation_loop.hpp (the series kernel for the paper's loops, the chain kernel otherwise), and
-/// the open-loop response of a reset element.
+/// The sampled closed loop of DESIGN §3.8: the public simulator over the kernel its element
+/// instantiated (element_model.hpp: the series kernel for the paper's loops, the chain kernel
+/// otherwise), and the open-loop response of a reset element.
 #include "resetlab/simulation/simulation.hpp"
 
 #include <cmath>
@@ -10,28 +10,39 @@
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
-#include "resetlab/lti/state_space.hpp"
+#include "resetlab/simulation/zero_crossing_reset.hpp"
+#include "resetlab/simulation/element_model.hpp"  // makeKernel
 #include "simulation_loop.hpp"
 
 namespace resetlab {
 
 namespace {
 
-using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using detail::Outputs;
 
-std::unique_ptr<detail::LoopKernel> build(const Controller& controller, const MassSpringDamper& plant,
-                                                 double samplingHz, const SimulationOptions& options) {
-  const double divergenceBound = options.divergenceBound;
+void requireBound(double divergenceBound) {
   if (std::isnan(divergenceBound) || divergenceBound <= 0.0)
     throw InputError("simulation divergence bound must be > 0, got " + formatNumber(divergenceBound));
-  const detail::DiscreteLoop loop = detail::discretise(controller, plant, options.plantDelay, samplingHz);
-  std::unique_ptr<detail::LoopKernel> kernel = detail::makeSeriesKernel(loop);
-  if (!kernel) kernel = detail::makeChainKernel(loop);
-  kernel->samplingHz = samplingHz;
+}
+
+std::unique_ptr<detail::LoopKernel> build(const detail::DiscreteLoop& loop, double divergenceBound) {
+  std::unique_ptr<detail::LoopKernel> kernel = detail::makeKernel(loop);
+  kernel->samplingHz = loop.controller.samplingHz;
   kernel->bound = divergenceBound;
   return kernel;
+}
+
+std::unique_ptr<detail::LoopKernel> build(const Controller& controller, const MassSpringDamper& plant,
+                                          double samplingHz, const SimulationOptions& options) {
+  requireBound(options.divergenceBound);
+  return build(detail::discretise(controller, plant, options.plantDelay, samplingHz), options.divergenceBound);
+}
+
+std::unique_ptr<detail::LoopKernel> build(const DiscreteController& controller, const MassSpringDamper& plant,
+                                          const SimulationOptions& options) {
+  requireBound(options.divergenceBound);
+  return build(detail::discretise(controller, plant, options.plantDelay), options.divergenceBound);
 }
 
 void requireFinite(std::span<const double> v, const char* what) {
@@ -57,6 +68,10 @@ const double* optionalInput(std::span<const double> v, std::size_t count, const 
 ClosedLoopSimulator::ClosedLoopSimulator(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
                                          const SimulationOptions& options)
     : kernel_(build(controller, plant, samplingHz, options)) {}
+
+ClosedLoopSimulator::ClosedLoopSimulator(const DiscreteController& controller, const MassSpringDamper& plant,
+                                         const SimulationOptions& options)
+    : kernel_(build(controller, plant, options)) {}
 
 ClosedLoopSimulator::ClosedLoopSimulator(const ClosedLoopSimulator& other) : kernel_(other.kernel_->clone()) {}
 
@@ -94,9 +109,10 @@ bool ClosedLoopSimulator::diverged() const { return kernel_->diverged; }
 std::optional<double> ClosedLoopSimulator::divergenceTime() const { return kernel_->divergenceTime; }
 std::size_t ClosedLoopSimulator::resetCount() const { return kernel_->resets; }
 
-void simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
-                        const SimulationInput& input, const SimulationOptions& options, SimulationResult& result) {
-  const std::unique_ptr<detail::LoopKernel> kernel = build(controller, plant, samplingHz, options);
+namespace {
+
+void runInto(detail::LoopKernel& kernel, const SimulationInput& input, const SimulationOptions& options,
+             SimulationResult& result) {
   const std::size_t count = input.reference.size();
   requireFinite(input.reference, "reference");
   const double* r = count ? input.reference.data() : nullptr;
@@ -119,15 +135,22 @@ void simulateClosedLoop(const Controller& controller, const MassSpringDamper& pl
     out.u = result.u.data();
     out.reset = result.reset.data();
   }
-  const std::size_t done = count ? kernel->run(count, r, ff, n, out) : 0;
+  const std::size_t done = count ? kernel.run(count, r, ff, n, out) : 0;
   if (done < count) {
     for (std::vector<double>* v : {&result.t, &result.r, &result.y, &result.e, &result.u})
       if (!v->empty()) v->resize(done);
     if (!result.reset.empty()) result.reset.resize(done);
   }
-  result.diverged = kernel->diverged;
-  result.divergenceTime = kernel->divergenceTime;
-  result.resetCount = kernel->resets;
+  result.diverged = kernel.diverged;
+  result.divergenceTime = kernel.divergenceTime;
+  result.resetCount = kernel.resets;
+}
+
+}  // namespace
+
+void simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+                        const SimulationInput& input, const SimulationOptions& options, SimulationResult& result) {
+  runInto(*build(controller, plant, samplingHz, options), input, options, result);
 }
 
 SimulationResult simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
@@ -137,50 +160,33 @@ SimulationResult simulateClosedLoop(const Controller& controller, const MassSpri
   return result;
 }
 
+SimulationResult simulateClosedLoop(const DiscreteController& controller, const MassSpringDamper& plant,
+                                    const SimulationInput& input, const SimulationOptions& options) {
+  SimulationResult result;
+  runInto(*build(controller, plant, options), input, options, result);
+  return result;
+}
+
 namespace {
 
+// R alone, from rest: its trigger is e itself or C_s e (Tustin, as in the closed loop).
 ResetElementResponse respond(const ResetElement& element, double samplingHz, std::span<const double> input,
                              const TransferFunction* shapingFilter) {
   detail::requireSampling(samplingHz);
   for (double e : input)
     if (!std::isfinite(e)) throw InputError("reset element input must be finite");
-  const double h = 1.0 / samplingHz;
-  const DiscreteStateSpace d = c2dZoh(element.baseLinear(), h);
-  const VectorXd c = element.C_R.transpose();
-  const double dr = element.D_R(0, 0);
-  VectorXd x = VectorXd::Zero(element.order()), tmp = x;
-  // The trigger C_s e by Tustin, as in the closed loop.
-  detail::DiscreteBlock shaping;
-  if (shapingFilter) shaping = detail::tustinBlock(*shapingFilter, h);
-  VectorXd xs = VectorXd::Zero(shaping.order()), ts = xs;
+  const std::shared_ptr<const SampledElement> sampled = zeroCrossingReset(element, samplingHz);
+  std::vector<double> trigger(input.begin(), input.end());
+  if (shapingFilter) {
+    const DiscreteLinearBlock shaping = detail::tustinBlock(*shapingFilter, 1.0 / samplingHz);
+    VectorXd x = VectorXd::Zero(shaping.order()), scratch = x;
+    for (double& s : trigger) s = shaping.step(x, scratch, s);
+  }
   ResetElementResponse out;
   out.output.resize(input.size());
   out.reset.resize(input.size());
-  double triggerPrevious = 0.0;
-  for (std::size_t k = 0; k < input.size(); ++k) {
-    const double e = input[k];
-    double trigger = e;
-    if (shapingFilter) {
-      trigger = shaping.order() ? shaping.c.dot(xs) + shaping.d * e : shaping.d * e;
-      if (shaping.order()) {
-        ts.noalias() = shaping.a * xs;
-        ts.noalias() += shaping.b * e;
-        xs.swap(ts);
-      }
-    }
-    const bool jump = resetCondition(trigger, triggerPrevious);
-    if (jump) {
-      tmp.noalias() = element.aRho * x;
-      x = tmp;
-      ++out.resetCount;
-    }
-    out.output[k] = c.dot(x) + dr * e;
-    out.reset[k] = jump ? 1 : 0;
-    tmp.noalias() = d.A * x;
-    tmp.noalias() += d.B * e;
-    x = tmp;
-    triggerPrevious = trigger;
-  }
+  sampled->respond(input, trigger, out.output, out.reset);
+  for (const std::uint8_t fired : out.reset) out.resetCount += fired;
   return out;
 }
 

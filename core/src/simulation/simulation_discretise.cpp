@@ -4,6 +4,7 @@
 /// coordinates, the linear blocks of the chain by Tustin, R by the ZOH of its own state equation.
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
@@ -66,7 +67,7 @@ void appendDelay(double delay, double h, DiscreteLoop& out) {
   MatrixXd a = MatrixXd::Zero(n + m, n + m);
   VectorXd b = VectorXd::Zero(n + m);
   a.topLeftCorner(n, n) = out.ap;
-  const VectorXd bp = out.bp.col(0);
+  const VectorXd bp = out.bp;
   // w_k from u_k (D = 0) or from the register holding u_{k−D}, and f·u_{k−D−1}.
   if (d == 0) b.head(n) = (1.0 - fraction) * bp;
   else a.block(0, n + d - 1, n, 1) = (1.0 - fraction) * bp;
@@ -88,9 +89,9 @@ void requireSampling(double samplingHz) {
     throw InputError("sampling_hz must be finite and > 0, got " + formatNumber(samplingHz));
 }
 
-DiscreteBlock tustinBlock(const TransferFunction& g, double h) {
+DiscreteLinearBlock tustinBlock(const TransferFunction& g, double h) {
   const StateSpace s = ss(g);
-  DiscreteBlock b;
+  DiscreteLinearBlock b;
   if (s.order() == 0) {
     b.d = s.D(0, 0);
     return b;
@@ -103,52 +104,40 @@ DiscreteBlock tustinBlock(const TransferFunction& g, double h) {
   return b;
 }
 
-DiscreteLoop discretiseController(const Controller& controller, double samplingHz) {
-  requireSampling(samplingHz);
-  validate(controller);
-  const double h = 1.0 / samplingHz;
+DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& plant, double plantDelay,
+                        double samplingHz) {
   DiscreteLoop d;
-  const StateSpace cs = ss(controller.linearPart);
-  if (cs.order() == 0) {
-    d.ac = MatrixXd::Zero(0, 0);
-    d.bc = MatrixXd::Zero(0, 1);
-    d.cc = VectorXd::Zero(0);
-    d.dc = cs.D(0, 0);
-  } else {
-    const DiscreteStateSpace cd = c2dTustin(cs, h);
-    d.ac = cd.A;
-    d.bc = cd.B;
-    d.cc = cd.C.transpose();
-    d.dc = cd.D(0, 0);
-  }
-  if (controller.resetElement) {
-    const ResetElement& re = *controller.resetElement;
-    const DiscreteStateSpace rd = c2dZoh(re.baseLinear(), h);
-    d.hasReset = true;
-    d.ar = rd.A;
-    d.br = rd.B;
-    d.cr = re.C_R.transpose();
-    d.dr = re.D_R(0, 0);
-    d.aRho = re.aRho;
-  } else {
-    d.ar = MatrixXd::Zero(0, 0);
-    d.br = MatrixXd::Zero(0, 1);
-    d.cr = VectorXd::Zero(0);
-    d.aRho = MatrixXd::Zero(0, 0);
-  }
+  d.controller = discreteController(controller, samplingHz);
+  // From the transfer functions, as the frequency domain decides it: a C_pre of s/s is not 1.
   d.series = isUnity(controller.pre) && isZero(controller.parallel);
-  // Also for a series loop: one the series kernel cannot take (a shaping filter of order > 2)
-  // runs on the chain kernel.
-  d.pre = tustinBlock(controller.pre, h);
-  d.parallel = tustinBlock(controller.parallel, h);
-  if (controller.shapingFilter) d.shaping = tustinBlock(*controller.shapingFilter, h);
+  const double h = 1.0 / samplingHz;
+  discretisePlant(plant, h, d);
+  d.boundedPlantStates = d.ap.rows();
+  appendDelay(plantDelay, h, d);
   return d;
 }
 
-DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& plant, double plantDelay,
-                        double samplingHz) {
-  DiscreteLoop d = discretiseController(controller, samplingHz);
-  const double h = 1.0 / samplingHz;
+DiscreteLoop discretise(const DiscreteController& controller, const MassSpringDamper& plant, double plantDelay) {
+  requireSampling(controller.samplingHz);
+  const auto check = [](const DiscreteLinearBlock& b, const char* name) {
+    const Eigen::Index n = b.order();
+    if (b.a.cols() != n || b.b.size() != n || b.c.size() != n)
+      throw InputError(std::string("discrete controller: ") + name + " must have A n×n, B and C of n entries, got A " +
+                       std::to_string(b.a.rows()) + "×" + std::to_string(b.a.cols()) + ", B " +
+                       std::to_string(b.b.size()) + ", C " + std::to_string(b.c.size()));
+    if (!b.a.allFinite() || !b.b.allFinite() || !b.c.allFinite() || !std::isfinite(b.d))
+      throw InputError(std::string("discrete controller: ") + name + " must have finite coefficients");
+  };
+  check(controller.pre, "C_pre");
+  if (controller.shaping) check(*controller.shaping, "C_s");
+  check(controller.parallel, "C_par");
+  check(controller.post, "C_pos");
+  if (!controller.element && !controller.parallel.isZero())
+    throw InputError("discrete controller: C_par must be 0 without an element R");
+  DiscreteLoop d;
+  d.controller = controller;
+  d.series = controller.pre.isUnity() && controller.parallel.isZero();
+  const double h = 1.0 / controller.samplingHz;
   discretisePlant(plant, h, d);
   d.boundedPlantStates = d.ap.rows();
   appendDelay(plantDelay, h, d);

@@ -3,7 +3,9 @@
 /// @file controller_export.hpp
 /// A tuned controller as the code that runs on the rig (DESIGN §3.14, §6.4): exactly the sampled
 /// controller the simulation runs (discrete_controller.hpp), written as C99 (one header and one
-/// source, no heap, no globals, no library) or as JSON for a user's own runtime. The feedforward
+/// source, no heap, no globals, no library) or as JSON for a user's own runtime. The linear blocks
+/// are written here; the element R writes its own state, rest and step (sampled_element.hpp), so
+/// any element the simulation runs is exported the same way. The feedforward
 /// of the design is a separate function of the reference's position, velocity and acceleration,
 /// added to the controller's output as the simulation adds it.
 ///
@@ -16,6 +18,7 @@
 
 #include "resetlab/design/design.hpp"
 #include "resetlab/design/design_io.hpp"
+#include "resetlab/simulation/c_code.hpp"  // ExportPrecision
 #include "resetlab/simulation/discrete_controller.hpp"
 #include "resetlab/study/study.hpp"
 
@@ -24,9 +27,6 @@ namespace resetlab {
 enum class ExportFormat { C, Json };
 /// Parses "c" or "json"; throws InputError otherwise.
 ExportFormat parseExportFormat(const std::string& name);
-
-/// The arithmetic of the exported C: double (the simulation's, to rounding) or float.
-enum class ExportPrecision { Double, Float32 };
 
 /// The feedforward force of the design (feedforward.hpp), with the mismatch factor applied:
 /// F = m̂ a (acceleration), m̂ a + ĉ v + k̂ x (inverse), 0 (none), in that order of operations.

@@ -4,10 +4,13 @@
 /// The sampled closed loop of DESIGN §3.8, as on the paper's 20 kHz rig. Sample time h = 1/f_s.
 /// Per sample k, for the chain e → C_pre → v → [R ∥ C_par] → C_pos of controller.hpp:
 ///  1. y_k = C_p x_p; measured y_k + n_k; e_k = r_k − (y_k + n_k).
-///  2. v_k = C_pre(e)_k; the trigger s_k = C_s(v)_k (v_k without a shaping filter). Reset if
-///     s_k·s_{k−1} < 0, or s_k = 0 ≠ s_{k−1}: x_r ← A_ρ x_r; then u_r = C_R x_r + D_R v_k and x_r
-///     advances by the ZOH of its own state equation (v_k held over the sample).
-///  3. u_k = C_pos(u_r + C_par(v))_k + feedforward_k; the plant (exact ZOH) advances under the
+///  2. v_k = C_pre(e)_k; the trigger s_k = C_s(v)_k (v_k without a shaping filter). R's step
+///     (sampled_element.hpp): its trigger, its jump, then its flow — for the reset element
+///     (zero_crossing_reset.hpp): reset if s_k·s_{k−1} < 0, or s_k = 0 ≠ s_{k−1}: x_r ← A_ρ x_r;
+///     then u_r = C_R x_r + D_R v_k and x_r advances by the ZOH of its own state equation (v_k
+///     held over the sample).
+///  3. u_k = C_pos(u_r + C_par(v))_k + feedforward_k (u_k = C_pos(v)_k + feedforward_k without R);
+///     the plant (exact ZOH) advances under the
 ///     force w_k = u_k, or with a plant delay τ = (D + f)h (D whole samples, 0 ≤ f < 1)
 ///     w_k = (1 − f)·u_{k−D} + f·u_{k−D−1}: whole samples of transport delay plus a first-order
 ///     fractional-delay interpolation (DESIGN §3.12); u before sample 0 is 0.
@@ -19,8 +22,8 @@
 /// direct feed-through (their outputs at sample k use their inputs at sample k; there is no
 /// algebraic loop because y_k = C_p x_p has none);
 /// the reset element is c2dZoh of (A_R, B_R), so a reset acts on its physical state. A linear
-/// controller (no reset element) is the same loop without the jump. Before the first sample the
-/// error is taken as e_{−1} = 0, so no reset fires at k = 0.
+/// controller (no reset element) is the same loop without R. Every element starts at rest, its
+/// trigger as if s_{−1} = 0, so no reset fires at k = 0.
 ///
 /// Divergence: the run stops as soon as |y|, any state (plant in m and m/s, controller states in
 /// the units of its input) exceeds the bound or any value is not finite. The recorded vectors then
@@ -31,8 +34,10 @@
 #include <span>
 #include <vector>
 
-#include "resetlab/reset/controller.hpp"
 #include "resetlab/plant/plant.hpp"
+#include "resetlab/reset/controller.hpp"
+#include "resetlab/simulation/discrete_controller.hpp"
+#include "resetlab/simulation/zero_crossing.hpp"  // resetCondition
 
 namespace resetlab {
 
@@ -57,14 +62,6 @@ struct SimulationResult {
   std::size_t resetCount = 0;
 };
 
-/// The reset condition of step 2 on the trigger (the measured error e, or C_s v): a sign change, e·e_prev < 0, or an arrival
-/// at zero, e = 0 ≠ e_prev. The sign change is tested on the signs, not on the product, which
-/// would underflow to 0 for tiny errors. Written without short-circuits, so that the sample loop
-/// has no branch on the sign of a noisy error.
-constexpr bool resetCondition(double e, double ePrevious) {
-  return ((e > 0.0) & (ePrevious < 0.0)) | ((e < 0.0) & (ePrevious > 0.0)) | ((e == 0.0) & (ePrevious != 0.0));
-}
-
 /// Runs the closed loop over `input.reference.size()` samples.
 /// Throws InputError for an invalid plant (see validate), f_s not finite and > 0, a bound not
 /// > 0, an invalid controller (validate(Controller): e.g. an improper block), a feedforward / noise vector that is neither empty nor as long as the
@@ -76,6 +73,12 @@ SimulationResult simulateClosedLoop(const Controller& controller, const MassSpri
 /// (a slider being dragged, a benchmark) then allocate nothing. `result` is overwritten entirely.
 void simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
                         const SimulationInput& input, const SimulationOptions& options, SimulationResult& result);
+
+/// The same loop around a controller already in discrete time (discrete_controller.hpp), at its
+/// f_s: the way in for an element other than the reset element of a Controller. Throws as
+/// simulateClosedLoop, and InputError for blocks of inconsistent sizes or non-finite entries.
+SimulationResult simulateClosedLoop(const DiscreteController& controller, const MassSpringDamper& plant,
+                                    const SimulationInput& input, const SimulationOptions& options = {});
 
 namespace detail {
 struct LoopKernel;  ///< simulation_loop.hpp
@@ -89,6 +92,10 @@ class ClosedLoopSimulator {
   /// Discretises the loop (see the file comment) with the bound and plant delay of `options`
   /// (`record` does not apply). Throws as simulateClosedLoop.
   ClosedLoopSimulator(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+                      const SimulationOptions& options = {});
+  /// The same around a controller already in discrete time, at its f_s. Throws as the
+  /// simulateClosedLoop of a DiscreteController.
+  ClosedLoopSimulator(const DiscreteController& controller, const MassSpringDamper& plant,
                       const SimulationOptions& options = {});
   ClosedLoopSimulator(const ClosedLoopSimulator& other);
   ClosedLoopSimulator& operator=(const ClosedLoopSimulator& other);
@@ -104,7 +111,7 @@ class ClosedLoopSimulator {
   std::size_t advance(std::size_t count, std::span<const double> reference, std::span<const double> feedforward,
                       std::span<const double> noise, std::span<double> y, std::span<std::uint8_t> resets = {});
 
-  /// Back to rest at sample 0 (all states zero, e_{−1} = 0, not diverged).
+  /// Back to rest at sample 0 (all states zero, the trigger as if s_{−1} = 0, not diverged).
   void restart();
 
   double sampleTime() const;

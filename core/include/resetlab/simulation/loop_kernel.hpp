@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file loop_kernel.hpp
+/// The sampled closed loop of simulation.hpp as its kernels see it, for the implementations of
+/// an element (element_model.hpp): the discretised loop, the kernel interface behind
+/// ClosedLoopSimulator, where a kernel writes its samples, and the fixed-size vectors the kernels
+/// and the elements' flows share. Not for other callers: use simulation.hpp.
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include <Eigen/Dense>
+
+#include "resetlab/simulation/discrete_controller.hpp"
+
+namespace resetlab::detail {
+
+/// A state of N entries on the stack (Eigen::Dynamic: on the heap). A zero size is stored as one
+/// entry and never used (the code guards it with `if constexpr`).
+constexpr int storage(int n) { return n == 0 ? 1 : n; }
+template <int N>
+using Vec = Eigen::Matrix<double, storage(N), 1>;
+template <int N>
+using Mat = Eigen::Matrix<double, storage(N), storage(N)>;
+
+/// N zeros (n of them when N is Dynamic).
+template <int N>
+Vec<N> zeros(Eigen::Index n) {
+  if constexpr (N == Eigen::Dynamic) {
+    return Eigen::VectorXd::Zero(n);
+  } else {
+    return Vec<N>::Zero();
+  }
+}
+
+/// |x_i| ≤ bound for the first n entries (false for NaN).
+template <class V>
+bool within(const V& x, Eigen::Index n, double bound) {
+  bool ok = true;
+  for (Eigen::Index i = 0; i < n; ++i) ok &= std::abs(x[i]) <= bound;
+  return ok;
+}
+/// The same for every entry; always true for a size N = 0.
+template <int N>
+bool within(const Vec<N>& x, double bound) {
+  if constexpr (N == 0) {
+    return true;
+  } else {
+    return within(x, x.size(), bound);
+  }
+}
+
+/// Where a kernel writes one block of samples; any pointer may be null (not recorded).
+struct Outputs {
+  double* t = nullptr;
+  double* r = nullptr;
+  double* y = nullptr;
+  double* e = nullptr;
+  double* u = nullptr;
+  std::uint8_t* reset = nullptr;
+
+  /// Writes entry i of the block, the loop's sample `sample` at f_s, where a pointer is set: t, r,
+  /// y, e = r − y, u and the reset flag. The time is computed only when it is recorded.
+  void write(std::size_t i, std::size_t sample, double samplingHz, double reference, double output, double force,
+             bool fired) const {
+    if (t) t[i] = static_cast<double>(sample) / samplingHz;
+    if (r) r[i] = reference;
+    if (y) y[i] = output;
+    if (e) e[i] = reference - output;
+    if (u) u[i] = force;
+    if (reset) reset[i] = fired ? 1 : 0;
+  }
+};
+
+/// The discretised loop: the controller (discrete_controller.hpp) and the plant.
+struct DiscreteLoop {
+  DiscreteController controller;
+  bool series = true;      ///< C_pre = 1 and C_par = 0: the series kernel applies
+  Eigen::MatrixXd ap;      ///< plant, physical coordinates [y, ẏ, …], then the delayed forces
+  Eigen::VectorXd bp, cp;  ///< x_p⁺ = ap x_p + bp w, y = cpᵀ x_p
+  /// The physical plant states (checked against the divergence bound); the rest of x_p are the
+  /// past forces of the plant delay (N), bounded by the states that produced them.
+  Eigen::Index boundedPlantStates = 0;
+};
+
+/// The state of a simulator and the kernel that advances it (ClosedLoopSimulator's).
+struct LoopKernel {
+  double samplingHz = 0.0;
+  double bound = 1.0;
+  std::size_t k = 0;
+  bool diverged = false;
+  std::optional<double> divergenceTime;
+  std::size_t resets = 0;
+
+  LoopKernel() = default;
+  LoopKernel(const LoopKernel&) = default;
+  LoopKernel& operator=(const LoopKernel&) = delete;
+  virtual ~LoopKernel() = default;
+  virtual std::unique_ptr<LoopKernel> clone() const = 0;
+  /// Every state at rest, the element's trigger included.
+  virtual void zeroStates() = 0;
+  /// Runs up to `count` samples; any input pointer may be null (zero). Returns the samples run.
+  virtual std::size_t run(std::size_t count, const double* r, const double* ff, const double* n,
+                          const Outputs& out) = 0;
+
+  /// Back to sample 0 at rest, not diverged.
+  void restart();
+  /// Diverged at sample k.
+  void markDiverged();
+};
+
+}  // namespace resetlab::detail
