@@ -73,9 +73,9 @@ TuningSettings settingsFrom(const TuneOptions& o, const Design& design) {
   }
   for (const std::string& text : o.bounds) {
     const auto [v, b] = parseBounds(text);
-    if (s.vary.empty()) s.vary = defaultVariables(design.find(s.controller) ? design.find(s.controller)->kind : ControllerKind::Pid);
+    if (s.vary.empty() && design.find(s.controller)) s.vary = defaultVariables(*design.find(s.controller));
     if (std::find(s.vary.begin(), s.vary.end(), v) == s.vary.end())
-      throw InputError("--bounds '" + text + "': " + toString(v) + " is not varied; add it to --vary");
+      throw InputError("--bounds '" + text + "': " + v + " is not varied; add it to --vary");
     s.bounds[v] = b;
   }
   if (!o.constraints.empty()) {

@@ -9,22 +9,9 @@ namespace resetlab::app {
 
 namespace {
 
-const char* symbol(TuningVariable v) {
-  switch (v) {
-    case TuningVariable::Gamma: return "γ";
-    case TuningVariable::Alpha: return "α";
-    case TuningVariable::Crossover: return "f_c";
-    case TuningVariable::IntegratorRatio: return "ω_c/ω_i";
-    case TuningVariable::DerivativeRatio: return "ω_c/ω_d";
-    case TuningVariable::LowPassRatio: return "ω_l/ω_c";
-    case TuningVariable::PhaseMargin: return "PM target";
-  }
-  return "?";
-}
-
-std::string withUnit(TuningVariable v) {
+std::string withUnit(const TuningVariable& v) {
   const std::string unit = unitOf(v);
-  return std::string(symbol(v)) + (unit.empty() ? "" : " (" + unit + ")");
+  return symbolOf(v) + (unit.empty() ? "" : " (" + unit + ")");
 }
 
 std::string nm(double metres) { return formatFixed(metres * 1e9, 2); }
@@ -50,9 +37,9 @@ std::string describeCandidate(const AutotuneResult& r, std::size_t index) {
   const TuningEvaluation& e = r.evaluations.at(index);
   std::string out;
   for (std::size_t i = 0; i < r.problem.variables.size(); ++i) {
-    const TuningVariable v = r.problem.variables[i].variable;
+    const TuningVariable& v = r.problem.variables[i].variable;
     const std::string unit = unitOf(v);
-    out += (out.empty() ? "" : ", ") + std::string(symbol(v)) + " = " + formatNumber(e.values[i], 5) +
+    out += (out.empty() ? "" : ", ") + symbolOf(v) + " = " + formatNumber(e.values[i], 5) +
            (unit.empty() ? "" : " " + unit);
   }
   return "(" + out + ")";

@@ -10,8 +10,8 @@ target_include_directories(resetlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 # A concept's private headers (core/src/<concept>/*.hpp), for the few that another concept reads.
 target_include_directories(resetlab_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(resetlab_core
-  PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json TBB::tbb ${RESETLAB_NLOPT_TARGET} resetlab_warnings)
+  PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
+  PRIVATE TBB::tbb ${RESETLAB_NLOPT_TARGET} resetlab_warnings)
 target_compile_definitions(resetlab_core PUBLIC RESETLAB_VERSION="${PROJECT_VERSION}")
 set_target_properties(resetlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Eigen and nlohmann-json are header-only and most sources include them: parsed once. Not with
@@ -28,3 +28,16 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RESETLAB_PAPER_
 file(READ ${RESETLAB_PAPER_DESIGN} RESETLAB_PAPER_DESIGN_JSON)
 configure_file(paper_design_json.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_design_json.hpp @ONLY)
 target_include_directories(resetlab_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
+# The registered controller structures: one file each in src/structures/kinds/ (each ends with
+# RESETLAB_REGISTER_STRUCTURE(<file stem>, …)), listed here so that none is left out of the link.
+file(GLOB RESETLAB_STRUCTURE_KINDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/structures/kinds/*.cpp)
+set(RESETLAB_STRUCTURE_DECLARATIONS "")
+set(RESETLAB_STRUCTURE_LIST "")
+foreach(kind_file IN LISTS RESETLAB_STRUCTURE_KINDS)
+  get_filename_component(kind ${kind_file} NAME_WE)
+  string(APPEND RESETLAB_STRUCTURE_DECLARATIONS "const Structure& ${kind}();\n")
+  string(APPEND RESETLAB_STRUCTURE_LIST "&catalog::${kind}(), ")
+endforeach()
+configure_file(structure_catalog.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/structure_catalog.cpp @ONLY)
+target_sources(resetlab_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/structure_catalog.cpp)

@@ -45,7 +45,7 @@ TEST(Autotune, FindsTheOptimumOfABruteForceSweep) {
   for (int i = 0; i <= 200; ++i) {
     Design d = design;
     const double gamma = -0.9 + 0.4 * i / 200.0;
-    d.controllers[2].gamma = gamma;
+    d.controllers[2].parameters.set("gamma", gamma);
     StudyRequest request;
     request.timeDomain = true;
     request.only = {"reset_b"};
@@ -63,8 +63,8 @@ TEST(Autotune, FindsTheOptimumOfABruteForceSweep) {
   TuningSettings s;
   s.controller = "reset_b";
   s.objective = TuningObjective::Tracking;
-  s.vary = {TuningVariable::Gamma};
-  s.bounds[TuningVariable::Gamma] = {-0.9, -0.5};
+  s.vary = {"gamma"};
+  s.bounds["gamma"] = {-0.9, -0.5};
   s.constraints = {parseConstraint("no_divergence")};
   s.budget = 120;
   const AutotuneResult r = autotune(design, s);
@@ -95,8 +95,8 @@ TEST(Autotune, ConstraintsHoldAtTheTunedDesign) {
   EXPECT_EQ(c.noise->rms, m.precision.rms);
   EXPECT_EQ(*c.metrics.phaseMarginDeg, *m.phaseMarginDeg);
   // γ was varied: the tuned file holds it as a number; the other controllers are untouched.
-  ASSERT_TRUE(r.tuned.find("reset_b")->gamma);
-  EXPECT_EQ(*r.tuned.find("reset_b")->gamma, r.bestEvaluation().values[0]);
+  ASSERT_TRUE(r.tuned.find("reset_b")->parameters.number("gamma"));
+  EXPECT_EQ(*r.tuned.find("reset_b")->parameters.number("gamma"), r.bestEvaluation().values[0]);
   EXPECT_EQ(*r.tuned.find("reset_a"), *paperDesign().find("reset_a"));
   // It improves on the start, which is feasible (PM 45°, peak |S| 2.8 dB).
   ASSERT_TRUE(r.start().feasible);
@@ -243,8 +243,8 @@ TEST(Autotune, PseudoSensitivityConstraint) {
 
 TEST(Autotune, StartOutsideTheBoundsIsNotTheResult) {
   TuningSettings s = defaultResetB(30);
-  s.vary = {TuningVariable::Alpha};
-  s.bounds[TuningVariable::Alpha] = {1.0, 1.5};
+  s.vary = {"alpha"};
+  s.bounds["alpha"] = {1.0, 1.5};
   const AutotuneResult r = autotune(paperDesign(), s);
   EXPECT_EQ(r.start().values, std::vector<double>{0.7});
   EXPECT_NE(r.best, 0u);
@@ -257,8 +257,8 @@ TEST(Autotune, BadSettingsAreBadInput) {
   s.controller.clear();
   EXPECT_THROW(autotune(paperDesign(), s), InputError);
   s = defaultResetB(100);
-  s.vary = {TuningVariable::Gamma};
-  s.bounds[TuningVariable::Gamma] = {0.3, 0.3};
+  s.vary = {"gamma"};
+  s.bounds["gamma"] = {0.3, 0.3};
   EXPECT_THROW(autotune(paperDesign(), s), InputError);
 }
 

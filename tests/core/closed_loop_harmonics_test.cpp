@@ -92,7 +92,8 @@ std::string messageOf(const std::function<void()>& f) {
 }
 
 TEST(ClosedLoopHarmonics, GammaOneHasNoHigherHarmonicsAndIsTheLinearSensitivity) {
-  ResetPidParameters p = *paperController("reset_a").resetPid;
+  // Reset PID A as the paper's rule tunes it (the study's reset_a).
+  ResetPidParameters p = tuneResetPid(paperStudy().plant, hzToRadPerSec(150.0), 45.0, std::nullopt, 0.7).parameters;
   p.gamma = 1.0;
   const Controller c = makeResetPid(p);
   const TransferFunction plant = *paperStudy().plant.model();
@@ -120,7 +121,6 @@ TEST(ClosedLoopHarmonics, GammaOneHasNoHigherHarmonicsAndIsTheLinearSensitivity)
 TEST(ClosedLoopHarmonics, CleggIntegratorLoopMatchesHandDerivedHosisfs) {
   const double k = 3.0;
   Controller c;
-  c.kind = ControllerKind::ResetPid;
   c.resetElement = cleggIntegrator(0.0);
   c.linearPart = tf({k / 2.0, k}, {1.0 / 20.0, 1.0});
   const TransferFunction plant = tf({1.0}, {1.0, 1.0});
@@ -166,7 +166,6 @@ TEST(ClosedLoopHarmonics, FeedThroughOfTheResetElementActsInParallel) {
   ResetElement r = gfore(1.0, 0.0);
   r.D_R(0, 0) = 0.5;
   Controller c;
-  c.kind = ControllerKind::ResetPid;
   c.resetElement = r;
   c.linearPart = tf({2.0}, {1.0});
   const TransferFunction plant = tf({1.0}, {1.0, 1.0});
@@ -302,7 +301,6 @@ TEST(ClosedLoopHarmonics, PseudoSensitivityMatchesTheSampledLoopOnAnotherStageAn
 TEST(ClosedLoopHarmonics, LureFormOfAChainKeepsItsBlocks) {
   // C_pre, C_par (plus R's feed-through), C_pos and C_s go where they are.
   Controller c;
-  c.kind = ControllerKind::Reset;
   c.resetElement = resetElement(Eigen::MatrixXd::Constant(1, 1, -2.0), Eigen::MatrixXd::Constant(1, 1, 2.0),
                                 Eigen::MatrixXd::Constant(1, 1, 1.0), Eigen::MatrixXd::Constant(1, 1, 0.25),
                                 Eigen::MatrixXd::Constant(1, 1, 0.1));

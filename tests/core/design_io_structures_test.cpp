@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "resetlab/design/design_io.hpp"
+#include "resetlab/study/study.hpp"
 #include "resetlab/base/errors.hpp"
 
 namespace resetlab {
@@ -57,32 +58,37 @@ std::string messageOf(const json& j) {
 TEST(DesignStructures, EveryKindReadsAsWritten) {
   const Design d = parseDesign(everyStructure().dump(), "structures.json");
   ASSERT_EQ(d.controllers.size(), 8u);
-  EXPECT_EQ(d.controllers[1].placement, ResetPlacement::AfterLinearPart);
+  EXPECT_EQ(d.controllers[1].parameters.text("placement"), "after");
   ASSERT_TRUE(d.controllers[2].shapingFilter);
   EXPECT_EQ(d.controllers[2].shapingFilter->den, (Polynomial{1e-4, 0.01, 1.0}));
-  EXPECT_EQ(d.controllers[3].kind, ControllerKind::Cglp);
-  EXPECT_FALSE(d.controllers[3].gamma);  // "auto" by default
-  EXPECT_EQ(d.controllers[3].cglpPhaseDeg, 25.0);
-  EXPECT_EQ(d.controllers[3].resetRatio, 4.0);
-  EXPECT_EQ(d.controllers[4].gamma, -0.1);
-  EXPECT_EQ(d.controllers[5].pciWeight, 0.3);
+  EXPECT_EQ(d.controllers[3].kind, "cglp");
+  EXPECT_TRUE(d.controllers[3].parameters.isAuto("gamma"));  // "auto" by default
+  EXPECT_EQ(d.controllers[3].parameters.number("cglp_phase_deg"), 25.0);
+  EXPECT_EQ(d.controllers[3].parameters.number("reset_ratio"), 4.0);
+  EXPECT_EQ(d.controllers[4].parameters.number("gamma"), -0.1);
+  EXPECT_EQ(d.controllers[5].parameters.number("pci_weight"), 0.3);
   const ControllerSpec& general = d.controllers[6];
-  ASSERT_TRUE(general.structure);
-  const StateSpace& r = std::get<StateSpace>(general.structure->reset);
+  ASSERT_TRUE(general.parameters.block("reset"));
+  const StateSpace& r = std::get<StateSpace>(*general.parameters.block("reset"));
   EXPECT_EQ(r.B.rows(), 2);  // a plain list is a column for B
   EXPECT_EQ(r.C.cols(), 2);
   EXPECT_EQ(r.D(0, 0), 0.0);  // D defaults to 0
-  EXPECT_FALSE(general.kp);
-  EXPECT_EQ(general.gamma, 0.1);
+  EXPECT_TRUE(general.parameters.isAuto("kp"));
+  EXPECT_EQ(general.parameters.number("gamma"), 0.1);
   const ControllerSpec& partial = d.controllers[7];
-  EXPECT_EQ(partial.kp, 3.5e5);
-  ASSERT_TRUE(partial.structure->aRho);
-  EXPECT_EQ(partial.structure->aRho->rows(), 2);
-  EXPECT_EQ(std::get<StateSpace>(*partial.structure->post).D(0, 0), 2.0);
-  // The chain of a structure: R's states from the state-space form (or ss() of its transfer
-  // function), A_ρ as given or γI.
-  EXPECT_EQ(resetElementOf(*general.structure, 0.1).aRho, 0.1 * Eigen::MatrixXd::Identity(2, 2));
-  EXPECT_EQ(resetElementOf(*partial.structure, 0.5).resetStateCount(), 1);
+  EXPECT_EQ(partial.parameters.number("kp"), 3.5e5);
+  ASSERT_TRUE(partial.parameters.matrix("A_rho"));
+  EXPECT_EQ(partial.parameters.matrix("A_rho")->rows(), 2);
+  EXPECT_EQ(std::get<StateSpace>(*partial.parameters.block("post")).D(0, 0), 2.0);
+  // The chain the structure builds: R's states from the state-space form (or ss() of its
+  // transfer function), A_ρ as given or γI.
+  const auto study = runStudy(d);
+  const ControllerResult& tunedGeneral = study->controllers[6];
+  const ControllerResult& tunedPartial = study->controllers[7];
+  ASSERT_TRUE(tunedGeneral.ok()) << *tunedGeneral.error;
+  ASSERT_TRUE(tunedPartial.ok()) << *tunedPartial.error;
+  EXPECT_EQ(tunedGeneral.controller.resetElement->aRho, 0.1 * Eigen::MatrixXd::Identity(2, 2));
+  EXPECT_EQ(tunedPartial.controller.resetElement->resetStateCount(), 1);
 }
 
 TEST(DesignStructures, SaveAndLoadRoundTripExactly) {

@@ -34,7 +34,7 @@ TEST(DesignIo, BuiltInPaperDesignHasTheThreeControllers) {
   EXPECT_EQ(d.controllers[1].name, "reset_a");
   EXPECT_EQ(d.controllers[2].name, "reset_b");
   EXPECT_EQ(d.controllers[2].crossoverHz, 200.0);
-  EXPECT_FALSE(d.controllers[1].gamma.has_value());  // "auto"
+  EXPECT_TRUE(d.controllers[1].parameters.isAuto("gamma"));  // "auto"
   EXPECT_DOUBLE_EQ(d.plant.model.mass, 1.759);
   EXPECT_DOUBLE_EQ(d.scenario.trajectory.amplitude, 400e-9);
   EXPECT_DOUBLE_EQ(d.samplingHz, 20000.0);
@@ -49,9 +49,9 @@ TEST(DesignIo, ResourceFileIsTheBuiltInDesign) {
 
 TEST(DesignIo, SaveLoadRoundTrip) {
   Design d = paperDesign();
-  d.controllers[1].gamma = -0.25;
-  d.controllers[2].gainRule = GainRule::MatchHighFrequencyGain;
-  d.controllers[2].reference = "pid";
+  d.controllers[1].parameters.set("gamma", -0.25);
+  d.controllers[2].parameters.set("gain_rule", std::string("match_pid_hf"));
+  d.controllers[2].parameters.set("reference", std::string("pid"));
   d.scenario.feedforward.kind = FeedforwardKind::Inverse;
   d.scenario.noise.seed = 42;
   d.plant.model.mass = 2.5;
@@ -59,8 +59,8 @@ TEST(DesignIo, SaveLoadRoundTrip) {
   saveDesign(d, path);
   const Design back = loadDesign(path);
   EXPECT_EQ(serializeDesign(back), serializeDesign(d));
-  EXPECT_EQ(back.controllers[1].gamma, -0.25);
-  EXPECT_EQ(back.controllers[2].gainRule, GainRule::MatchHighFrequencyGain);
+  EXPECT_EQ(back.controllers[1].parameters.number("gamma"), -0.25);
+  EXPECT_EQ(back.controllers[2].parameters.text("gain_rule"), "match_pid_hf");
   EXPECT_EQ(back.scenario.feedforward.kind, FeedforwardKind::Inverse);
   EXPECT_EQ(back.scenario.noise.seed, 42u);
   EXPECT_EQ(back.plant.model.mass, 2.5);
@@ -240,8 +240,8 @@ TEST(DesignIo, TuningObjectRoundTrips) {
   EXPECT_EQ(s.objective, TuningObjective::Tracking);
   EXPECT_EQ(s.precision, PrecisionMeasure::Max);
   EXPECT_EQ(s.trackingWeight, 0.25);
-  EXPECT_EQ(s.vary, (std::vector<TuningVariable>{TuningVariable::Crossover, TuningVariable::Gamma}));
-  EXPECT_EQ(s.bounds.at(TuningVariable::Gamma), (VariableBounds{-0.8, 0.2}));
+  EXPECT_EQ(s.vary, (std::vector<TuningVariable>{"crossover", "gamma"}));
+  EXPECT_EQ(s.bounds.at("gamma"), (VariableBounds{-0.8, 0.2}));
   ASSERT_EQ(s.constraints.size(), 3u);
   EXPECT_EQ(toString(s.constraints[1]), "peak_s_db<=6");
   EXPECT_EQ(s.seed, 7u);

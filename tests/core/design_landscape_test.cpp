@@ -175,10 +175,10 @@ TEST(DesignLandscape, CacheKeyFollowsWhatTheLandscapeDependsOn) {
   other.alphaPoints = 5;
   EXPECT_NE(key, landscapeCacheKey(d, "reset_a", other, true));
   Design edited = d;
-  edited.controllers[2].alpha = 0.5;  // reset_b: another controller
+  edited.controllers[2].parameters.set("alpha", 0.5);  // reset_b: another controller
   edited.scenario.noise.seed = 7;     // the noise run: not in the landscape
   EXPECT_EQ(key, landscapeCacheKey(edited, "reset_a", grid, true));
-  edited.controllers[1].alpha = 0.5;  // reset_a itself
+  edited.controllers[1].parameters.set("alpha", 0.5);  // reset_a itself
   EXPECT_NE(key, landscapeCacheKey(edited, "reset_a", grid, true));
   Design stage = d;
   stage.plant.model.mass *= 2.0;

@@ -197,7 +197,6 @@ TEST(FrfHBeta, ForeOnAFirstOrderPlantHasTheHandDerivedInterval) {
   // β′ = β. The data (10⁻³–10³ rad/s) end before the ω → ∞ bound β < 1 is reached exactly:
   // there Re H_β|D|² = 2 + 2β + ω²(1 − β) gives β < (2 + ω²)/(ω² − 2) = 1 + 4·10⁻⁶.
   Controller c;
-  c.kind = ControllerKind::ResetPid;
   c.resetElement = gfore(1.0, 0.0);
   c.linearPart = tf({1.0}, {1.0});
   const TransferFunction plant = tf({1.0}, {1.0, 1.0});
@@ -215,7 +214,6 @@ TEST(FrfHBeta, BetaPrimeIsTheOutputMatrixTimesBeta) {
   // The same FORE realised with C_R = 2, B_R = 1/2: the data (which see only the FRF) give
   // β′ ∈ (−1, 1) again, while the state space, whose β multiplies C_nrp, gives β = β′/C_R.
   Controller c;
-  c.kind = ControllerKind::ResetPid;
   c.resetElement = resetElement(Eigen::MatrixXd::Constant(1, 1, -1.0), Eigen::MatrixXd::Constant(1, 1, 0.5),
                                 Eigen::MatrixXd::Constant(1, 1, 2.0), Eigen::MatrixXd::Zero(1, 1),
                                 Eigen::MatrixXd::Zero(1, 1));
@@ -239,7 +237,6 @@ TEST(FrfHBeta, TheHighFrequencyLimitOfACleggIntegratorIsBeyondTheData) {
   // at a finite frequency and cannot see a limit: over the data the condition holds. (For a
   // GFORE, A_R < 0, the limit is −A_R > 0 for every β and the two tests agree: see above.)
   Controller c;
-  c.kind = ControllerKind::ResetPid;
   c.resetElement = cleggIntegrator(0.0);
   c.linearPart = tf({0.5}, {1.0});
   const TransferFunction plant = tf({1.0}, {1.0, 2.0, 1.0});

@@ -124,7 +124,7 @@ TEST(RemedyDesign, WhyNotTwoTheBaseLinearFlowBetweenResetsIsUnstable) {
   // A with α = 5 has a stable base linear loop and resets twice per period at 10–40 Hz, unshaped.
   Design stable = remedy().design;
   stable.controllers.resize(2);
-  stable.controllers[1].alpha = 5.0;
+  stable.controllers[1].parameters.set("alpha", 5.0);
   const std::shared_ptr<const StudyResult> study = runStudy(stable);
   const ControllerResult& c = *study->find("reset_a");
   ASSERT_TRUE(c.ok()) << *c.error;

@@ -63,7 +63,6 @@ TEST(SimulationPartialReset, OnlyTheResetStateJumps) {
   // output, through the series kernel and through the chain kernel.
   for (const bool chain : {false, true}) {
     Controller c;
-    c.kind = ControllerKind::Reset;
     c.resetElement = partialReset(a, b, gamma);
     if (chain) c.pre = kUnityInDisguise;
     SimulationInput in;
@@ -140,7 +139,6 @@ TEST(SimulationShapingFilter, TheResetFiresOnTheSignChangesOfTheFilteredError) {
     const ResetElementResponse alone = simulateResetElement(gfore(300.0, 0.0), fs, e, cs);
     for (const bool chain : {false, true}) {
       Controller c;
-      c.kind = ControllerKind::ResetPid;
       c.resetElement = gfore(300.0, 0.0);
       c.shapingFilter = cs;
       if (chain) c.pre = kUnityInDisguise;

@@ -201,7 +201,6 @@ TEST(SimulationReset, FiresExactlyAtSignChangesOfTheMeasuredError) {
   const std::vector<double> seq = {0, 1, 2, -1, -1, 0, 0, 3, 0, -2, 5, 0, 0, -1, 1};
   const std::vector<std::uint8_t> expected = {0, 0, 0, 1, 0, 1, 0, 0, 1, 0, 1, 1, 0, 0, 1};
   Controller c;
-  c.kind = ControllerKind::ResetPid;
   c.resetElement = gfore(100.0, 0.0);
   c.linearPart = tf({0.0}, {1.0});
   // Through the reference: e = r.

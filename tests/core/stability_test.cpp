@@ -19,7 +19,6 @@ TEST(HBeta, FirstOrderResetOnFirstOrderPlantHasTheHandDerivedInterval) {
   //   Re H_β(jω)·|(jω+1)² + 1|² = (2 + 2β) + ω²(1 − β), and lim ω² Re H_β = 1 − β.
   // Positive for all ω ⟺ β ∈ (−1, 1).
   Controller c;
-  c.kind = ControllerKind::ResetPid;
   c.resetElement = gfore(1.0, 0.0);
   c.linearPart = tf({1.0}, {1.0});
   const StabilityReport r = analyseStability(c, tf({1.0}, {1.0, 1.0}));
@@ -59,7 +58,6 @@ TEST(HBeta, StableBaseButNoBetaIsNotCertified) {
   // degree 1 only through H₀ and lim ω² Re H_β(jω) = −C₀A_clB₀ = −(A_R + β C_nrp B_nrp C_R) = 0
   // for every β (A_R = 0, relative degree 2 plant): the strict limit condition fails.
   Controller c;
-  c.kind = ControllerKind::ResetPid;
   c.resetElement = cleggIntegrator(0.0);
   c.linearPart = tf({0.5}, {1.0});
   const StabilityReport r = analyseStability(c, tf({1.0}, {1.0, 2.0, 1.0}));
@@ -92,7 +90,6 @@ TEST(HBeta, TwoResetStatesAreNotChecked) {
   d << 0.0;
   rho << 0.0, 0.0, 0.0, 0.0;
   Controller ctl;
-  ctl.kind = ControllerKind::ResetPid;
   ctl.resetElement = resetElement(a, b, c, d, rho);
   ctl.linearPart = tf({1.0}, {1.0});
   const StabilityReport r = analyseStability(ctl, tf({1.0}, {1.0, 1.0}));
@@ -111,7 +108,6 @@ TEST(HBeta, GammaOneIsTheBaseLinearLoop) {
   // γ = 1 never resets: no H_β question, the verdict is the base linear loop's. FORE 1/(s+1)
   // with P = 1/(s+1): closed loop (s+1)² + 1, poles −1 ± j.
   Controller c;
-  c.kind = ControllerKind::ResetPid;
   c.resetElement = gfore(1.0, 1.0);
   c.linearPart = tf({1.0}, {1.0});
   const StabilityReport r = analyseStability(c, tf({1.0}, {1.0, 1.0}));
@@ -132,7 +128,6 @@ namespace {
 // The FORE on P = 1/(s + 1) of the first test: β ∈ (−1, 1) by hand.
 Controller foreOnFirstOrder() {
   Controller c;
-  c.kind = ControllerKind::Reset;
   c.resetElement = gfore(1.0, 0.0);
   return c;
 }

@@ -27,8 +27,8 @@ Design designWithBReferringToThePid() {
   Design d = paperDesign();
   for (ControllerSpec& s : d.controllers) {
     if (s.name != "reset_b") continue;
-    s.gainRule = GainRule::MatchHighFrequencyGain;
-    s.reference = "pid";
+    s.parameters.set("gain_rule", std::string("match_pid_hf"));
+    s.parameters.set("reference", std::string("pid"));
   }
   return d;
 }
@@ -121,7 +121,7 @@ TEST(Study, ResponsesAreTheDescribingFunctionLoop) {
       EXPECT_EQ(r.loop[i], l);
       EXPECT_NEAR(std::abs(r.sensitivity[i] + r.complementary[i] - 1.0), 0.0, 1e-12);
     }
-    EXPECT_EQ(r.leadWithoutReset.empty(), !c.resetPid) << c.spec.name;
+    EXPECT_EQ(r.leadWithoutReset.empty(), !c.lead.reset) << c.spec.name;
   }
 }
 
@@ -232,7 +232,7 @@ TEST(Study, HarmonicsOfTheResetControllersFollowTheirTuning) {
     }
   }
   Design edited = paperDesign();
-  spec(edited, "reset_b").alpha = 0.6;
+  spec(edited, "reset_b").parameters.set("alpha", 0.6);
   StudyRequest again = r;
   again.previous = s.get();
   const auto t = runStudy(edited, again);
@@ -292,7 +292,7 @@ TEST(Study, TheLandscapeComesFromTheCallersCache) {
   ASSERT_TRUE(first->landscape);
   EXPECT_EQ(cache.size(), 1u);
   Design other = paperDesign();
-  spec(other, "reset_b").alpha = 0.5;  // does not change reset_a's landscape
+  spec(other, "reset_b").parameters.set("alpha", 0.5);  // does not change reset_a's landscape
   const auto second = runStudy(other, r);
   EXPECT_EQ(second->landscape, first->landscape);
   r.landscape->controller = "pid";
@@ -302,8 +302,8 @@ TEST(Study, TheLandscapeComesFromTheCallersCache) {
 TEST(StudyReuse, EqualsAFreshComputationAfterAnEdit) {
   const Design before = designWithBReferringToThePid();
   Design edited = before;
-  spec(edited, "reset_a").gamma = -0.2;
-  spec(edited, "reset_a").alpha = 0.5;
+  spec(edited, "reset_a").parameters.set("gamma", -0.2);
+  spec(edited, "reset_a").parameters.set("alpha", 0.5);
   const auto fresh = runStudy(edited, everyRun());
   const auto old = runStudy(before, everyRun());
   const auto reused = runStudy(edited, after(*old, everyRun()));
@@ -333,7 +333,7 @@ TEST(StudyReuse, EqualsAFreshComputationAfterAnEdit) {
 TEST(StudyReuse, RetunesOnlyTheEditedController) {
   const Design before = designWithBReferringToThePid();
   Design edited = before;
-  spec(edited, "reset_a").alpha = 0.5;
+  spec(edited, "reset_a").parameters.set("alpha", 0.5);
   const StudyResult previous = markedPrevious(before);
   StudyResult reused = *runStudy(edited, after(previous));
   EXPECT_EQ(result(reused, "pid").kp, kMarker);
@@ -345,7 +345,7 @@ TEST(StudyReuse, RetunesOnlyTheEditedController) {
 TEST(StudyReuse, RetunesAControllerWhoseReferenceChanged) {
   const Design before = designWithBReferringToThePid();
   Design edited = before;
-  spec(edited, "pid").ratios.lowPass = 6.0;
+  spec(edited, "pid").parameters.set("lowpass_ratio", 6.0);
   const StudyResult previous = markedPrevious(before);
   StudyResult reused = *runStudy(edited, after(previous));
   EXPECT_NE(result(reused, "pid").kp, kMarker);

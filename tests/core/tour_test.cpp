@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 
+#include "resetlab/structures/tuning.hpp"
 #include "resetlab/design/design_io.hpp"
 #include "resetlab/base/errors.hpp"
 #include "resetlab/tour/tour.hpp"
@@ -115,7 +116,7 @@ TEST(Tour, MeasuresAgreeWithHandDerivations) {
   // γ = 1: the reset element is its linear twin, the low-pass 1/(s/ω_r + 1), whose phase at ω is
   // −atan(ω/ω_r). The PID's gain follows eq. (pid1) from its parameters.
   Design d = paperDesign();
-  d.controllers[1].gamma = 1.0;
+  d.controllers[1].parameters.set("gamma", 1.0);
   const auto study = runStudy(d);
   const ControllerResult& a = *study->find("reset_a");
   const double omegaR = -a.controller.resetElement->A_R(0, 0);
@@ -123,7 +124,8 @@ TEST(Tour, MeasuresAgreeWithHandDerivations) {
   EXPECT_NEAR(measureValue(resetPhase, *study), -radToDeg(std::atan(hzToRadPerSec(1000.0) / omegaR)), 1e-9);
 
   const ControllerResult& pid = *study->find("pid");
-  const PidParameters& p = *pid.pid;
+  const PidParameters p = tunePid(study->plant, hzToRadPerSec(150.0), 45.0).parameters;
+  ASSERT_DOUBLE_EQ(p.kp, pid.kp);
   const double w = hzToRadPerSec(1500.0);
   const Complex jw(0.0, w);
   const double gain = std::abs(p.kp * (1.0 + p.integratorCorner / jw) * (jw / p.derivativeCorner + 1.0) / (jw / p.tamingCorner + 1.0) /

@@ -40,8 +40,8 @@ TEST(TuningCandidate, StartAndCandidatesMatchTheWholeDesignsStudy) {
   expectSame(evaluator.start().metrics, fullStudyOf(design, "reset_b", keep));
 
   ControllerSpec spec = *design.find("reset_b");
-  spec.alpha = 1.2;
-  spec.gamma = -0.5;
+  spec.parameters.set("alpha", 1.2);
+  spec.parameters.set("gamma", -0.5);
   spec.crossoverHz = 230.0;
   const CandidateEvaluator::Outcome o = evaluator.evaluate(spec);
   expectSame(o.metrics, fullStudyOf(evaluator.designWith(spec), "reset_b", keep));
@@ -50,11 +50,11 @@ TEST(TuningCandidate, StartAndCandidatesMatchTheWholeDesignsStudy) {
 
 TEST(TuningCandidate, AControllerThatRefersToAnotherIsTunedWithIt) {
   Design design = paperDesign();
-  design.controllers[2].gainRule = GainRule::MatchHighFrequencyGain;
-  design.controllers[2].reference = "pid";
+  design.controllers[2].parameters.set("gain_rule", std::string("match_pid_hf"));
+  design.controllers[2].parameters.set("reference", std::string("pid"));
   const CandidateEvaluator evaluator(design, "reset_b", false);
   ControllerSpec spec = design.controllers[2];
-  spec.alpha = 0.9;
+  spec.parameters.set("alpha", 0.9);
   std::shared_ptr<const StudyResult> keep;
   expectSame(evaluator.evaluate(spec).metrics, fullStudyOf(evaluator.designWith(spec), "reset_b", keep));
 }
@@ -63,7 +63,7 @@ TEST(TuningCandidate, ADivergingCandidateIsNotComputed) {
   const Design design = paperDesign();
   const CandidateEvaluator evaluator(design, "reset_b", false);
   ControllerSpec spec = *design.find("reset_b");
-  spec.gamma = 0.9;  // PM −13°: the tracking run diverges
+  spec.parameters.set("gamma", 0.9);  // PM −13°: the tracking run diverges
   const CandidateMetrics m = evaluator.evaluate(spec).metrics;
   EXPECT_TRUE(m.tuned);
   EXPECT_FALSE(m.computed);

@@ -17,14 +17,14 @@ TEST(TuningProblem, DefaultsForAResetPid) {
   s.controller = "reset_b";
   const TuningProblem p = resolveTuningProblem(paperDesign(), s, -0.3682);
   ASSERT_EQ(p.variables.size(), 3u);
-  EXPECT_EQ(p.variables[0].variable, TuningVariable::Gamma);
+  EXPECT_EQ(p.variables[0].variable, "gamma");
   EXPECT_EQ(p.variables[0].low, -0.9);
   EXPECT_EQ(p.variables[0].high, 0.9);
   EXPECT_EQ(p.variables[0].start, -0.3682);  // "auto" starts where the tuning put it
   EXPECT_FALSE(p.variables[0].logarithmic);
-  EXPECT_EQ(p.variables[1].variable, TuningVariable::Alpha);
+  EXPECT_EQ(p.variables[1].variable, "alpha");
   EXPECT_EQ(p.variables[1].start, 0.7);
-  EXPECT_EQ(p.variables[2].variable, TuningVariable::Crossover);
+  EXPECT_EQ(p.variables[2].variable, "crossover");
   EXPECT_EQ(p.variables[2].low, 100.0);
   EXPECT_EQ(p.variables[2].high, 400.0);
   EXPECT_TRUE(p.variables[2].logarithmic);
@@ -37,8 +37,8 @@ TEST(TuningProblem, DefaultsForAPid) {
   s.controller = "pid";
   const TuningProblem p = resolveTuningProblem(paperDesign(), s, std::nullopt);
   ASSERT_EQ(p.variables.size(), 2u);
-  EXPECT_EQ(p.variables[0].variable, TuningVariable::Crossover);
-  EXPECT_EQ(p.variables[1].variable, TuningVariable::PhaseMargin);
+  EXPECT_EQ(p.variables[0].variable, "crossover");
+  EXPECT_EQ(p.variables[1].variable, "phase_margin");
   EXPECT_EQ(p.variables[1].low, 30.0);
   EXPECT_EQ(p.variables[1].high, 70.0);
 }
@@ -46,19 +46,19 @@ TEST(TuningProblem, DefaultsForAPid) {
 TEST(TuningProblem, CrossoverBoundsStopAtATenthOfTheSamplingRate) {
   Design d = paperDesign();
   d.controllers[2].crossoverHz = 1500.0;
-  const VariableBounds b = defaultBounds(TuningVariable::Crossover, d.controllers[2], d);
+  const VariableBounds b = defaultBounds("crossover", d.controllers[2], d);
   EXPECT_EQ(b.high, 2000.0);
   EXPECT_EQ(b.low, 750.0);
 }
 
 TEST(TuningProblem, UnitCubeMapsOntoTheBounds) {
-  const TuningVariableRange lin{TuningVariable::Gamma, -0.5, 0.5, 0.0, false};
+  const TuningVariableRange lin{"gamma", -0.5, 0.5, 0.0, false};
   EXPECT_EQ(lin.fromUnit(0.0), -0.5);
   EXPECT_EQ(lin.fromUnit(1.0), 0.5);
   EXPECT_DOUBLE_EQ(lin.fromUnit(0.25), -0.25);
   EXPECT_EQ(lin.fromUnit(2.0), 0.5);  // clamped
   EXPECT_DOUBLE_EQ(lin.toUnit(0.25), 0.75);
-  const TuningVariableRange log{TuningVariable::Crossover, 100.0, 400.0, 200.0, true};
+  const TuningVariableRange log{"crossover", 100.0, 400.0, 200.0, true};
   EXPECT_NEAR(log.fromUnit(0.5), 200.0, 1e-12);  // geometric middle
   EXPECT_NEAR(log.toUnit(200.0), 0.5, 1e-15);
   EXPECT_EQ(log.toUnit(50.0), 0.0);
@@ -67,35 +67,35 @@ TEST(TuningProblem, UnitCubeMapsOntoTheBounds) {
 TEST(TuningProblem, SpecAtWritesTheValues) {
   TuningSettings s;
   s.controller = "reset_b";
-  s.vary = {TuningVariable::Gamma, TuningVariable::Crossover, TuningVariable::LowPassRatio};
+  s.vary = {"gamma", "crossover", "lowpass_ratio"};
   const TuningProblem p = resolveTuningProblem(paperDesign(), s, -0.37);
   const std::vector<double> values{0.25, 180.0, 9.0};
   const ControllerSpec spec = p.specAt(values);
-  ASSERT_TRUE(spec.gamma);
-  EXPECT_EQ(*spec.gamma, 0.25);
+  ASSERT_TRUE(spec.parameters.number("gamma"));
+  EXPECT_EQ(*spec.parameters.number("gamma"), 0.25);
   EXPECT_EQ(spec.crossoverHz, 180.0);
-  EXPECT_EQ(spec.ratios.lowPass, 9.0);
-  EXPECT_EQ(spec.alpha, 0.7);  // not varied
+  EXPECT_EQ(spec.parameters.number("lowpass_ratio"), 9.0);
+  EXPECT_EQ(spec.parameters.number("alpha"), 0.7);  // not varied
   EXPECT_THROW(p.specAt(std::vector<double>{0.25}), InputError);
 }
 
 TEST(TuningProblem, VaryingThePhaseMarginKeepsGammaAuto) {
   Design d = paperDesign();
-  d.controllers[2].gamma = -0.2;  // a number in the file
+  d.controllers[2].parameters.set("gamma", -0.2);  // a number in the file
   TuningSettings s;
   s.controller = "reset_b";
-  s.vary = {TuningVariable::PhaseMargin};
+  s.vary = {"phase_margin"};
   const TuningProblem p = resolveTuningProblem(d, s, std::nullopt);
   const ControllerSpec spec = p.specAt(std::vector<double>{50.0});
   EXPECT_EQ(spec.phaseMarginDeg, 50.0);
-  EXPECT_FALSE(spec.gamma);
+  EXPECT_TRUE(spec.parameters.isAuto("gamma"));
 }
 
 TEST(TuningProblem, StartOutsideTheBoundsIsClampedForTheSearch) {
   TuningSettings s;
   s.controller = "reset_b";
-  s.vary = {TuningVariable::Alpha};
-  s.bounds[TuningVariable::Alpha] = {1.0, 2.0};
+  s.vary = {"alpha"};
+  s.bounds["alpha"] = {1.0, 2.0};
   const TuningProblem p = resolveTuningProblem(paperDesign(), s, std::nullopt);
   EXPECT_EQ(p.variables[0].start, 0.7);
   EXPECT_EQ(p.startInBounds(), std::vector<double>{1.0});

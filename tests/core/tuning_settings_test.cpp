@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The tuner's settings: names, and the checks against a design with their messages.
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/design/tuning_settings.hpp"
 
 #include <gtest/gtest.h>
@@ -27,9 +28,9 @@ TuningSettings resetB() {
 }
 
 TEST(TuningSettings, VariableNamesRoundTrip) {
-  for (TuningVariable v : kTuningVariables) EXPECT_EQ(parseTuningVariable(toString(v)), v);
+  for (const TuningVariable& v : tuningVariableNames()) EXPECT_EQ(parseTuningVariable(v), v);
   EXPECT_EQ(parseTuningVariables("gamma,crossover"),
-            (std::vector<TuningVariable>{TuningVariable::Gamma, TuningVariable::Crossover}));
+            (std::vector<TuningVariable>{"gamma", "crossover"}));
 }
 
 TEST(TuningSettings, BadVariableListsNameTheProblem) {
@@ -41,7 +42,10 @@ TEST(TuningSettings, BadVariableListsNameTheProblem) {
     }
     return std::string();
   };
-  EXPECT_NE(message("gamma,beta").find("unknown tuning variable 'beta'; expected one of gamma, alpha"), std::string::npos);
+  const std::string unknown = message("gamma,beta");
+  EXPECT_NE(unknown.find("unknown tuning variable 'beta'; expected one of "), std::string::npos);
+  for (const char* name : {"gamma", "alpha", "crossover", "phase_margin", "integrator_ratio", "derivative_ratio", "lowpass_ratio"})
+    EXPECT_NE(unknown.find(name), std::string::npos) << name;
   EXPECT_NE(message("gamma,,alpha").find("expected names separated by commas"), std::string::npos);
   EXPECT_NE(message("").find("expected names"), std::string::npos);
   EXPECT_NE(message("alpha,alpha").find("names 'alpha' twice"), std::string::npos);
@@ -56,30 +60,30 @@ TEST(TuningSettings, ChecksAgainstTheDesign) {
 
   s = resetB();
   s.controller = "pid";
-  s.vary = {TuningVariable::Gamma};
+  s.vary = {"gamma"};
   EXPECT_NE(messageOf(s).find("is a PID and has no gamma"), std::string::npos);
 
   s = resetB();
-  s.vary = {TuningVariable::Gamma, TuningVariable::PhaseMargin};
+  s.vary = {"gamma", "phase_margin"};
   EXPECT_NE(messageOf(s).find("gamma and phase_margin cannot vary together"), std::string::npos);
 
   s = resetB();
-  s.vary = {TuningVariable::Gamma};
-  s.bounds[TuningVariable::Gamma] = {0.5, 0.2};
+  s.vary = {"gamma"};
+  s.bounds["gamma"] = {0.5, 0.2};
   EXPECT_NE(messageOf(s).find("tuning.bounds.gamma: the bounds 0.5:0.2 are empty; expected LOW < HIGH"), std::string::npos);
-  s.bounds[TuningVariable::Gamma] = {0.5, 0.5};
+  s.bounds["gamma"] = {0.5, 0.5};
   EXPECT_NE(messageOf(s).find("are empty"), std::string::npos);
-  s.bounds[TuningVariable::Gamma] = {-1.0, 0.5};
+  s.bounds["gamma"] = {-1.0, 0.5};
   EXPECT_NE(messageOf(s).find("must be inside (-1, 1]"), std::string::npos);
 
   s = resetB();
-  s.vary = {TuningVariable::Gamma};
-  s.bounds[TuningVariable::Alpha] = {0.5, 1.0};
+  s.vary = {"gamma"};
+  s.bounds["alpha"] = {0.5, 1.0};
   EXPECT_NE(messageOf(s).find("tuning.bounds.alpha: alpha is not a varied variable"), std::string::npos);
 
   s = resetB();
-  s.vary = {TuningVariable::Crossover};
-  s.bounds[TuningVariable::Crossover] = {100.0, 3000.0};
+  s.vary = {"crossover"};
+  s.bounds["crossover"] = {100.0, 3000.0};
   EXPECT_NE(messageOf(s).find("at most f_s/10 = 2000 Hz"), std::string::npos);
 
   s = resetB();
@@ -93,16 +97,16 @@ TEST(TuningSettings, ChecksAgainstTheDesign) {
 
 TEST(TuningSettings, BoundsWithoutVariablesApplyToTheDefaultVariables) {
   TuningSettings s = resetB();
-  s.bounds[TuningVariable::Crossover] = {120.0, 320.0};  // f_c is a default variable of a Reset PID
+  s.bounds["crossover"] = {120.0, 320.0};  // f_c is a default variable of a Reset PID
   EXPECT_EQ(messageOf(s), "");
-  s.bounds[TuningVariable::LowPassRatio] = {5.0, 9.0};  // the low-pass ratio is not
+  s.bounds["lowpass_ratio"] = {5.0, 9.0};  // the low-pass ratio is not
   EXPECT_NE(messageOf(s).find("lowpass_ratio is not a varied variable"), std::string::npos);
 }
 
 TEST(TuningSettings, WithoutAKeyTheMessagesNameTheCommandLineOptions) {
   TuningSettings s = resetB();
-  s.vary = {TuningVariable::Gamma};
-  s.bounds[TuningVariable::Gamma] = {0.5, 0.2};
+  s.vary = {"gamma"};
+  s.bounds["gamma"] = {0.5, 0.2};
   EXPECT_NE(messageOf(s, "").find("--bounds gamma: the bounds 0.5:0.2 are empty"), std::string::npos);
   s = resetB();
   s.budget = 1;

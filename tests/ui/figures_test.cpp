@@ -17,6 +17,7 @@
 #include "figures/paper_figures.hpp"
 #include "figures/plot_hover.hpp"
 #include "figures/plot_layout.hpp"
+#include "resetlab/study/paper_controllers.hpp"
 #include "resetlab/design/design_io.hpp"
 #include "resetlab/study/study.hpp"
 #include "test_helpers.hpp"
@@ -201,16 +202,17 @@ void FiguresTest::openLoopMagnitudeMatchesTheHandWrittenLoop() {
   buildOpenLoopBode(plot, data_);
   const ControllerResult* pid = study_->find("pid");
   const QCPGraph* g = graphNamed(plot, QStringLiteral("PID"));
-  QVERIFY(g && pid && pid->pid);
+  const std::optional<PidParameters> p = pid ? pidParametersOf(*pid) : std::nullopt;
+  QVERIFY(g && p);
   int checked = 0;
   for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
-    const double expected = 20.0 * std::log10(std::abs(pidLoop(*pid->pid, study_->design.plant.model, kTwoPi * it->key)));
+    const double expected = 20.0 * std::log10(std::abs(pidLoop(*p, study_->design.plant.model, kTwoPi * it->key)));
     QVERIFY2(std::abs(it->value - expected) < 1e-9, qPrintable(QString::number(it->key)));
     ++checked;
   }
   QVERIFY(checked > 100);
   // At the design crossover the loop gain is 0 dB (the tuning rule |L(jω_c)| = 1).
-  QVERIFY(std::abs(20.0 * std::log10(std::abs(pidLoop(*pid->pid, study_->design.plant.model, kTwoPi * 150.0)))) < 1e-9);
+  QVERIFY(std::abs(20.0 * std::log10(std::abs(pidLoop(*p, study_->design.plant.model, kTwoPi * 150.0)))) < 1e-9);
 }
 
 void FiguresTest::shownFilterDrawsOnlyTheChosenControllers() {

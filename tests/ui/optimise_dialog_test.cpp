@@ -18,6 +18,7 @@
 #include "figures/candidate_overlay.hpp"
 #include "figures/figures.hpp"
 #include "figures/qcustomplot_include.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/tuning/autotune.hpp"
 #include "resetlab/design/design_io.hpp"
 #include "window/autosave.hpp"
@@ -41,10 +42,10 @@ TuningSettings smallProblem(int budget = 40) {
   s.controller = "reset_b";
   s.objective = TuningObjective::Weighted;
   s.trackingWeight = 0.5;
-  s.vary = {TuningVariable::Gamma, TuningVariable::Alpha, TuningVariable::Crossover};
-  s.bounds[TuningVariable::Gamma] = {-0.5, 0.8};
-  s.bounds[TuningVariable::Alpha] = {0.5, 1.5};
-  s.bounds[TuningVariable::Crossover] = {150.0, 260.0};
+  s.vary = {"gamma", "alpha", "crossover"};
+  s.bounds["gamma"] = {-0.5, 0.8};
+  s.bounds["alpha"] = {0.5, 1.5};
+  s.bounds["crossover"] = {150.0, 260.0};
   s.constraints = {parseConstraint("pm>=40"), parseConstraint("peak_s_db<=6")};
   s.seed = 7;
   s.budget = budget;
@@ -90,9 +91,9 @@ void OptimiseDialogTest::formShowsTheSettingsItIsGiven() {
   TuningSettings pid;
   pid.controller = "pid";
   d.form()->setSettings(pid);
-  QVERIFY(!d.form()->varyBox(TuningVariable::Gamma)->isEnabled());
-  QVERIFY(d.form()->varyBox(TuningVariable::Crossover)->isChecked());
-  QCOMPARE(d.form()->settings().vary, defaultVariables(ControllerKind::Pid));
+  QVERIFY(!d.form()->varyBox("gamma")->isEnabled());
+  QVERIFY(d.form()->varyBox("crossover")->isChecked());
+  QCOMPARE(d.form()->settings().vary, defaultVariables(*doc.design().find("pid")));
 }
 
 void OptimiseDialogTest::applyIsOneUndoStepOfTheCoreTunersDesign() {
@@ -179,19 +180,19 @@ void OptimiseDialogTest::badInputIsExplained() {
   OptimiseDialog d(&doc);
   TuningSettings s = smallProblem();
   d.form()->setSettings(s);
-  d.form()->highBox(TuningVariable::Gamma)->setValue(-0.5);  // empty bounds: low = high
+  d.form()->highBox("gamma")->setValue(-0.5);  // empty bounds: low = high
   d.run();
   QVERIFY(!d.isRunning());
   QVERIFY2(d.message().contains(QStringLiteral("gamma")) && d.message().contains(QStringLiteral("empty")),
            qPrintable(d.message()));
 
-  for (TuningVariable v : kTuningVariables) d.form()->varyBox(v)->setChecked(false);
+  for (const TuningVariable& v : tuningVariableNames()) d.form()->varyBox(v)->setChecked(false);
   d.run();
   QVERIFY(!d.isRunning());
   QVERIFY2(d.message().contains(QStringLiteral("at least one variable")), qPrintable(d.message()));
 
   d.form()->setSettings(s);
-  d.form()->varyBox(TuningVariable::PhaseMargin)->setChecked(true);  // γ and the PM together
+  d.form()->varyBox("phase_margin")->setChecked(true);  // γ and the PM together
   d.run();
   QVERIFY(!d.isRunning());
   QVERIFY2(d.message().contains(QStringLiteral("phase_margin")), qPrintable(d.message()));

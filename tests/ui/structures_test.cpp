@@ -18,7 +18,7 @@
 #include "figures/display_format.hpp"
 #include "figures/figures.hpp"
 #include "figures/plot_style.hpp"
-#include "figures/structure_names.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "report/report_content.hpp"
 #include "report/report_data.hpp"
 #include "resetlab/design/design_io.hpp"
@@ -76,9 +76,9 @@ struct Fixture {
 };
 
 // Chooses `kind` in the structure box as a user does.
-void chooseStructure(StructurePanel& panel, ControllerKind kind) {
+void chooseStructure(StructurePanel& panel, const std::string& kind) {
   QComboBox* box = panel.structureBox();
-  const int index = box->findData(static_cast<int>(kind));
+  const int index = box->findData(QString::fromStdString(kind));
   QVERIFY(index >= 0);
   box->setCurrentIndex(index);
   Q_EMIT box->activated(index);
@@ -129,18 +129,18 @@ void StructuresTest::cleggWithUnitGammaInTheWindowIsThePid() {
   QVERIFY(waitUpToDate(w));
   ParameterPanel& panel = *w.parameterPanel();
   panel.selectController("reset_a");
-  chooseStructure(*panel.structurePanel(), ControllerKind::Clegg);
-  QCOMPARE(w.document()->design().find("reset_a")->kind, ControllerKind::Clegg);
-  QVERIFY(panel.gammaControl()->isEnabled());
-  QVERIFY(!panel.gammaAutoBox()->isEnabled());  // a Clegg integrator needs a number
-  QVERIFY(!panel.alphaControl()->isEnabled());
-  panel.gammaControl()->spinBox()->setValue(1.0);
-  QCOMPARE(*w.document()->design().find("reset_a")->gamma, 1.0);
+  chooseStructure(*panel.structurePanel(), "clegg");
+  QCOMPARE(w.document()->design().find("reset_a")->kind, std::string("clegg"));
+  QVERIFY(panel.control("gamma")->isEnabled());
+  QVERIFY(!panel.autoBox("gamma"));  // a Clegg integrator needs a number
+  QVERIFY(!panel.control("alpha"));  // and has no α
+  panel.control("gamma")->spinBox()->setValue(1.0);
+  QCOMPARE(*w.document()->design().find("reset_a")->parameters.number("gamma"), 1.0);
   QVERIFY(waitUpToDate(w));
   const ControllerResult& clegg = f.result("reset_a");
   const ControllerResult& pid = f.result("pid");
   QVERIFY2(clegg.ok(), clegg.error ? clegg.error->c_str() : "");
-  QCOMPARE(clegg.controller.kind, ControllerKind::Clegg);
+  QCOMPARE(clegg.spec.kind, std::string("clegg"));
   QVERIFY(near(clegg.kp, pid.kp, 1e-9));
   QVERIFY(near(*clegg.metrics.crossover, *pid.metrics.crossover, 1e-9));
   QVERIFY(near(*clegg.metrics.phaseMarginDeg, *pid.metrics.phaseMarginDeg, 1e-9));
@@ -158,7 +158,7 @@ void StructuresTest::cleggWithUnitGammaInTheWindowIsThePid() {
   // The window draws the tuned chain: R (the Clegg integrator), C_par = 1, C_pos.
   BlockDiagramView* diagram = panel.structurePanel()->diagram();
   QVERIFY(diagram->controller().has_value());
-  QCOMPARE(diagram->controller()->kind, ControllerKind::Clegg);
+  QVERIFY(diagram->controller()->resetElement.has_value());
   const std::vector<ChainBlock::Role> expected{ChainBlock::Role::Reset, ChainBlock::Role::Parallel, ChainBlock::Role::Post};
   QVERIFY(rolesOf(*diagram->controller()) == expected);
 }
@@ -170,12 +170,12 @@ void StructuresTest::structureSwitchIsOneUndoStep() {
   const std::string before = serializeDesign(doc.design());
   const int steps = doc.undoStack()->count();
   w.parameterPanel()->selectController("pid");
-  chooseStructure(*w.parameterPanel()->structurePanel(), ControllerKind::Cglp);
+  chooseStructure(*w.parameterPanel()->structurePanel(), "cglp");
   QCOMPARE(doc.undoStack()->count(), steps + 1);
-  QCOMPARE(doc.design().find("pid")->kind, ControllerKind::Cglp);
+  QCOMPARE(doc.design().find("pid")->kind, std::string("cglp"));
   const std::string after = serializeDesign(doc.design());
   QVERIFY(after != before);
-  chooseStructure(*w.parameterPanel()->structurePanel(), ControllerKind::Pci);
+  chooseStructure(*w.parameterPanel()->structurePanel(), "pci");
   QCOMPARE(doc.undoStack()->count(), steps + 2);  // a second choice is a second step
   doc.undoStack()->undo();
   QCOMPARE(serializeDesign(doc.design()), after);
@@ -186,10 +186,17 @@ void StructuresTest::structureSwitchIsOneUndoStep() {
   QVERIFY(waitUpToDate(w));
   const ControllerResult& cglp = f.result("pid");
   QVERIFY2(cglp.ok(), cglp.error ? cglp.error->c_str() : "");
-  QVERIFY(cglp.cglp.has_value());
-  // γ was solved for the CgLp's 20° at ω_c and Kp for |L_DF(jω_c)| = 1.
-  QVERIFY(near(radToDeg(std::arg(describingFunction(resetElementOf(*cglp.cglp), cglp.crossover) *
-                                 leadOf(*cglp.cglp).at(cglp.crossover))),
+  QVERIFY(cglp.lead.reset.has_value());
+  // γ was solved for the CgLp's 20° at ω_c and Kp for |L_DF(jω_c)| = 1: the CgLp alone,
+  // [1/(s/(αω_r) + 1)]_γ (s/ω_r + 1)/(s/ω_t + 1), rebuilt from its tuned corners.
+  double fr = 0.0, alpha = 0.0, ft = 0.0;
+  for (const TunedValue& v : cglp.tunedValues) {
+    if (v.key == "cglp.reset_corner_hz") fr = v.value;
+    if (v.key == "cglp.alpha") alpha = v.value;
+    if (v.key == "cglp.taming_hz") ft = v.value;
+  }
+  const CglpParameters cg{kTwoPi * fr, alpha, kTwoPi * ft, *cglp.gamma};
+  QVERIFY(near(radToDeg(std::arg(describingFunction(resetElementOf(cg), cglp.crossover) * leadOf(cg).at(cglp.crossover))),
                20.0, 1e-6));
   QVERIFY(near(*cglp.metrics.crossover, cglp.crossover, 1e-6));
 }
@@ -201,23 +208,24 @@ void StructuresTest::structureParametersReachTheDesign() {
   ParameterPanel& panel = *w.parameterPanel();
   StructurePanel& structure = *panel.structurePanel();
   panel.selectController("reset_b");
-  chooseStructure(structure, ControllerKind::Pci);
-  QVERIFY(structure.control(Parameter::PciWeight)->isVisibleTo(&panel));
-  QVERIFY(!structure.control(Parameter::CglpPhaseDeg)->isVisibleTo(&panel));
-  structure.control(Parameter::PciWeight)->spinBox()->setValue(0.25);
-  QCOMPARE(doc.design().find("reset_b")->pciWeight, 0.25);
-  chooseStructure(structure, ControllerKind::Cglp);
-  structure.control(Parameter::ResetRatio)->spinBox()->setValue(4.0);
-  structure.control(Parameter::TamingRatio)->spinBox()->setValue(12.0);
-  structure.control(Parameter::CglpPhaseDeg)->spinBox()->setValue(25.0);
+  chooseStructure(structure, "pci");
+  QVERIFY(structure.control("pci_weight")->isVisibleTo(&panel));
+  QVERIFY(!structure.control("cglp_phase_deg"));
+  structure.control("pci_weight")->spinBox()->setValue(0.25);
+  QCOMPARE(doc.design().find("reset_b")->parameters.number("pci_weight"), 0.25);
+  chooseStructure(structure, "cglp");
+  QVERIFY(!structure.control("pci_weight"));
+  structure.control("reset_ratio")->spinBox()->setValue(4.0);
+  structure.control("taming_ratio")->spinBox()->setValue(12.0);
+  structure.control("cglp_phase_deg")->spinBox()->setValue(25.0);
   const ControllerSpec& c = *doc.design().find("reset_b");
-  QCOMPARE(c.resetRatio, 4.0);
-  QCOMPARE(c.tamingRatio, 12.0);
-  QCOMPARE(c.cglpPhaseDeg, 25.0);
+  QCOMPARE(c.parameters.number("reset_ratio"), 4.0);
+  QCOMPARE(c.parameters.number("taming_ratio"), 12.0);
+  QCOMPARE(c.parameters.number("cglp_phase_deg"), 25.0);
   // The shaping filter: on, then its corner; the filter is the window's lead at that corner.
   structure.shapingBox()->setChecked(true);
   QVERIFY(doc.design().find("reset_b")->shapingFilter.has_value());
-  structure.control(Parameter::ShapingCornerHz)->spinBox()->setValue(40.0);
+  structure.shapingCornerControl()->spinBox()->setValue(40.0);
   const TransferFunction cs = *doc.design().find("reset_b")->shapingFilter;
   const double ws = kTwoPi * 40.0;
   for (double omega : {10.0, ws, 30.0 * ws})
@@ -230,16 +238,17 @@ void StructuresTest::structureParametersReachTheDesign() {
   QVERIFY(rolesOf(shaped.controller).front() == ChainBlock::Role::Shaping);
   // A Reset PID's placement after Σ_nr puts Σ_nr/Kp in C_pre.
   panel.selectController("reset_a");
-  QVERIFY(structure.placementBox()->isVisibleTo(&panel));
-  structure.placementBox()->setCurrentIndex(1);
-  Q_EMIT structure.placementBox()->activated(1);
-  QCOMPARE(doc.design().find("reset_a")->placement, ResetPlacement::AfterLinearPart);
+  QComboBox* placement = structure.choiceBox("placement");
+  QVERIFY(placement && placement->isVisibleTo(&panel));
+  placement->setCurrentIndex(1);
+  Q_EMIT placement->activated(1);
+  QCOMPARE(doc.design().find("reset_a")->parameters.text("placement"), std::string("after"));
   QVERIFY(waitUpToDate(w));
   const std::vector<ChainBlock::Role> after{ChainBlock::Role::Pre, ChainBlock::Role::Reset, ChainBlock::Role::Post};
   QVERIFY(rolesOf(f.result("reset_a").controller) == after);
   // Switching to a PID drops the shaping filter: a PID has nothing to trigger.
   panel.selectController("reset_b");
-  chooseStructure(structure, ControllerKind::Pid);
+  chooseStructure(structure, "pid");
   QVERIFY(!doc.design().find("reset_b")->shapingFilter.has_value());
   QVERIFY(!structure.shapingBox()->isVisibleTo(&panel));
   QVERIFY(f.errors.isEmpty());
@@ -251,13 +260,13 @@ void StructuresTest::addAndRemoveAreUndoneExactly() {
   Document& doc = *w.document();
   const std::string original = serializeDesign(doc.design());
   const int steps = doc.undoStack()->count();
-  for (ControllerKind kind : choosableStructures()) {
-    const auto [name, label] = suggestedNameAndLabel(doc.design(), kind);
-    QVERIFY(f.actions().addController(newController(kind, name, label.toStdString())));
+  for (const Structure* s : choosableStructures()) {
+    const auto [name, label] = suggestedNameAndLabel(doc.design(), s->info().kind);
+    QVERIFY(f.actions().addController(newController(s->info().kind, name, label.toStdString())));
   }
   QCOMPARE(doc.undoStack()->count(), steps + static_cast<int>(choosableStructures().size()));
   QCOMPARE(doc.design().controllers.size(), std::size_t{3} + choosableStructures().size());
-  QCOMPARE(w.parameterPanel()->selectedController(), std::string("pci"));  // the new one is edited
+  QCOMPARE(w.parameterPanel()->selectedController(), doc.design().controllers.back().name);  // the new one is edited
   try {
     validate(doc.design());
   } catch (const std::exception& e) {
@@ -290,13 +299,14 @@ void StructuresTest::refusedEditsSayWhyAndChangeNothing() {
   Fixture f;
   Document& doc = *f.window.document();
   const std::string original = serializeDesign(doc.design());
-  QVERIFY(!f.actions().addController(newController(ControllerKind::Cglp, "Bad Name", "bad")));
-  QVERIFY(!f.actions().addController(newController(ControllerKind::Cglp, "reset_a", "again")));
+  QVERIFY(!f.actions().addController(newController("cglp", "Bad Name", "bad")));
+  QVERIFY(!f.actions().addController(newController("cglp", "reset_a", "again")));
   QCOMPARE(f.errors.size(), 2);
   QVERIFY(f.errors[0].contains(QStringLiteral("lower-case letters")));
   QVERIFY(f.errors[1].contains(QStringLiteral("already has a controller named 'reset_a'")));
   // Reset PID B matching the PID's high-frequency gain keeps the PID.
-  doc.edit({Parameter::GainRuleMatchHf, "reset_b"}, 1.0);
+  doc.edit({"gain_rule", "reset_b"}, std::string("match_pid_hf"));
+  QCOMPARE(doc.design().find("reset_b")->parameters.text("reference"), std::string("pid"));
   const std::string matched = serializeDesign(doc.design());
   QVERIFY(!f.actions().removeController("pid"));
   QVERIFY(f.errors.last().contains(QStringLiteral("high-frequency gain")));
@@ -307,7 +317,9 @@ void StructuresTest::refusedEditsSayWhyAndChangeNothing() {
   QVERIFY(f.actions().removeController("reset_b"));
   QVERIFY(!f.actions().removeController("pid"));  // the last one
   QVERIFY(f.errors.last().contains(QStringLiteral("at least one controller")));
-  QVERIFY_THROWS_EXCEPTION(InputError, withStructure(newController(ControllerKind::Pid, "x", "x"), ControllerKind::Reset));
+  QVERIFY_THROWS_EXCEPTION(InputError, withStructure(newController("pid", "x", "x"), "reset"));
+  QVERIFY_THROWS_EXCEPTION(InputError, doc.edit({"gamma", "pid"}, 0.5));  // a PID has no γ
+  QVERIFY_THROWS_EXCEPTION(InputError, doc.edit({"placement", "reset_a"}, std::string("sideways")));
 }
 
 void StructuresTest::diagramListsTheBlocksOfEachStructure() {
@@ -395,9 +407,8 @@ void StructuresTest::reportHasTheStructureSection() {
     source = paperDesignSource();
     Design& d = source.design;
     d.controllers.resize(1);  // the PID
-    for (ControllerKind k : {ControllerKind::Cglp, ControllerKind::Clegg, ControllerKind::Pci})
-      d = withController(d, newController(k, toString(k), structureName(k).toStdString()));
-    d.controllers[2].gamma = 0.3;
+    for (const char* k : {"cglp", "clegg", "pci"}) d = withController(d, newController(k, k, structureOf(k).info().name));
+    d.controllers[2].parameters.set("gamma", 0.3);
     d.controllers[3].shapingFilter = shapingLead(60.0);
     source.text = serializeDesign(d);
   }
@@ -417,10 +428,10 @@ void StructuresTest::reportHasTheStructureSection() {
     QVERIFY(!image->image.isNull());
     QVERIFY(image > section);
     // The heading before it names the structure; the block after it holds the equations.
-    QVERIFY((image - 1)->html.contains(structureName(c.kind).toHtmlEscaped()));
+    QVERIFY((image - 1)->html.contains(QString::fromStdString(structureOf(c).info().name).toHtmlEscaped()));
     const QString text = (image + 1)->html;
     QVERIFY(text.contains(QStringLiteral("C_pos(s) = ")));
-    if (c.kind != ControllerKind::Pid) QVERIFY(text.contains(QStringLiteral("A_ρ = ")));
+    if (c.kind != "pid") QVERIFY(text.contains(QStringLiteral("A_ρ = ")));
     QCOMPARE(text.contains(QStringLiteral("C_s(s) = ")), c.shapingFilter.has_value());
   }
 }

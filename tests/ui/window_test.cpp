@@ -166,7 +166,7 @@ void WindowTest::anEditSignalsOnlyTheMetricsItChanged() {
     for (int c = 0; c < columns; ++c) shown.push_back(model.data(model.index(r, c), Qt::DisplayRole).toString());
 
   for (ControllerSpec& c : design.controllers)
-    if (c.name == "reset_a") c.gamma = 0.3;
+    if (c.name == "reset_a") c.parameters.set("gamma", 0.3);
   StudyRequest reuse;
   reuse.previous = &before;
   const StudyResult after = *runStudy(design, reuse);
@@ -206,8 +206,8 @@ void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {
 
   ParameterPanel* panel = w.parameterPanel();
   panel->selectController("reset_a");
-  panel->gammaAutoBox()->setChecked(false);
-  QVERIFY(w.document()->design().find("reset_a")->gamma.has_value());
+  panel->autoBox("gamma")->setChecked(false);
+  QVERIFY(w.document()->design().find("reset_a")->parameters.number("gamma").has_value());
   QVERIFY(waitUpToDate(w));
 
   const QString a = QStringLiteral("Reset PID A");
@@ -221,12 +221,12 @@ void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {
   QVERIFY(pointCount(trackA) > 100);
   const auto pm = w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a");
   const auto rms = w.metricsModel()->value(MetricsModel::TrackingRms, "reset_a");
-  const auto gammaBefore = w.document()->design().find("reset_a")->gamma;
+  const auto gammaBefore = w.document()->design().find("reset_a")->parameters.number("gamma");
   QVERIFY(pm && rms && gammaBefore);
 
-  QSlider* slider = panel->gammaControl()->slider();
+  QSlider* slider = panel->control("gamma")->slider();
   slider->setValue(slider->value() - 100);  // γ − 0.199: more reset
-  const double gammaAfter = *w.document()->design().find("reset_a")->gamma;
+  const double gammaAfter = *w.document()->design().find("reset_a")->parameters.number("gamma");
   QVERIFY(std::abs(gammaAfter - (*gammaBefore - 0.199)) < 2e-3);
   QVERIFY(waitUpToDate(w));
   QCOMPARE(*w.metricsModel()->value(MetricsModel::Gamma, "reset_a"), gammaAfter);
@@ -240,13 +240,13 @@ void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {
 
   w.document()->undoStack()->undo();
   QVERIFY(waitUpToDate(w));
-  QCOMPARE(*w.document()->design().find("reset_a")->gamma, *gammaBefore);
+  QCOMPARE(*w.document()->design().find("reset_a")->parameters.number("gamma"), *gammaBefore);
   QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode), a) == bodeA);
   QVERIFY(curvesOf(plotOf(w, FigureKind::Sensitivity), a) == sensA);
   QVERIFY(curvesOf(plotOf(w, FigureKind::Tracking), a) == trackA);
   QCOMPARE(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a"), *pm);
   QCOMPARE(*w.metricsModel()->value(MetricsModel::TrackingRms, "reset_a"), *rms);
-  QVERIFY(std::abs(panel->gammaControl()->value() - *gammaBefore) < 1e-3);
+  QVERIFY(std::abs(panel->control("gamma")->value() - *gammaBefore) < 1e-3);
 }
 
 void WindowTest::sliderDragIsOneUndoStep() {
@@ -254,20 +254,20 @@ void WindowTest::sliderDragIsOneUndoStep() {
   MainWindow& w = f.window;
   QVERIFY(waitUpToDate(w));
   w.parameterPanel()->selectController("reset_b");
-  const double alpha0 = w.document()->design().find("reset_b")->alpha;
-  QSlider* slider = w.parameterPanel()->alphaControl()->slider();
+  const double alpha0 = w.document()->design().find("reset_b")->parameters.number("alpha").value();
+  QSlider* slider = w.parameterPanel()->control("alpha")->slider();
   const int count0 = w.document()->undoStack()->count();
   slider->setSliderDown(true);
   for (int k = 1; k <= 5; ++k) slider->setValue(slider->value() + 10);
   slider->setSliderDown(false);
   QCOMPARE(w.document()->undoStack()->count(), count0 + 1);
-  QVERIFY(w.document()->design().find("reset_b")->alpha > alpha0 + 0.05);
+  QVERIFY(w.document()->design().find("reset_b")->parameters.number("alpha").value() > alpha0 + 0.05);
   // A second, separate move is a second step.
   slider->setValue(slider->value() + 10);
   QCOMPARE(w.document()->undoStack()->count(), count0 + 2);
   w.document()->undoStack()->undo();
   w.document()->undoStack()->undo();
-  QCOMPARE(w.document()->design().find("reset_b")->alpha, alpha0);
+  QCOMPARE(w.document()->design().find("reset_b")->parameters.number("alpha").value(), alpha0);
   QVERIFY(!w.document()->isModified());
 }
 
@@ -279,8 +279,8 @@ void WindowTest::saveOpenRoundTrip() {
   MainWindow& w = f.window;
   QVERIFY(waitUpToDate(w));
   w.parameterPanel()->selectController("reset_a");
-  w.parameterPanel()->alphaControl()->spinBox()->setValue(0.85);
-  w.parameterPanel()->designControl(Parameter::Mass)->spinBox()->setValue(2.5);
+  w.parameterPanel()->control("alpha")->spinBox()->setValue(0.85);
+  w.parameterPanel()->designControl(kMass)->spinBox()->setValue(2.5);
   QVERIFY(w.document()->isModified());
   QVERIFY(w.isWindowModified());
   const std::string saved = serializeDesign(w.document()->design());
@@ -298,17 +298,17 @@ void WindowTest::saveOpenRoundTrip() {
   QCOMPARE(json.value(QStringLiteral("plant")).toObject().value(QStringLiteral("mass_kg")).toDouble(), 2.5);
 
   w.newDesign();
-  QCOMPARE(w.document()->design().find("reset_a")->alpha, 0.7);
+  QCOMPARE(w.document()->design().find("reset_a")->parameters.number("alpha").value(), 0.7);
   QVERIFY(w.document()->filePath().isEmpty());
 
   QVERIFY(w.openFile(path));
   QCOMPARE(serializeDesign(w.document()->design()), saved);
-  QCOMPARE(w.document()->design().find("reset_a")->alpha, 0.85);
+  QCOMPARE(w.document()->design().find("reset_a")->parameters.number("alpha").value(), 0.85);
   QCOMPARE(w.document()->design().plant.model.mass, 2.5);
   QVERIFY(!w.document()->isModified());
   QCOMPARE(w.document()->undoStack()->count(), 0);
   QVERIFY(waitUpToDate(w));
-  QCOMPARE(w.parameterPanel()->alphaControl()->value(), 0.85);
+  QCOMPARE(w.parameterPanel()->control("alpha")->value(), 0.85);
   QCOMPARE(w.currentResult()->study->design.plant.model.mass, 2.5);
 }
 
@@ -318,7 +318,7 @@ void WindowTest::malformedFileIsReportedAndChangesNothing() {
   MainWindow& w = f.window;
   QVERIFY(waitUpToDate(w));
   w.parameterPanel()->selectController("reset_a");
-  w.parameterPanel()->alphaControl()->spinBox()->setValue(0.9);
+  w.parameterPanel()->control("alpha")->spinBox()->setValue(0.9);
   QVERIFY(waitUpToDate(w));
   const std::string before = serializeDesign(w.document()->design());
   const int steps = w.document()->undoStack()->count();
@@ -364,7 +364,7 @@ void WindowTest::unreachablePhaseMarginShowsAMessage() {
   QVERIFY(waitUpToDate(w));
   w.parameterPanel()->selectController("reset_a");
   // With γ solved in (−1, 1) the reset lead cannot reach an 85° phase margin at 150 Hz.
-  w.parameterPanel()->phaseMarginControl()->spinBox()->setValue(85.0);
+  w.parameterPanel()->control("phase_margin_deg")->spinBox()->setValue(85.0);
   QVERIFY(waitUpToDate(w));
   const ControllerResult* a = w.currentResult()->study->find("reset_a");
   QVERIFY(a && !a->ok());
@@ -391,7 +391,7 @@ void WindowTest::valueBeyondTheSliderIsShownAsItIs() {
   d.controllers[1].phaseMarginDeg = 89.0;
   panel.setDesign(d);
   panel.selectController("reset_a");
-  SliderSpin* pm = panel.phaseMarginControl();
+  SliderSpin* pm = panel.control("phase_margin_deg");
   QCOMPARE(pm->spinBox()->value(), 89.0);
   QCOMPARE(pm->slider()->value(), pm->slider()->maximum());
   panel.setDesign(paperDesign());
@@ -453,13 +453,13 @@ void WindowTest::burstOfEditsEndsWithTheLastEdit() {
   QVERIFY(waitUpToDate(w));
   ParameterPanel* panel = w.parameterPanel();
   panel->selectController("reset_a");
-  panel->gammaAutoBox()->setChecked(false);
-  QSlider* gamma = panel->gammaControl()->slider();
+  panel->autoBox("gamma")->setChecked(false);
+  QSlider* gamma = panel->control("gamma")->slider();
   QSlider* crossover = panel->crossoverControl("reset_b")->slider();
   for (int k = 0; k < 40; ++k) {
     gamma->setValue(gamma->value() + ((k % 3) ? -7 : 5));
     if (k % 4 == 0) crossover->setValue(crossover->value() + 3);
-    if (k == 2) panel->designControl(Parameter::Mass)->spinBox()->setValue(1.9);
+    if (k == 2) panel->designControl(kMass)->spinBox()->setValue(1.9);
     // Let some requests start so that later ones cancel work in progress, and a few finish.
     if (k % 10 == 9) QTest::qWait(60);
     else if (k % 5 == 0) QTest::qWait(3);
@@ -467,7 +467,7 @@ void WindowTest::burstOfEditsEndsWithTheLastEdit() {
   QVERIFY(waitIdle(w));
   const Design last = w.document()->design();
   QCOMPARE(serializeDesign(w.currentResult()->study->design), serializeDesign(last));
-  QCOMPARE(*w.metricsModel()->value(MetricsModel::Gamma, "reset_a"), *last.find("reset_a")->gamma);
+  QCOMPARE(*w.metricsModel()->value(MetricsModel::Gamma, "reset_a"), *last.find("reset_a")->parameters.number("gamma"));
 
   // Once results stop, every figure is redrawn in full quality.
   for (PlotView* v : w.plotPane()->views()) QTRY_VERIFY_WITH_TIMEOUT(!v->isDraft(), 5000);
@@ -535,7 +535,7 @@ void WindowTest::autosaveIsOfferedUntilACleanExit() {
     Fixture f(false);
     MainWindow& w = f.window;
     w.parameterPanel()->selectController("reset_b");
-    w.parameterPanel()->alphaControl()->spinBox()->setValue(1.1);
+    w.parameterPanel()->control("alpha")->spinBox()->setValue(1.1);
     edited = serializeDesign(w.document()->design());
     QVERIFY(w.autosave()->saveNow());
     QVERIFY(QFile::exists(Autosave::path()));

@@ -31,27 +31,19 @@ QString rCaption(const ResetElement& r) {
   return QStringLiteral("%1 of %2 reset").arg(r.resetStateCount()).arg(n);
 }
 
-// What each block is in the structure the chain was built as.
-QString captionOf(const Controller& c, Role role) {
-  const bool after = c.kind == ControllerKind::ResetPid && !isUnity(c.pre);
-  switch (c.kind) {
-    case ControllerKind::Pid: return role == Role::Post ? QStringLiteral("PID") : QString();
-    case ControllerKind::ResetPid:
-      if (role == Role::Pre) return QStringLiteral("Σ_nr/Kp");
-      if (role == Role::Post) return after ? QStringLiteral("Kp") : QStringLiteral("Σ_nr");
-      break;
-    case ControllerKind::Cglp:
-      if (role == Role::Post) return QStringLiteral("lead · PID");
-      break;
-    case ControllerKind::Clegg:
-    case ControllerKind::Pci:
-      if (role == Role::Parallel) return c.kind == ControllerKind::Clegg ? QStringLiteral("1") : QStringLiteral("1 + (1−p)ω_i/s");
-      if (role == Role::Post) return QStringLiteral("PD · LPF");
-      break;
-    case ControllerKind::Reset: break;
-  }
+// What each block is in the structure the chain was built as (its labels), else what it is.
+QString captionOf(const Controller& c, const ChainLabels& labels, Role role) {
+  const std::string* named = role == Role::Pre ? &labels.pre
+                             : role == Role::Parallel ? &labels.parallel
+                             : role == Role::Post ? &labels.post
+                             : nullptr;
+  if (named && !named->empty()) return QString::fromStdString(*named);
   if (role == Role::Shaping) return QStringLiteral("trigger");
-  if (role == Role::Reset) return c.resetElement ? rCaption(*c.resetElement) : QString();
+  if (role == Role::Reset) {
+    if (!c.resetElement) return {};
+    if (labels.reset.empty()) return rCaption(*c.resetElement);
+    return QString::fromStdString(labels.reset) + QStringLiteral(", ") + rCaption(*c.resetElement);
+  }
   return QStringLiteral("order %1");
 }
 
@@ -163,25 +155,17 @@ const ChainBlock* blockOf(const std::vector<ChainBlock>& blocks, Role role) {
 
 }  // namespace
 
-std::vector<ChainBlock> chainBlocks(const Controller& c) {
+std::vector<ChainBlock> chainBlocks(const Controller& c, const ChainLabels& labels) {
   std::vector<ChainBlock> out;
   const Layout l = layoutOf(c);
   const auto add = [&](Role role, const char* symbol, const TransferFunction& g) {
-    QString caption = captionOf(c, role);
+    QString caption = captionOf(c, labels, role);
     if (caption == QStringLiteral("order %1")) caption = caption.arg(g.order());
     out.push_back({role, QString::fromLatin1(symbol), caption, g});
   };
   if (l.pre) add(Role::Pre, "C_pre", c.pre);
   if (l.shaping) add(Role::Shaping, "C_s", *c.shapingFilter);
-  if (l.reset) {
-    add(Role::Reset, "R", baseLinearOf(*c.resetElement));
-    if (c.kind == ControllerKind::Cglp || (c.kind == ControllerKind::ResetPid))
-      out.back().caption = (c.kind == ControllerKind::Cglp ? QStringLiteral("GFORE, ") : QStringLiteral("Σ_r, ")) + rCaption(*c.resetElement);
-    else if (c.kind == ControllerKind::Clegg)
-      out.back().caption = QStringLiteral("Clegg, ") + rCaption(*c.resetElement);
-    else if (c.kind == ControllerKind::Pci)
-      out.back().caption = QStringLiteral("PCI, ") + rCaption(*c.resetElement);
-  }
+  if (l.reset) add(Role::Reset, "R", baseLinearOf(*c.resetElement));
   if (l.parallel) add(Role::Parallel, "C_par", c.parallel);
   if (l.post) add(Role::Post, "C_pos", c.linearPart);
   return out;
@@ -189,9 +173,10 @@ std::vector<ChainBlock> chainBlocks(const Controller& c) {
 
 QSizeF chainDiagramSize(const Controller& c) { return layoutOf(c).size; }
 
-void drawChainDiagram(QPainter& p, const QRectF& area, const Controller& c, const QColor& accent, double maxScale) {
+void drawChainDiagram(QPainter& p, const QRectF& area, const Controller& c, const QColor& accent, double maxScale,
+                      const ChainLabels& labels) {
   const Layout l = layoutOf(c);
-  const std::vector<ChainBlock> blocks = chainBlocks(c);
+  const std::vector<ChainBlock> blocks = chainBlocks(c, labels);
   const double scale = std::min({maxScale, area.width() / l.size.width(), area.height() / l.size.height()});
   if (!(scale > 0.0)) return;
   p.save();
@@ -275,12 +260,12 @@ void drawChainDiagram(QPainter& p, const QRectF& area, const Controller& c, cons
   p.restore();
 }
 
-QImage chainDiagramImage(const Controller& c, const QColor& accent, double scale) {
+QImage chainDiagramImage(const Controller& c, const QColor& accent, double scale, const ChainLabels& labels) {
   const QSizeF size = chainDiagramSize(c) * scale;
   QImage image(static_cast<int>(std::ceil(size.width())), static_cast<int>(std::ceil(size.height())), QImage::Format_ARGB32);
   image.fill(Qt::white);
   QPainter p(&image);
-  drawChainDiagram(p, QRectF(QPointF(0, 0), size), c, accent, scale);
+  drawChainDiagram(p, QRectF(QPointF(0, 0), size), c, accent, scale, labels);
   return image;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "resetlab/reset/controller.hpp"
+#include "resetlab/structures/structure.hpp"
 
 class QPainter;
 
@@ -27,17 +28,18 @@ struct ChainBlock {
   TransferFunction transferFunction;  ///< the block; for R its base linear system C_R(sI − A_R)⁻¹B_R + D_R
 };
 
-/// The blocks the diagram draws, in signal order (C_s just before R).
-std::vector<ChainBlock> chainBlocks(const Controller& c);
+/// The blocks the diagram draws, in signal order (C_s just before R), captioned by what the
+/// structure calls them (`labels`, ControllerResult::chainLabels) or by what they are.
+std::vector<ChainBlock> chainBlocks(const Controller& c, const ChainLabels& labels = {});
 
 /// The diagram's own size in its drawing units (about pixels at scale 1).
 QSizeF chainDiagramSize(const Controller& c);
 /// Draws the diagram into `area`, scaled to fit (never above `maxScale`) and centred. `accent`
 /// colours the reset element and its trigger.
 void drawChainDiagram(QPainter& painter, const QRectF& area, const Controller& c, const QColor& accent,
-                      double maxScale = 1.6);
+                      double maxScale = 1.6, const ChainLabels& labels = {});
 /// The diagram as an image at `scale` pixels per drawing unit, on white.
-QImage chainDiagramImage(const Controller& c, const QColor& accent, double scale);
+QImage chainDiagramImage(const Controller& c, const QColor& accent, double scale, const ChainLabels& labels = {});
 
 /// The reset matrix A_ρ as text: "0.35" for one state, "diag(0, 1)" for a diagonal one, rows
 /// otherwise.

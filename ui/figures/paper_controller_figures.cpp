@@ -12,6 +12,7 @@
 #include "figures/plot_axes.hpp"
 #include "figures/plot_layout.hpp"
 #include "figures/plot_style.hpp"
+#include "resetlab/study/paper_controllers.hpp"
 #include "resetlab/study/controller_responses.hpp"
 #include "resetlab/lti/loop_metrics.hpp"
 #include "resetlab/study/stage_description.hpp"
@@ -115,13 +116,14 @@ PaperFigure fig7b(const FigureData& data) {
   f.title = QStringLiteral("Reset PID B versus PID with the same precision: Kp raised until the high-frequency gains match");
   const ControllerResult* pid = computed(data, "pid");
   const ControllerResult* a = computed(data, "reset_a");
-  if (!pid || !a || !a->resetPid)
+  const std::optional<ResetPidParameters> tunedA = a ? resetPidParametersOf(*a) : std::nullopt;
+  if (!pid || !tunedA)
     return notAvailable(f, QStringLiteral("the design needs computed controllers \"pid\" and \"reset_a\""));
   const Design& design = data.study->design;
   const PlantResponse& plant = data.study->plant;
   const MetricProbes probes = probesOf(design, plant);
   // The paper's theoretical rule: Reset PID A with Kp raised to the PID's gain at the HF probe.
-  const ResetPidParameters pTheory = matchHighFrequencyGain(*a->resetPid, pid->controller, probes.highFrequency);
+  const ResetPidParameters pTheory = matchHighFrequencyGain(*tunedA, pid->controller, probes.highFrequency);
   const Controller theory = makeResetPid(pTheory);
   const LoopMetrics mTheory = loopMetrics([&](double w) { return controllerResponse(theory, w) * plant.at(w); },
                                           [&](double w) { return controllerResponse(theory, w); }, probes);
@@ -133,7 +135,7 @@ PaperFigure fig7b(const FigureData& data) {
   f.claims.push_back(claim(f.id, QStringLiteral("Raising Kp until the high-frequency gain equals the PID's raises the bandwidth "
                                                 "from ω_c to ω_cr."),
                            QStringLiteral("Kp × %1 (%2 → %3) moves the crossover from %4 Hz to %5 Hz (+%6 %).")
-                               .arg(displayFixed(pTheory.kp / a->resetPid->kp, 3), displayScientific(a->resetPid->kp, 3),
+                               .arg(displayFixed(pTheory.kp / tunedA->kp, 3), displayScientific(tunedA->kp, 3),
                                     displayScientific(pTheory.kp, 3), displayFixed(fc, 1), displayFixed(fcr, 1),
                                     displayFixed(100.0 * (fcr / fc - 1.0), 1)),
                            fcr > fc ? ClaimVerdict::Reproduced : ClaimVerdict::NotReproduced));

@@ -17,6 +17,7 @@
 #include "figures/plot_curves.hpp"
 #include "figures/plot_layout.hpp"
 #include "figures/plot_style.hpp"
+#include "resetlab/study/paper_controllers.hpp"
 #include "resetlab/lti/loop_metrics.hpp"
 #include "resetlab/reset/reset_element.hpp"
 
@@ -228,8 +229,8 @@ PaperFigure fig4(const FigureData& data) {
   std::vector<Marked> marks;
   for (const char* name : {"reset_a", "reset_b"}) {
     const ControllerResult* c = computed(data, name);
-    if (c && c->resetPid)
-      marks.push_back({controllerLabel(*c), c->resetPid->gamma, c->resetPid->alpha, controllerColor(name, 0)});
+    if (const std::optional<ResetPidParameters> p = c ? resetPidParametersOf(*c) : std::nullopt)
+      marks.push_back({controllerLabel(*c), p->gamma, p->alpha, controllerColor(name, 0)});
   }
   QStringList markText;
   for (const Marked& m : marks) {
@@ -279,9 +280,10 @@ struct LeadCorners {
 
 LeadCorners pidLead(const FigureData& data) {
   LeadCorners l;
-  if (const ControllerResult* pid = computed(data, "pid"); pid && pid->pid) {
-    l.wd = pid->pid->derivativeCorner;
-    l.wt = pid->pid->tamingCorner;
+  const ControllerResult* pid = computed(data, "pid");
+  if (const std::optional<PidParameters> p = pid ? pidParametersOf(*pid) : std::nullopt) {
+    l.wd = p->derivativeCorner;
+    l.wt = p->tamingCorner;
     l.wc = pid->crossover;
     l.fromDesign = true;
   }
@@ -457,7 +459,8 @@ PaperFigure fig6b(const FigureData& data) {
   f.id = QStringLiteral("Fig. 6b");
   f.fileStem = QStringLiteral("paper_fig06b_reset_lead_vs_lead");
   f.title = QStringLiteral("Reset lead (ω_t = ω_d, corner αω_d) versus the PID's linear lead");
-  if (!l.fromDesign || !a || !a->resetPid) {
+  const std::optional<ResetPidParameters> tuned = a ? resetPidParametersOf(*a) : std::nullopt;
+  if (!l.fromDesign || !tuned) {
     f.caption = QStringLiteral("The design needs computed controllers \"pid\" and \"reset_a\" for this figure.");
     f.build = [](QCustomPlot& plot) {
       resetPlot(plot, 1);
@@ -465,7 +468,7 @@ PaperFigure fig6b(const FigureData& data) {
     };
     return f;
   }
-  const ResetPidParameters& p = *a->resetPid;
+  const ResetPidParameters p = tuned.value_or(ResetPidParameters{});
   const ResetElement sigmaR = gfore(p.alpha * p.derivativeCorner, p.gamma);
   const ResetElement sigmaR1 = gfore(p.derivativeCorner, p.gamma);
   const TransferFunction z = zero(p.derivativeCorner);

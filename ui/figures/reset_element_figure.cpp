@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The reset lead of each Reset PID, Σ_r·(1 + s/ω_d) with Σ_r = 1/(s/(αω_d) + 1) reset with γ (its
-// DF and its third harmonic), against the same network without reset (γ = 1) and the PID's
-// linear lead (s/ω_d + 1)/(s/ω_t + 1): the paper's Fig. 6.
+// The lead of each controller, the block its structure names (ControllerResult::lead): a reset
+// lead — the Reset PID's Σ_r·(1 + s/ω_d) with Σ_r = 1/(s/(αω_d) + 1) reset with γ, a CgLp — as its
+// DF and its third harmonic against the same block without reset (A_ρ = I), or a linear lead
+// such as the PID's (s/ω_d + 1)/(s/ω_t + 1): the paper's Fig. 6.
+
+#include <QStringList>
 
 #include "figures/display_format.hpp"
 #include "figures/figure_curves.hpp"
@@ -29,16 +32,20 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
   for (const ShownController& s : shown) {
     if (!s.result->ok()) continue;
     const std::shared_ptr<const ControllerCurves> points = curvesOf(data, *s.result);
-    if (s.result->resetPid) {
+    const ControllerResult& c = *s.result;
+    if (c.lead.reset) {
       anyReset = true;
-      const ResetPidParameters& p = *s.result->resetPid;
+      QStringList values;
+      if (c.gamma) values << QStringLiteral("γ = %1").arg(displayFixed(*c.gamma, 3));
+      if (const std::optional<double> alpha = c.spec.parameters.number("alpha"))
+        values << QStringLiteral("α = %1").arg(displayFixed(*alpha, 2));
       BodePoints df;
       df.magnitude = points->leadDb;
       df.phase = points->leadDeg;
       df.pen = curvePen(s.color);
-      df.name = data.compact ? QStringLiteral("%1: reset lead (DF)").arg(s.label)
-                             : QStringLiteral("%1: reset lead, DF (γ = %2, α = %3)")
-                                   .arg(s.label, displayFixed(p.gamma, 3), displayFixed(p.alpha, 2));
+      df.name = data.compact || values.isEmpty()
+                    ? QStringLiteral("%1: reset lead (DF)").arg(s.label)
+                    : QStringLiteral("%1: reset lead, DF (%2)").arg(s.label, values.join(QStringLiteral(", ")));
       curves.push_back(std::move(df));
       BodePoints linear;
       linear.magnitude = points->withoutResetDb;
@@ -49,22 +56,25 @@ void buildResetElementDf(QCustomPlot& plot, const FigureData& data) {
                         .arg(s.label);
       curves.push_back(std::move(linear));
       harmonics.emplace_back(points->thirdHarmonicDb, s.color);
-    } else if (s.result->pid) {
-      const PidParameters& p = *s.result->pid;
-      BodePoints c;
-      c.magnitude = points->leadDb;
-      c.phase = points->leadDeg;
-      c.pen = curvePen(s.color);
-      c.name = data.compact ? QStringLiteral("%1: linear lead").arg(s.label)
-                            : QStringLiteral("%1: linear lead (s/ω_d + 1)/(s/ω_t + 1), ω_t/ω_d = %2")
-                                  .arg(s.label, displayFixed(p.tamingCorner / p.derivativeCorner, 2));
-      curves.push_back(std::move(c));
+    } else if (c.lead.linear) {
+      BodePoints lead;
+      lead.magnitude = points->leadDb;
+      lead.phase = points->leadDeg;
+      lead.pen = curvePen(s.color);
+      const TransferFunction& l = *c.lead.linear;
+      // A lead (s/ω_d + 1)/(s/ω_t + 1): its ratio ω_t/ω_d is the ratio of its coefficients.
+      const bool firstOrder = l.num.size() == 2 && l.den.size() == 2 && l.num[0] > 0.0 && l.den[0] > 0.0;
+      lead.name = data.compact || !firstOrder
+                      ? QStringLiteral("%1: linear lead").arg(s.label)
+                      : QStringLiteral("%1: linear lead (s/ω_d + 1)/(s/ω_t + 1), ω_t/ω_d = %2")
+                            .arg(s.label, displayFixed((l.num[0] / l.num[1]) / (l.den[0] / l.den[1]), 2));
+      curves.push_back(std::move(lead));
     }
     crossovers.push_back({radPerSecToHz(s.result->crossover), s.color});
   }
   if (!anyReset) {
     drawBode(rects, curves, f0, f1);
-    showPlotMessage(plot, QStringLiteral("The design has no Reset PID to show"));
+    showPlotMessage(plot, QStringLiteral("No shown controller has a reset element"));
     noteFailures(rects[0], shown, data.compact);
     return;
   }

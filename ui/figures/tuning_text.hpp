@@ -10,8 +10,8 @@
 
 namespace resetlab::ui {
 
-/// "γ", "α", "f_c", "ω_c/ω_i", "ω_c/ω_d", "ω_l/ω_c", "PM".
-QString variableSymbol(TuningVariable v);
+/// The symbol of a variable's parameter: "γ", "α", "f_c", "ω_c/ω_i", "PM" (tuning_settings.hpp).
+QString variableSymbol(const TuningVariable& v);
 /// "γ = 0.213, α = 1.12, f_c = 231.4 Hz": `values` of `variables` (the same order).
 QString variableValues(const std::vector<TuningVariable>& variables, const std::vector<double>& values);
 /// "J = 0.873" (feasible), or why the candidate is not: "infeasible: pm>=40 (32.1 °)".

@@ -123,26 +123,24 @@ QString figureCaption(FigureKind kind, const ReportData& data) {
     }
     case FigureKind::ResetElementDf: {
       for (const ControllerResult& c : study.controllers) {
-        if (!c.ok() || !c.resetPid) continue;
-        const ResetPidParameters& p = *c.resetPid;
-        const ResetElement r = gfore(p.alpha * p.derivativeCorner, p.gamma);
-        const TransferFunction z = zero(p.derivativeCorner);
+        if (!c.ok() || !c.lead.reset) continue;
+        const Controller& lead = *c.lead.reset;
+        Controller linear = lead;
+        linear.resetElement->aRho.setIdentity();
         const double wc = c.crossover;
-        const double dfPhase = radToDeg(std::arg(describingFunction(r, wc) * z.at(wc)));
-        const double linPhase = radToDeg(std::arg(lowPass(p.alpha * p.derivativeCorner).at(wc) * z.at(wc)));
         items << QStringLiteral("%1: %2° at f_c with reset, %3° without")
-                     .arg(esc(controllerLabel(c)), displayFixed(dfPhase, 2), displayFixed(linPhase, 2));
+                     .arg(esc(controllerLabel(c)), displayFixed(radToDeg(std::arg(controllerResponse(lead, wc))), 2),
+                          displayFixed(radToDeg(std::arg(controllerResponse(linear, wc))), 2));
       }
       for (const ControllerResult& c : study.controllers) {
-        if (!c.ok() || !c.pid) continue;
+        if (!c.ok() || !c.lead.linear) continue;
         items << QStringLiteral("%1's lead: %2° at f_c")
-                     .arg(esc(controllerLabel(c)),
-                          displayFixed(radToDeg(std::arg(lead(c.pid->derivativeCorner, c.pid->tamingCorner).at(c.crossover))), 2));
+                     .arg(esc(controllerLabel(c)), displayFixed(radToDeg(std::arg(c.lead.linear->at(c.crossover))), 2));
       }
-      return QStringLiteral("The lead part of each Reset PID, Σ_r·(1 + s/ω_d) with Σ_r = 1/(s/(αω_d) + 1) reset with γ: its "
-                            "describing function (solid), its third harmonic (dotted) and the same network without reset "
-                            "(dashed), against the PID's linear lead. The reset supplies the phase the lag network alone "
-                            "would not. %1.")
+      return QStringLiteral("The block that supplies each controller's phase lead — for a Reset PID Σ_r·(1 + s/ω_d) with "
+                            "Σ_r = 1/(s/(αω_d) + 1) reset with γ — as its describing function (solid), its third "
+                            "harmonic (dotted) and the same network without reset (dashed), against the linear leads "
+                            "(the PID's). The reset supplies the phase the lag network alone would not. %1.")
                  .arg(items.join(QStringLiteral("; "))) +
              failures(study);
     }

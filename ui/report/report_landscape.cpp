@@ -8,6 +8,7 @@
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
 #include "landscape/osmesa_render.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/study/design_landscape.hpp"
 
 namespace resetlab::ui {
@@ -74,7 +75,7 @@ std::vector<LandscapeImage> renderLandscapeImages(const StudyResult& study) {
     const double fc = radPerSecToHz(l.crossover);
     const std::size_t total = l.phaseMarginDeg.size();
     const QString marker = QStringLiteral("γ = %1, α = %2").arg(displayFixed(l.designGamma, 3), displayFixed(l.designAlpha, 2));
-    const QString rule = c.spec.gainRule == GainRule::MatchHighFrequencyGain
+    const QString rule = !structureOf(c.spec).reference(c.spec).empty()
                              ? QStringLiteral("Kp raised to the reference PID's high-frequency gain")
                              : QStringLiteral("Kp set so that |L_DF(j2π·%1 Hz)| = 1").arg(displayFixed(fc, 0));
     Camera camera;

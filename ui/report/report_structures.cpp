@@ -10,10 +10,10 @@
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
 #include "figures/plot_style.hpp"
-#include "figures/structure_names.hpp"
 #include "report/report_html.hpp"
 #include "report/report_pages.hpp"
 #include "report/report_sections.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 
 namespace resetlab::ui::sections {
 
@@ -23,67 +23,47 @@ namespace {
 
 constexpr double kDiagramScale = 4.0;  // image pixels per drawing unit: sharp at print resolution
 
-QString hz(double omega) { return displayScientific(radPerSecToHz(omega), 4) + QStringLiteral(" Hz"); }
+QString text(const std::string& s) { return QString::fromStdString(s); }
 
-QString gammaText(const ControllerResult& c) {
-  if (!c.gamma) return QStringLiteral("—");
-  return displayFixed(*c.gamma, 4) + (c.spec.gamma ? QStringLiteral(" (fixed)") : QStringLiteral(" (solved)"));
+// A parameter's value as the spec gives it, with what the rule solved for "auto".
+QString specValue(const ParameterDescriptor& d, const ControllerResult& c) {
+  const ParameterValue v = d.valueIn(c.spec);
+  const QString unit = d.unit.empty() ? QString() : (d.unit == "°" ? text(d.unit) : QStringLiteral(" ") + text(d.unit));
+  if (const double* x = std::get_if<double>(&v)) return displayCompact(*x, 4) + unit + QStringLiteral(" (fixed)");
+  if (std::holds_alternative<Auto>(v)) {
+    const auto solved = c.solved.find(d.key);
+    return solved == c.solved.end() ? QStringLiteral("auto")
+                                    : displayCompact(solved->second, 4) + unit + QStringLiteral(" (solved)");
+  }
+  if (const std::string* choice = std::get_if<std::string>(&v)) return esc(text(d.choiceLabel(*choice)));
+  if (const LinearBlock* b = std::get_if<LinearBlock>(&v)) return QStringLiteral("order %1, from the file").arg(orderOf(*b));
+  const Eigen::MatrixXd& m = std::get<Eigen::MatrixXd>(v);
+  return QStringLiteral("%1×%2, from the file").arg(m.rows()).arg(m.cols());
 }
 
 // The structure's own parameters, as asked and as tuned.
 std::vector<QStringList> parameterRows(const ControllerResult& c) {
   const ControllerSpec& s = c.spec;
+  const Structure& structure = structureOf(s);
   std::vector<QStringList> rows{{QStringLiteral("Parameter"), QStringLiteral("Value")}};
   rows.push_back({QStringLiteral("Targets"), QStringLiteral("f_c = %1 Hz, PM = %2°")
                                                  .arg(displayFixed(s.crossoverHz, 1), displayFixed(s.phaseMarginDeg, 1))});
-  QString rule = QStringLiteral(" (|L_DF(jω_c)| = 1)");
-  if (s.kind == ControllerKind::Reset && s.kp) rule = QStringLiteral(" (fixed)");
-  if (s.kind == ControllerKind::ResetPid && s.gainRule == GainRule::MatchHighFrequencyGain)
-    rule = QStringLiteral(" (the high-frequency gain of %1)").arg(esc(s.reference));
-  rows.push_back({s.kind == ControllerKind::Reset ? QStringLiteral("Factor on C_pos") : QStringLiteral("Kp"),
-                  displayScientific(c.kp, 4) + rule});
-  if (c.pid)
-    rows.push_back({QStringLiteral("PID corners f_i, f_d, f_t, f_l"),
-                    QStringLiteral("%1, %2, %3, %4")
-                        .arg(hz(c.pid->integratorCorner), hz(c.pid->derivativeCorner), hz(c.pid->tamingCorner),
-                             hz(c.pid->lowPassCorner))});
-  switch (s.kind) {
-    case ControllerKind::Pid: break;
-    case ControllerKind::ResetPid:
-      rows.push_back({QStringLiteral("Placement of Σ_r"), s.placement == ResetPlacement::AfterLinearPart
-                                                              ? QStringLiteral("after Σ_nr")
-                                                              : QStringLiteral("before Σ_nr (eq. rpid1)")});
-      rows.push_back({QStringLiteral("γ, α"), gammaText(c) + QStringLiteral(", ") + displayFixed(s.alpha, 3)});
-      if (c.resetPid)
-        rows.push_back({QStringLiteral("Corners f_i, f_d, αf_d, f_l"),
-                        QStringLiteral("%1, %2, %3, %4")
-                            .arg(hz(c.resetPid->integratorCorner), hz(c.resetPid->derivativeCorner),
-                                 hz(c.resetPid->alpha * c.resetPid->derivativeCorner), hz(c.resetPid->lowPassCorner))});
-      break;
-    case ControllerKind::Cglp:
-      rows.push_back({QStringLiteral("CgLp phase at ω_c"), s.gamma ? QStringLiteral("follows from the fixed γ")
-                                                                   : displayFixed(s.cglpPhaseDeg, 1) + QStringLiteral("° (γ solved for it)")});
-      rows.push_back({QStringLiteral("γ, α"), gammaText(c) + QStringLiteral(", ") + displayFixed(s.alpha, 3)});
-      rows.push_back({QStringLiteral("ω_c/ω_r, ω_t/ω_c"), displayFixed(s.resetRatio, 2) + QStringLiteral(", ") + displayFixed(s.tamingRatio, 2)});
-      if (c.cglp)
-        rows.push_back({QStringLiteral("CgLp corners f_r, αf_r, f_t"),
-                        QStringLiteral("%1, %2, %3")
-                            .arg(hz(c.cglp->resetCorner), hz(c.cglp->alpha * c.cglp->resetCorner), hz(c.cglp->tamingCorner))});
-      break;
-    case ControllerKind::Clegg: rows.push_back({QStringLiteral("γ of the Clegg integrator"), gammaText(c)}); break;
-    case ControllerKind::Pci:
-      rows.push_back({QStringLiteral("PCI weight p"), displayFixed(c.pciWeight.value_or(s.pciWeight), 3)});
-      break;
-    case ControllerKind::Reset:
-      rows.push_back({QStringLiteral("Reset"), s.structure && s.structure->aRho ? QStringLiteral("A_ρ from the file")
-                                                                               : QStringLiteral("A_ρ = γI, γ = ") + gammaText(c)});
-      break;
+  rows.push_back({text(structure.info().gainName), displayScientific(c.kp, 4) + QStringLiteral(" (") + esc(text(c.gainRule)) + QStringLiteral(")")});
+  for (const ParameterDescriptor& d : structure.parameters()) {
+    if (d.key == "crossover_hz" || d.key == "phase_margin_deg" || d.type == ParameterType::Name) continue;
+    if ((d.type == ParameterType::Block || d.type == ParameterType::Matrix) && !s.parameters.has(d.key)) continue;
+    rows.push_back({esc(text(d.symbol)), specValue(d, c)});
+  }
+  for (const TunedValue& v : c.tunedValues) {
+    if (!v.text.empty()) continue;  // a choice, listed above
+    rows.push_back({esc(text(v.label)), v.unit == "Hz" ? displayScientific(v.value, 4) + QStringLiteral(" Hz")
+                                                         : displayCompact(v.value, 4)});
   }
   if (s.shapingFilter) {
     const double phi = radToDeg(shapingPhase(*s.shapingFilter, c.crossover));
     rows.push_back({QStringLiteral("Shaping filter C_s"), QStringLiteral("order %1; φ = −∠C_s(jω_c) = %2° at f_c")
                                                               .arg(QString::number(s.shapingFilter->order()), displayFixed(phi, 2))});
-  } else if (s.kind != ControllerKind::Pid) {
+  } else if (structure.info().hasResetElement) {
     rows.push_back({QStringLiteral("Shaping filter C_s"), QStringLiteral("none: R resets on the zero crossings of v")});
   }
   return rows;
@@ -113,18 +93,19 @@ void structures(std::vector<ReportBlock>& out, const ReportData& data, int& figu
   for (std::size_t i = 0; i < study.controllers.size(); ++i) {
     const ControllerResult& c = study.controllers[i];
     const QString label = esc(controllerLabel(c));
-    out.push_back(html::heading(QStringLiteral("%1 — %2").arg(label, esc(structureName(c.spec.kind))), 2));
+    const StructureInfo& info = structureOf(c.spec).info();
+    out.push_back(html::heading(QStringLiteral("%1 — %2").arg(label, esc(text(info.name))), 2));
     if (!c.ok()) {
       out.push_back(html::paragraph(QStringLiteral("<p>%1 could not be tuned: %2.</p>").arg(label, esc(*c.error))));
       continue;
     }
     ReportBlock b;
     b.kind = ReportBlock::Kind::Image;
-    b.image = chainDiagramImage(c.controller, controllerColor(c.spec.name, static_cast<int>(i)), kDiagramScale);
+    b.image = chainDiagramImage(c.controller, controllerColor(c.spec.name, static_cast<int>(i)), kDiagramScale, c.chainLabels);
     b.widthFraction = std::min(0.85, 1.3 * chainDiagramSize(c.controller).width() / PageGeometry().contentWidth());
     b.fileStem = QStringLiteral("structure_") + QString::fromStdString(c.spec.name);
     b.html = html::caption(QStringLiteral("Figure %1").arg(figureNumber++), QStringLiteral("The chain of ") + label,
-                           esc(structureSummary(c.spec.kind)));
+                           esc(text(info.summary)) + QStringLiteral(" (") + esc(text(info.source)) + QStringLiteral(")"));
     out.push_back(std::move(b));
     QString table = html::table(parameterRows(c), 34);
     table.replace(QStringLiteral("align=\"right\""), QStringLiteral("align=\"left\""));

@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The report's first page: what was computed, from which design, with which result.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
-#include "figures/structure_names.hpp"
 #include "report/report_data.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/study/stage_description.hpp"
 
 namespace resetlab::ui::sections {
@@ -21,7 +22,6 @@ const QString kGood = QStringLiteral("#1b7a2f");
 const QString kBad = QStringLiteral("#b3261e");
 const QString kNeutral = QStringLiteral("#6b6b6b");
 
-QString hz(double omega) { return displayFixed(radPerSecToHz(omega), 2); }
 QString hzOpt(const std::optional<double>& omega, int decimals = 1) {
   return omega ? displayFixed(radPerSecToHz(*omega), decimals) : QStringLiteral("none");
 }
@@ -127,49 +127,36 @@ private:
 
 QString parameters(const StudyResult& study) {
   ControllerTable table(study, QStringLiteral("Parameter"));
+  const auto info = [](const ControllerResult& c) -> const StructureInfo& { return structureOf(c.spec).info(); };
   table.specRow(QStringLiteral("Name in the design"), [](const ControllerResult& c) { return esc(c.spec.name); });
-  table.specRow(QStringLiteral("Structure"), [](const ControllerResult& c) {
-    if (c.spec.kind == ControllerKind::Pid) return QStringLiteral("PID (eq. pid1)");
-    if (c.spec.kind == ControllerKind::ResetPid) return QStringLiteral("Reset PID (eq. rpid1)");
-    return esc(structureName(c.spec.kind));
+  table.specRow(QStringLiteral("Structure"), [&](const ControllerResult& c) {
+    return esc(QString::fromStdString(info(c).name + " (" + info(c).source + ")"));
   });
   table.specRow(QStringLiteral("Target crossover f_c [Hz]"), [](const ControllerResult& c) { return displayFixed(c.spec.crossoverHz, 1); });
   table.specRow(QStringLiteral("Target phase margin [°]"), [](const ControllerResult& c) { return displayFixed(c.spec.phaseMarginDeg, 1); });
-  table.specRow(QStringLiteral("Gain rule"), [](const ControllerResult& c) {
-    if (c.spec.kind == ControllerKind::Pid) return QStringLiteral("|L(jω_c)| = 1");
-    return c.spec.gainRule == GainRule::MatchHighFrequencyGain
-               ? QStringLiteral("HF gain of %1").arg(esc(c.spec.reference))
-               : QStringLiteral("|L_DF(jω_c)| = 1");
-  });
-  table.specRow(QStringLiteral("ω_c/ω_i, ω_c/ω_d, ω_l/ω_c"), [](const ControllerResult& c) {
-    return QStringLiteral("%1, %2, %3")
-        .arg(displayFixed(c.spec.ratios.integrator, 1),
-             c.spec.kind == ControllerKind::Pid ? QStringLiteral("lead") : displayFixed(c.spec.ratios.derivative, 1),
-             displayFixed(c.spec.ratios.lowPass, 1));
-  });
+  table.resultRow(QStringLiteral("Gain rule"), [](const ControllerResult& c) { return esc(QString::fromStdString(c.gainRule)); });
   table.resultRow(QStringLiteral("γ (reset factor)"), [](const ControllerResult& c) {
     if (!c.gamma) return QStringLiteral("—");
-    return displayFixed(*c.gamma, 4) + (c.spec.gamma ? QStringLiteral(" (fixed)") : QStringLiteral(" (solved for PM)"));
+    return displayFixed(*c.gamma, 4) + (c.solved.count("gamma") ? QStringLiteral(" (solved)") : QStringLiteral(" (fixed)"));
   });
-  table.resultRow(QStringLiteral("α (corner correction)"),
-      [](const ControllerResult& c) { return c.resetPid ? displayFixed(c.resetPid->alpha, 3) : QStringLiteral("—"); });
   table.resultRow(QStringLiteral("Kp"), [](const ControllerResult& c) { return displayScientific(c.kp, 4); });
-  table.resultRow(QStringLiteral("f_i = ω_i/2π [Hz]"), [](const ControllerResult& c) {
-    if (!c.pid && !c.resetPid) return QStringLiteral("—");
-    return hz(c.pid ? c.pid->integratorCorner : c.resetPid->integratorCorner);
-  });
-  table.resultRow(QStringLiteral("f_d = ω_d/2π [Hz]"), [](const ControllerResult& c) {
-    if (!c.pid && !c.resetPid) return QStringLiteral("—");
-    return hz(c.pid ? c.pid->derivativeCorner : c.resetPid->derivativeCorner);
-  });
-  table.resultRow(QStringLiteral("f_t [Hz] (PID) / αf_d [Hz] (reset)"), [](const ControllerResult& c) {
-    if (!c.pid && !c.resetPid) return QStringLiteral("—");
-    return c.pid ? hz(c.pid->tamingCorner) : hz(c.resetPid->alpha * c.resetPid->derivativeCorner);
-  });
-  table.resultRow(QStringLiteral("f_l = ω_l/2π [Hz]"), [](const ControllerResult& c) {
-    if (!c.pid && !c.resetPid) return QStringLiteral("—");
-    return hz(c.pid ? c.pid->lowPassCorner : c.resetPid->lowPassCorner);
-  });
+  // What each structure's rule found, one row per value any controller has, in order of appearance.
+  std::vector<const TunedValue*> rows;
+  for (const ControllerResult& c : study.controllers)
+    for (const TunedValue& v : c.tunedValues)
+      if (std::none_of(rows.begin(), rows.end(), [&](const TunedValue* r) { return r->key == v.key; })) rows.push_back(&v);
+  for (const TunedValue* row : rows) {
+    const std::string key = row->key;
+    const QString name = QString::fromStdString(row->label + (row->unit.empty() ? "" : " [" + row->unit + "]"));
+    table.resultRow(esc(name), [key](const ControllerResult& c) {
+      for (const TunedValue& v : c.tunedValues) {
+        if (v.key != key) continue;
+        if (!v.text.empty()) return esc(QString::fromStdString(v.text));
+        return v.unit == "Hz" ? displayFixed(v.value, 1) : displayFixed(v.value, 3);
+      }
+      return QStringLiteral("—");
+    });
+  }
   return table.toHtml(30);
 }
 

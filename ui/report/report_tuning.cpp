@@ -96,7 +96,7 @@ QString variablesTable(const AutotuneResult& r) {
   const TuningEvaluation& best = r.bestEvaluation();
   for (std::size_t i = 0; i < r.problem.variables.size(); ++i) {
     const TuningVariableRange& v = r.problem.variables[i];
-    const QString unit = QString::fromUtf8(unitOf(v.variable));
+    const QString unit = QString::fromStdString(unitOf(v.variable));
     rows.push_back({variableSymbol(v.variable) + (unit.isEmpty() ? QString() : QStringLiteral(" [%1]").arg(unit)),
                     displayScientific(v.low, 4), displayScientific(v.high, 4), displayScientific(v.start, 4),
                     r.found ? displayScientific(best.values[i], 4) : kDash});

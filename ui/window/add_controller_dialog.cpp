@@ -7,25 +7,19 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <exception>
 
-#include "figures/structure_names.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "window/controller_edit.hpp"
 
 namespace resetlab::ui {
 
-namespace {
-
-std::string stemOf(ControllerKind kind) {
-  return kind == ControllerKind::ResetPid ? std::string("reset") : std::string(toString(kind));
-}
-
-}  // namespace
-
-std::pair<std::string, QString> suggestedNameAndLabel(const Design& design, ControllerKind kind) {
-  const std::string stem = stemOf(kind);
+std::pair<std::string, QString> suggestedNameAndLabel(const Design& design, const std::string& kind) {
+  const StructureInfo& info = structureOf(kind).info();
+  const std::string stem = info.nameStem.empty() ? info.kind : info.nameStem;
   const std::string name = unusedName(design, stem);
-  QString label = structureName(kind);
+  QString label = QString::fromStdString(info.name);
   if (name != stem) label += QLatin1Char(' ') + QString::fromStdString(name.substr(stem.size() + 1));
   return {name, label};
 }
@@ -38,8 +32,15 @@ AddControllerDialog::AddControllerDialog(const Design& design, QWidget* parent)
       name_(new QLineEdit(this)),
       problem_(new QLabel(this)) {
   setWindowTitle(tr("Add controller"));
-  for (ControllerKind k : choosableStructures()) structure_->addItem(structureName(k), static_cast<int>(k));
-  structure_->setCurrentIndex(structure_->findData(static_cast<int>(ControllerKind::Cglp)));
+  // Every structure the window builds; the first the design does not have yet is suggested.
+  int suggested = -1;
+  for (const Structure* s : choosableStructures()) {
+    structure_->addItem(QString::fromStdString(s->info().name), QString::fromStdString(s->info().kind));
+    const bool present = std::any_of(design.controllers.begin(), design.controllers.end(),
+                                     [s](const ControllerSpec& c) { return c.kind == s->info().kind; });
+    if (suggested < 0 && !present) suggested = structure_->count() - 1;
+  }
+  structure_->setCurrentIndex(std::max(suggested, 0));
   structure_->setToolTip(tr("The new controller's structure; it is tuned for 150 Hz and 45° of phase margin, which "
                             "the parameter panel then edits."));
   label_->setToolTip(tr("Shown in legends, tables and the report."));
@@ -65,13 +66,13 @@ AddControllerDialog::AddControllerDialog(const Design& design, QWidget* parent)
 
 void AddControllerDialog::suggestName() {
   if (nameEdited_) return;
-  const auto [name, label] = suggestedNameAndLabel(design_, static_cast<ControllerKind>(structure_->currentData().toInt()));
+  const auto [name, label] = suggestedNameAndLabel(design_, structure_->currentData().toString().toStdString());
   name_->setText(QString::fromStdString(name));
   label_->setText(label);
 }
 
 ControllerSpec AddControllerDialog::controller() const {
-  return newController(static_cast<ControllerKind>(structure_->currentData().toInt()), name_->text().trimmed().toStdString(),
+  return newController(structure_->currentData().toString().toStdString(), name_->text().trimmed().toStdString(),
                        label_->text().trimmed().toStdString());
 }
 

@@ -45,6 +45,6 @@ private:
 
 /// The name and label the dialog suggests for a new controller of `kind`: "cglp", "PID + CgLp";
 /// "cglp_2", "PID + CgLp 2" when taken.
-std::pair<std::string, QString> suggestedNameAndLabel(const Design& design, ControllerKind kind);
+std::pair<std::string, QString> suggestedNameAndLabel(const Design& design, const std::string& kind);
 
 }  // namespace resetlab::ui

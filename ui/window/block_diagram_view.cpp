@@ -18,9 +18,10 @@ BlockDiagramView::BlockDiagramView(QWidget* parent) : QWidget(parent) {
   setMinimumHeight(kMinimumHeight);
 }
 
-void BlockDiagramView::setController(const Controller& controller, const QColor& accent) {
+void BlockDiagramView::setController(const Controller& controller, const QColor& accent, const ChainLabels& labels) {
   controller_ = controller;
   accent_ = accent;
+  labels_ = labels;
   message_.clear();
   setToolTip(tr("The controller's chain e → C_pre → [R ∥ C_par] → C_pos → u as tuned (blocks equal to 1 or 0 are "
                 "wires; C_s, dashed, decides when R resets):\n") +
@@ -49,7 +50,7 @@ void BlockDiagramView::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.fillRect(rect(), Qt::white);
   if (controller_) {
-    drawChainDiagram(p, QRectF(rect()).adjusted(2, 2, -2, -2), *controller_, accent_, kMaximumScale);
+    drawChainDiagram(p, QRectF(rect()).adjusted(2, 2, -2, -2), *controller_, accent_, kMaximumScale, labels_);
     return;
   }
   p.setPen(QColor(110, 110, 110));

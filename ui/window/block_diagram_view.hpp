@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "resetlab/reset/controller.hpp"
+#include "resetlab/structures/structure.hpp"
 
 namespace resetlab::ui {
 
@@ -19,8 +20,8 @@ class BlockDiagramView : public QWidget {
 public:
   explicit BlockDiagramView(QWidget* parent = nullptr);
 
-  /// Draws `controller` with `accent` on its reset element.
-  void setController(const Controller& controller, const QColor& accent);
+  /// Draws `controller` with `accent` on its reset element, its blocks captioned by `labels`.
+  void setController(const Controller& controller, const QColor& accent, const ChainLabels& labels = {});
   /// Draws `message` instead (e.g. while the structure is being tuned).
   void showMessage(const QString& message);
 
@@ -38,6 +39,7 @@ protected:
 private:
   std::optional<Controller> controller_;
   QColor accent_;
+  ChainLabels labels_;
   QString message_;
 };
 

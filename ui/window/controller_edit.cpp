@@ -8,6 +8,7 @@
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
 #include "resetlab/base/units.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 
 namespace resetlab::ui {
 
@@ -21,48 +22,37 @@ bool isIdentifier(const std::string& s) {
 
 }  // namespace
 
-const std::vector<ControllerKind>& choosableStructures() {
-  static const std::vector<ControllerKind> kinds{ControllerKind::Pid, ControllerKind::ResetPid, ControllerKind::Cglp,
-                                                 ControllerKind::Clegg, ControllerKind::Pci};
-  return kinds;
-}
-
-bool isChoosable(ControllerKind kind) {
-  const auto& kinds = choosableStructures();
-  return std::find(kinds.begin(), kinds.end(), kind) != kinds.end();
-}
-
-ControllerSpec withStructure(const ControllerSpec& spec, ControllerKind kind) {
-  if (spec.kind == ControllerKind::Reset)
-    throw InputError("'" + spec.name + "' is a general reset chain from its design file; edit its blocks there");
-  if (!isChoosable(kind))
-    throw InputError(std::string("the window does not build a controller of kind ") + toString(kind) +
-                     "; write its blocks in the design file");
-  ControllerSpec out = spec;
-  out.kind = kind;
-  if (kind != ControllerKind::ResetPid) {
-    out.gainRule = GainRule::Crossover;
-    out.reference.clear();
-  }
-  if (kind == ControllerKind::Pid) out.shapingFilter.reset();
-  if (kind == ControllerKind::Clegg && !out.gamma) out.gamma = 0.0;
+std::vector<const Structure*> choosableStructures() {
+  std::vector<const Structure*> out;
+  for (const Structure* s : structures())
+    if (s->info().choosable) out.push_back(s);
   return out;
 }
 
-ControllerSpec newController(ControllerKind kind, const std::string& name, const std::string& label) {
-  ControllerSpec c;
-  c.name = name;
-  c.label = label;
-  c.gamma.reset();
-  return withStructure(c, kind);
+bool isChoosable(const std::string& kind) {
+  const Structure* s = findStructure(kind);
+  return s && s->info().choosable;
+}
+
+ControllerSpec withStructure(const ControllerSpec& spec, const std::string& kind) {
+  if (!isChoosable(spec.kind))
+    throw InputError("'" + spec.name + "' is a " + structureOf(spec).info().name + " from its design file; edit its blocks there");
+  if (!isChoosable(kind))
+    throw InputError("the window does not build a controller of kind " + kind + "; write its blocks in the design file");
+  return structureOf(kind).convert(spec);
+}
+
+ControllerSpec newController(const std::string& kind, const std::string& name, const std::string& label) {
+  if (!isChoosable(kind))
+    throw InputError("the window does not build a controller of kind " + kind + "; write its blocks in the design file");
+  return structureOf(kind).defaults(name, label);
 }
 
 Design withController(const Design& design, const ControllerSpec& spec) {
   if (!isIdentifier(spec.name))
     throw InputError("a controller's name must be 1–64 lower-case letters, digits, '_' or '-', got '" + spec.name + "'");
   if (design.find(spec.name)) throw InputError("the design already has a controller named '" + spec.name + "'");
-  if (!isChoosable(spec.kind))
-    throw InputError(std::string("the window does not add a controller of kind ") + toString(spec.kind));
+  if (!isChoosable(spec.kind)) throw InputError("the window does not add a controller of kind " + spec.kind);
   Design out = design;
   out.controllers.push_back(spec);
   return out;
@@ -73,8 +63,7 @@ Design withoutController(const Design& design, const std::string& name) {
   if (!c) throw InputError("the design has no controller named '" + name + "'");
   if (design.controllers.size() == 1) throw InputError("a design needs at least one controller; '" + name + "' is the last");
   for (const ControllerSpec& other : design.controllers)
-    if (other.name != name && other.kind == ControllerKind::ResetPid &&
-        other.gainRule == GainRule::MatchHighFrequencyGain && other.reference == name)
+    if (other.name != name && structureOf(other).reference(other) == name)
       throw InputError("the Kp of " + other.labelOrName() + " matches the high-frequency gain of " + c->labelOrName() +
                        "; set its Kp rule to |L(jω_c)| = 1 before removing " + c->labelOrName());
   Design out = design;

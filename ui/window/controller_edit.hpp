@@ -8,32 +8,33 @@
 #include <vector>
 
 #include "resetlab/design/design.hpp"
+#include "resetlab/structures/structure.hpp"
 
 namespace resetlab::ui {
 
-/// The structures the window lets the user choose (the general `reset` kind is read from a file
-/// and shown as it is).
-const std::vector<ControllerKind>& choosableStructures();
+/// The structures the window lets the user choose (StructureInfo::choosable; a general `reset`
+/// chain is read from a file and shown as it is), in order.
+std::vector<const Structure*> choosableStructures();
 /// True for the kinds of choosableStructures().
-bool isChoosable(ControllerKind kind);
+bool isChoosable(const std::string& kind);
 
-/// The controller with its structure switched to `kind`, keeping every shared parameter (f_c, PM,
-/// ratios, α, γ where it applies). γ "auto" becomes 0 for a Clegg integrator (it needs a number);
-/// a PID has no shaping filter and every kind but the Reset PID the crossover Kp rule. Throws
-/// InputError for a kind the window does not choose, or for a general reset chain (edited in
-/// its file).
-ControllerSpec withStructure(const ControllerSpec& spec, ControllerKind kind);
+/// The controller with its structure switched to `kind`, keeping every parameter both have (f_c,
+/// PM, ratios, α, γ where the new one accepts it; Structure::convert): γ "auto" becomes the Clegg
+/// integrator's 0 (it needs a number); a linear structure has no shaping filter. Throws InputError
+/// for a kind the window does not choose, or for a general reset chain (edited in its file).
+ControllerSpec withStructure(const ControllerSpec& spec, const std::string& kind);
 
-/// A new controller of `kind` with the default tuning targets (f_c 150 Hz, PM 45°, the paper's
+/// A new controller of `kind` with its structure's defaults (f_c 150 Hz, PM 45°, the paper's
 /// ratios; γ solved where it can be, 0 for the Clegg integrator).
-ControllerSpec newController(ControllerKind kind, const std::string& name, const std::string& label);
+ControllerSpec newController(const std::string& kind, const std::string& name, const std::string& label);
 
 /// The design with `spec` appended. Throws InputError naming the problem: a name that is not an
 /// identifier (lower-case letters, digits, '_' or '-'), one already in the design, or a kind the
 /// window does not add.
 Design withController(const Design& design, const ControllerSpec& spec);
 /// The design without the controller `name`. Throws InputError if it does not exist, is the last
-/// one, or is the PID whose high-frequency gain another controller's Kp rule matches.
+/// one, or another controller's rule refers to it (the PID whose high-frequency gain a Reset PID's
+/// Kp matches).
 Design withoutController(const Design& design, const std::string& name);
 
 /// A name not yet used in the design: `stem`, or `stem_2`, `stem_3`, …

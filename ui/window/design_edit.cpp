@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "window/controller_edit.hpp"
 
 namespace resetlab::ui {
@@ -20,183 +22,119 @@ auto& controllerOf(D& design, const std::string& name) {
   throw InputError("the design has no controller named '" + name + "'");
 }
 
-const char* parameterName(Parameter p);
-
-void require(Parameter p, const ControllerSpec& c) {
-  if (!appliesTo(p, c))
-    throw InputError(std::string(parameterName(p)) + " does not apply to '" + c.name + "', a controller of kind " +
-                     toString(c.kind));
+// The symbol of a key in messages and undo texts ("γ", "stage mass").
+std::string nameOf(const std::string& key, const ControllerSpec* c) {
+  if (key == kMass) return "stage mass";
+  if (key == kDamping) return "stage damping";
+  if (key == kStiffness) return "stage stiffness";
+  if (key == kDelayMs) return "stage delay";
+  if (key == kSettleTime) return "settle time";
+  if (key == kStructure) return "structure";
+  if (key == kShapingFilter) return "shaping filter";
+  if (key == kShapingCornerHz) return "shaping filter corner";
+  const ParameterDescriptor* d = c ? structureOf(*c).parameter(key) : nullptr;
+  return d ? d->symbol : key;
 }
 
-const char* parameterName(Parameter p) {
-  switch (p) {
-    case Parameter::Gamma: return "γ";
-    case Parameter::GammaAuto: return "automatic γ";
-    case Parameter::Alpha: return "α";
-    case Parameter::CrossoverHz: return "crossover";
-    case Parameter::PhaseMarginDeg: return "phase margin";
-    case Parameter::IntegratorRatio: return "ω_c/ω_i";
-    case Parameter::DerivativeRatio: return "ω_c/ω_d";
-    case Parameter::LowPassRatio: return "ω_l/ω_c";
-    case Parameter::GainRuleMatchHf: return "Kp rule";
-    case Parameter::Mass: return "stage mass";
-    case Parameter::Damping: return "stage damping";
-    case Parameter::Stiffness: return "stage stiffness";
-    case Parameter::DelayMs: return "stage delay";
-    case Parameter::SettleTime: return "settle time";
-    case Parameter::Structure: return "structure";
-    case Parameter::CglpPhaseDeg: return "CgLp phase";
-    case Parameter::ResetRatio: return "ω_c/ω_r";
-    case Parameter::TamingRatio: return "ω_t/ω_c";
-    case Parameter::PciWeight: return "PCI weight p";
-    case Parameter::PlacementAfter: return "reset placement";
-    case Parameter::ShapingFilter: return "shaping filter";
-    case Parameter::ShapingCornerHz: return "shaping filter corner";
+double number(const ParameterValue& v, const std::string& key) {
+  if (const double* x = std::get_if<double>(&v)) return *x;
+  throw InputError(key + " takes a number");
+}
+
+// Whether `value` is of the kind `d` takes.
+bool accepts(const ParameterDescriptor& d, const ParameterValue& value) {
+  switch (d.type) {
+    case ParameterType::Number:
+      return std::holds_alternative<double>(value) || (d.autoAllowed && std::holds_alternative<Auto>(value));
+    case ParameterType::Choice:
+      return std::holds_alternative<std::string>(value) && d.hasChoice(std::get<std::string>(value));
+    case ParameterType::Name: return std::holds_alternative<std::string>(value);
+    case ParameterType::Block: return std::holds_alternative<LinearBlock>(value);
+    case ParameterType::Matrix: return std::holds_alternative<Eigen::MatrixXd>(value);
   }
-  return "parameter";
+  return false;
 }
 
 }  // namespace
 
-bool isDesignParameter(Parameter p) {
-  return p == Parameter::Mass || p == Parameter::Damping || p == Parameter::Stiffness || p == Parameter::DelayMs ||
-         p == Parameter::SettleTime;
+bool isDesignParameter(const std::string& key) {
+  return key == kMass || key == kDamping || key == kStiffness || key == kDelayMs || key == kSettleTime;
 }
 
-bool appliesTo(Parameter p, const ControllerSpec& c) {
-  const ControllerKind k = c.kind;
-  const bool general = k == ControllerKind::Reset;
-  switch (p) {
-    case Parameter::Gamma: return k == ControllerKind::ResetPid || k == ControllerKind::Cglp || k == ControllerKind::Clegg ||
-                                  (general && !(c.structure && c.structure->aRho));
-    case Parameter::GammaAuto: return k == ControllerKind::ResetPid || k == ControllerKind::Cglp ||
-                                      (general && !(c.structure && c.structure->aRho) && !c.kp);
-    case Parameter::Alpha: return k == ControllerKind::ResetPid || k == ControllerKind::Cglp;
-    case Parameter::CrossoverHz:
-    case Parameter::PhaseMarginDeg: return true;
-    case Parameter::IntegratorRatio:
-    case Parameter::LowPassRatio: return !general;
-    case Parameter::DerivativeRatio:
-    case Parameter::GainRuleMatchHf:
-    case Parameter::PlacementAfter: return k == ControllerKind::ResetPid;
-    case Parameter::Structure: return !general;
-    case Parameter::CglpPhaseDeg:
-    case Parameter::ResetRatio:
-    case Parameter::TamingRatio: return k == ControllerKind::Cglp;
-    case Parameter::PciWeight: return k == ControllerKind::Pci;
-    case Parameter::ShapingFilter:
-    case Parameter::ShapingCornerHz: return k != ControllerKind::Pid;
-    default: return false;  // the design's own parameters
-  }
+bool appliesTo(const std::string& key, const ControllerSpec& c) {
+  if (isDesignParameter(key)) return false;
+  const Structure* structure = findStructure(c.kind);
+  if (!structure) return false;
+  if (key == kStructure) return structure->info().choosable;
+  if (key == kShapingFilter || key == kShapingCornerHz) return structure->info().hasResetElement;
+  const ParameterDescriptor* d = structure->parameter(key);
+  return d && d->editable && (d->type == ParameterType::Number || d->type == ParameterType::Choice);
 }
 
-double parameterValue(const Design& design, const ParameterKey& key) {
-  switch (key.parameter) {
-    case Parameter::Mass: return design.plant.model.mass;
-    case Parameter::Damping: return design.plant.model.damping;
-    case Parameter::Stiffness: return design.plant.model.stiffness;
-    case Parameter::DelayMs: return design.plant.delay * 1e3;
-    case Parameter::SettleTime: return design.scenario.trajectory.settle;
-    default: break;
-  }
+ParameterValue parameterValue(const Design& design, const ParameterKey& key) {
+  if (key.key == kMass) return design.plant.model.mass;
+  if (key.key == kDamping) return design.plant.model.damping;
+  if (key.key == kStiffness) return design.plant.model.stiffness;
+  if (key.key == kDelayMs) return design.plant.delay * 1e3;
+  if (key.key == kSettleTime) return design.scenario.trajectory.settle;
   const ControllerSpec& c = controllerOf(design, key.controller);
-  switch (key.parameter) {
-    case Parameter::Gamma: return c.gamma ? *c.gamma : std::numeric_limits<double>::quiet_NaN();
-    case Parameter::GammaAuto: return c.gamma ? 0.0 : 1.0;
-    case Parameter::Alpha: return c.alpha;
-    case Parameter::CrossoverHz: return c.crossoverHz;
-    case Parameter::PhaseMarginDeg: return c.phaseMarginDeg;
-    case Parameter::IntegratorRatio: return c.ratios.integrator;
-    case Parameter::DerivativeRatio: return c.ratios.derivative;
-    case Parameter::LowPassRatio: return c.ratios.lowPass;
-    case Parameter::GainRuleMatchHf: return c.gainRule == GainRule::MatchHighFrequencyGain ? 1.0 : 0.0;
-    case Parameter::Structure: return static_cast<double>(static_cast<int>(c.kind));
-    case Parameter::CglpPhaseDeg: return c.cglpPhaseDeg;
-    case Parameter::ResetRatio: return c.resetRatio;
-    case Parameter::TamingRatio: return c.tamingRatio;
-    case Parameter::PciWeight: return c.pciWeight;
-    case Parameter::PlacementAfter: return c.placement == ResetPlacement::AfterLinearPart ? 1.0 : 0.0;
-    case Parameter::ShapingFilter: return c.shapingFilter ? 1.0 : 0.0;
-    case Parameter::ShapingCornerHz:
-      return c.shapingFilter ? shapingCornerHz(*c.shapingFilter) : std::numeric_limits<double>::quiet_NaN();
-    default: return 0.0;
-  }
+  if (key.key == kStructure) return c.kind;
+  if (key.key == kShapingFilter) return c.shapingFilter ? 1.0 : 0.0;
+  if (key.key == kShapingCornerHz)
+    return c.shapingFilter ? shapingCornerHz(*c.shapingFilter) : std::numeric_limits<double>::quiet_NaN();
+  const ParameterDescriptor* d = structureOf(c).parameter(key.key);
+  if (!d) throw InputError("'" + c.name + "', a " + c.kind + ", has no parameter " + key.key);
+  return d->valueIn(c);
 }
 
-void applyEdit(Design& design, const ParameterKey& key, double value, double solvedGamma) {
-  switch (key.parameter) {
-    case Parameter::Mass: design.plant.model.mass = value; return;
-    case Parameter::Damping: design.plant.model.damping = value; return;
-    case Parameter::Stiffness: design.plant.model.stiffness = value; return;
-    case Parameter::DelayMs: design.plant.delay = value * 1e-3; return;
-    case Parameter::SettleTime: design.scenario.trajectory.settle = value; return;
-    default: break;
-  }
+void applyEdit(Design& design, const ParameterKey& key, const ParameterValue& value) {
+  if (key.key == kMass) design.plant.model.mass = number(value, key.key);
+  else if (key.key == kDamping) design.plant.model.damping = number(value, key.key);
+  else if (key.key == kStiffness) design.plant.model.stiffness = number(value, key.key);
+  else if (key.key == kDelayMs) design.plant.delay = number(value, key.key) * 1e-3;
+  else if (key.key == kSettleTime) design.scenario.trajectory.settle = number(value, key.key);
+  if (isDesignParameter(key.key)) return;
   ControllerSpec& c = controllerOf(design, key.controller);
-  require(key.parameter, c);
-  switch (key.parameter) {
-    case Parameter::Gamma: c.gamma = value; return;
-    case Parameter::GammaAuto:
-      if (value != 0.0) c.gamma.reset();
-      else c.gamma = std::isfinite(solvedGamma) ? solvedGamma : 0.0;
-      return;
-    case Parameter::Alpha: c.alpha = value; return;
-    case Parameter::CrossoverHz: c.crossoverHz = value; return;
-    case Parameter::PhaseMarginDeg: c.phaseMarginDeg = value; return;
-    case Parameter::IntegratorRatio: c.ratios.integrator = value; return;
-    case Parameter::DerivativeRatio: c.ratios.derivative = value; return;
-    case Parameter::LowPassRatio: c.ratios.lowPass = value; return;
-    case Parameter::GainRuleMatchHf: {
-      if (value == 0.0) {
-        c.gainRule = GainRule::Crossover;
-        return;
-      }
-      const ControllerSpec* pid = nullptr;
-      for (const ControllerSpec& other : design.controllers)
-        if (other.kind == ControllerKind::Pid) { pid = &other; break; }
-      if (!pid) throw InputError("the high-frequency gain rule needs a PID controller in the design");
-      c.reference = pid->name;
-      c.gainRule = GainRule::MatchHighFrequencyGain;
-      return;
-    }
-    case Parameter::Structure: {
-      const int kind = static_cast<int>(value);
-      if (kind < 0 || kind > static_cast<int>(ControllerKind::Reset) || kind != value)
-        throw InputError("structure must be one of the controller kinds, got " + formatNumber(value));
-      c = withStructure(c, static_cast<ControllerKind>(kind));
-      return;
-    }
-    case Parameter::CglpPhaseDeg: c.cglpPhaseDeg = value; return;
-    case Parameter::ResetRatio: c.resetRatio = value; return;
-    case Parameter::TamingRatio: c.tamingRatio = value; return;
-    case Parameter::PciWeight: c.pciWeight = value; return;
-    case Parameter::PlacementAfter:
-      c.placement = value != 0.0 ? ResetPlacement::AfterLinearPart : ResetPlacement::BeforeLinearPart;
-      return;
-    case Parameter::ShapingFilter:
-      if (value == 0.0) c.shapingFilter.reset();
-      else if (!c.shapingFilter) c.shapingFilter = shapingLead(0.5 * c.crossoverHz);
-      return;
-    case Parameter::ShapingCornerHz: c.shapingFilter = shapingLead(value); return;
-    default: return;
+  if (!appliesTo(key.key, c))
+    throw InputError(nameOf(key.key, &c) + " does not apply to '" + c.name + "', a controller of kind " + c.kind);
+  if (key.key == kStructure) {
+    const std::string* kind = std::get_if<std::string>(&value);
+    if (!kind) throw InputError("structure must be one of the controller kinds");
+    c = withStructure(c, *kind);
+    return;
   }
+  if (key.key == kShapingFilter) {
+    if (number(value, key.key) == 0.0) c.shapingFilter.reset();
+    else if (!c.shapingFilter) c.shapingFilter = shapingLead(0.5 * c.crossoverHz);
+    return;
+  }
+  if (key.key == kShapingCornerHz) {
+    c.shapingFilter = shapingLead(number(value, key.key));
+    return;
+  }
+  const Structure& structure = structureOf(c);
+  const ParameterDescriptor& d = *structure.parameter(key.key);
+  if (!accepts(d, value)) throw InputError(d.symbol + " of '" + c.name + "' must be " + d.expectedTypeText());
+  d.assign(c, value);
+  structure.edited(c, key.key, design.controllers);
 }
 
 std::string editDescription(const Design& design, const ParameterKey& key) {
-  std::string text = std::string("Set ") + parameterName(key.parameter);
-  if (!isDesignParameter(key.parameter)) {
-    const ControllerSpec* c = design.find(key.controller);
-    text += " of " + (c ? c->labelOrName() : key.controller);
-  }
+  const ControllerSpec* c = isDesignParameter(key.key) ? nullptr : design.find(key.controller);
+  std::string text = "Set " + nameOf(key.key, c);
+  if (!isDesignParameter(key.key)) text += " of " + (c ? c->labelOrName() : key.controller);
   return text;
 }
 
 int mergeId(const Design& design, const ParameterKey& key) {
+  // One id per key the window has edited, in the order it first edited them.
+  static std::map<std::string, int> ids;
+  const int id = ids.try_emplace(key.key, static_cast<int>(ids.size()) + 1).first->second;
   int index = 0;
-  if (!isDesignParameter(key.parameter))
+  if (!isDesignParameter(key.key))
     for (std::size_t i = 0; i < design.controllers.size(); ++i)
       if (design.controllers[i].name == key.controller) index = static_cast<int>(i) + 1;
-  return 1 + static_cast<int>(key.parameter) * 1000 + index;
+  return 1 + id * 1000 + index;
 }
 
 Design withMeasuredStage(const Design& design, std::shared_ptr<const MeasuredFrf> frf, const std::string& file) {

@@ -2,8 +2,10 @@
 #pragma once
 /// @file design_edit.hpp
 /// The parameters the window edits, and how one edit changes a design. Plain functions on
-/// resetlab::Design so the undo commands and the tests share them. Frequencies in Hz as in the
-/// design file, angles in degrees.
+/// resetlab::Design so the undo commands and the tests share them. A controller's parameters are
+/// those its structure's descriptors name (structure.hpp), edited by key; besides them the window
+/// edits a controller's structure and shaping filter, and the design's stage and scenario.
+/// Frequencies in Hz as in the design file, angles in degrees.
 #include <string>
 
 #include "resetlab/design/design.hpp"
@@ -11,57 +13,46 @@
 
 namespace resetlab::ui {
 
-/// One editable parameter. Controller parameters need the controller's name; stage parameters
-/// ignore it.
-enum class Parameter {
-  Gamma,            ///< γ of a Reset PID (a fixed value; switches "auto" off)
-  GammaAuto,        ///< γ solved for the phase margin (value ≠ 0) or fixed (value = 0)
-  Alpha,            ///< α, corner correction of Σ_r = 1/(s/(αω_d) + 1)
-  CrossoverHz,      ///< f_c
-  PhaseMarginDeg,   ///< target phase margin
-  IntegratorRatio,  ///< ω_c/ω_i
-  DerivativeRatio,  ///< ω_c/ω_d (Reset PID)
-  LowPassRatio,     ///< ω_l/ω_c
-  GainRuleMatchHf,  ///< Kp rule: value ≠ 0 matches the PID's high-frequency gain, 0 sets |L(jω_c)| = 1
-  Mass,             ///< stage m, kg
-  Damping,          ///< stage c, N·s/m
-  Stiffness,        ///< stage k, N/m
-  DelayMs,          ///< stage delay τ, ms (the design file's delay_s × 1000)
-  SettleTime,       ///< scenario: rest after the last move of the tracking reference, s
-  // The structures of DESIGN §3.13.
-  Structure,        ///< the controller's kind, static_cast<int>(ControllerKind) (withStructure)
-  CglpPhaseDeg,     ///< CgLp: its DF phase at ω_c that γ "auto" is solved for
-  ResetRatio,       ///< CgLp: ω_c/ω_r
-  TamingRatio,      ///< CgLp: ω_t/ω_c of its lead
-  PciWeight,        ///< PCI: p, the weight of the Clegg path
-  PlacementAfter,   ///< Reset PID: value ≠ 0 puts Σ_r after Σ_nr, 0 before (eq. rpid1)
-  ShapingFilter,    ///< value ≠ 0: a shaping filter C_s in R's trigger (shapingLead at f_c/2), 0: none
-  ShapingCornerHz,  ///< the corner of the window's shaping filter (replaces C_s by shapingLead)
-};
-
-/// A parameter of one controller (or of the whole design, with an empty controller name).
+/// One editable parameter: a key of a controller (its structure's parameter keys, or kStructure,
+/// kShapingFilter, kShapingCornerHz) or, with an empty controller, one of the design's (kMass …).
 struct ParameterKey {
-  Parameter parameter = Parameter::Gamma;
+  std::string key;
   std::string controller;
 
   bool operator==(const ParameterKey&) const = default;
 };
 
-/// True for the parameters of the whole design rather than of one controller: the stage (Mass,
-/// Damping, Stiffness, DelayMs) and the scenario (SettleTime).
-bool isDesignParameter(Parameter p);
+/// A controller's structure: the value is a structure's kind ("cglp"; withStructure).
+inline const std::string kStructure = "kind";
+/// 1: a shaping filter C_s in R's trigger (shapingLead at f_c/2), 0: none.
+inline const std::string kShapingFilter = "shaping_filter";
+/// The corner of the window's shaping filter, Hz (replaces C_s by shapingLead).
+inline const std::string kShapingCornerHz = "shaping_corner_hz";
+/// The design's own parameters: the stage's m (kg), c (N·s/m), k (N/m) and delay τ (ms), and the
+/// scenario's rest after the last move (s).
+inline const std::string kMass = "plant.mass_kg";
+inline const std::string kDamping = "plant.damping_ns_per_m";
+inline const std::string kStiffness = "plant.stiffness_n_per_m";
+inline const std::string kDelayMs = "plant.delay_ms";
+inline const std::string kSettleTime = "scenario.trajectory.settle_s";
 
-/// True if `p` is a parameter of `c`'s structure (the design's own parameters apply to none).
-bool appliesTo(Parameter p, const ControllerSpec& c);
+/// True for the parameters of the whole design rather than of one controller.
+bool isDesignParameter(const std::string& key);
 
-/// The current value of a parameter in `design` (γ "auto" reads as NaN for Gamma, and as 1/0 for
-/// GammaAuto; a filter without a zero as NaN for ShapingCornerHz). Throws InputError if the controller does not exist.
-double parameterValue(const Design& design, const ParameterKey& key);
+/// True if `key` is a parameter the window edits of `c`: an editable parameter of its structure,
+/// its structure itself (for a structure the window chooses), or its shaping filter (for a
+/// structure with a reset element).
+bool appliesTo(const std::string& key, const ControllerSpec& c);
 
-/// Sets a parameter. The design is not validated here (the study does that and reports it).
-/// Switching γ to "auto" forgets the fixed value; switching it off fixes γ to `solvedGamma`.
-/// Throws InputError if the controller does not exist or the parameter does not apply to it.
-void applyEdit(Design& design, const ParameterKey& key, double value, double solvedGamma = 0.0);
+/// The current value of a parameter in `design` (kShapingFilter as 1/0, kShapingCornerHz as NaN for
+/// a filter without a zero). Throws InputError if the controller or the parameter does not exist.
+ParameterValue parameterValue(const Design& design, const ParameterKey& key);
+
+/// Sets a parameter, then lets the structure make the spec consistent (Structure::edited). The
+/// design is not validated here (the study does that and reports it). Throws InputError if the
+/// controller does not exist, the parameter does not apply to it or the value is of the wrong
+/// type (a choice it does not have, "auto" where it is not allowed).
+void applyEdit(Design& design, const ParameterKey& key, const ParameterValue& value);
 
 /// The undo-stack text of an edit, e.g. "Set γ of Reset PID A".
 std::string editDescription(const Design& design, const ParameterKey& key);

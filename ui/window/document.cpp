@@ -13,9 +13,9 @@ Document::Document(QObject* parent) : QObject(parent), design_(paperDesign()) {
   connect(&undoStack_, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
 }
 
-void Document::edit(const ParameterKey& key, double value, double solvedGamma) {
+void Document::edit(const ParameterKey& key, const ParameterValue& value) {
   Design after = design_;
-  applyEdit(after, key, value, solvedGamma);
+  applyEdit(after, key, value);
   const int id = mergeId(design_, key);
   // A push that merges into the command on top continues the current edit step.
   const QUndoCommand* top = undoStack_.index() > 0 && undoStack_.index() == undoStack_.count()

@@ -33,9 +33,8 @@ public:
   quint64 editSerial() const { return editSerial_; }
 
   /// Pushes an edit of one parameter. Consecutive edits of the same control merge into one undo
-  /// step until endEditGroup() (slider released, spin box done). `solvedGamma` is the γ the last
-  /// study found, used when automatic γ is switched off.
-  void edit(const ParameterKey& key, double value, double solvedGamma = 0.0);
+  /// step until endEditGroup() (slider released, spin box done). Throws InputError as applyEdit.
+  void edit(const ParameterKey& key, const ParameterValue& value);
   /// Replaces the design by `after` as one undo step named `text` (an import, a switch of the
   /// stage): undo restores the design before it exactly.
   void replace(const Design& after, const QString& text);

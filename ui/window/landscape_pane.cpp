@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include "resetlab/study/design_landscape.hpp"
 #include "window/landscape_pane.hpp"
 
 #include <QComboBox>
@@ -59,14 +60,14 @@ LandscapePane::LandscapePane(QWidget* parent)
 void LandscapePane::setDesign(const Design& design) {
   QStringList names;
   for (const ControllerSpec& c : design.controllers)
-    if (c.kind == ControllerKind::ResetPid) names << controllerLabel(c);
+    if (hasLandscape(c)) names << controllerLabel(c);
   if (names == listed_ && !names.isEmpty()) return;  // nothing to relist (every edit calls this)
   listed_ = names;
   const QString previous = controllerCombo_->currentData().toString();
   updating_ = true;
   controllerCombo_->clear();
   for (const ControllerSpec& c : design.controllers)
-    if (c.kind == ControllerKind::ResetPid)
+    if (hasLandscape(c))
       controllerCombo_->addItem(controllerLabel(c), QString::fromStdString(c.name));
   const int keep = controllerCombo_->findData(previous);
   controllerCombo_->setCurrentIndex(keep >= 0 ? keep : 0);

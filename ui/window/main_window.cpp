@@ -111,9 +111,8 @@ MainWindow::MainWindow(QWidget* parent)
   connect(document_, &Document::changed, this, &MainWindow::onDocumentChanged);
   connect(document_, &Document::modifiedChanged, this, &QWidget::setWindowModified);
   connect(document_, &Document::filePathChanged, this, &MainWindow::updateTitle);
-  connect(panel_, &ParameterPanel::edited, this, [this](const ParameterKey& key, double value) {
-    document_->edit(key, value, panel_->solvedGamma(key.controller));
-  });
+  connect(panel_, &ParameterPanel::edited, this,
+          [this](const ParameterKey& key, const ParameterValue& value) { document_->edit(key, value); });
   connect(panel_, &ParameterPanel::editFinished, document_, &Document::endEditGroup);
   connect(panel_, &ParameterPanel::shownChanged, this, &MainWindow::onShownChanged);
   connect(engine_, &RecomputeEngine::fastReady, this, &MainWindow::onFastResult);
@@ -288,10 +287,6 @@ void MainWindow::onFastResult(const std::shared_ptr<const LiveResult>& result) {
     showStageIfVisible();
     panel_->setStageResult(*result->study);
     metrics_->setStudy(*result->study, newStep);
-    std::map<std::string, double> gammas;
-    for (const ControllerResult& c : result->study->controllers)
-      if (c.gamma) gammas[c.spec.name] = *c.gamma;
-    panel_->setSolvedGammas(gammas);
   }
   showProblems(shown);
 

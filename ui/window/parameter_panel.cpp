@@ -19,15 +19,11 @@
 #include "figures/plot_style.hpp"
 #include "resetlab/base/format.hpp"
 #include "resetlab/study/stage_description.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "window/slider_spin.hpp"
 #include "window/structure_panel.hpp"
 
 namespace resetlab::ui {
-
-namespace {
-
-
-}  // namespace
 
 ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
@@ -48,14 +44,11 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
 }
 
 SliderSpin* ParameterPanel::addControl(QVBoxLayout* layout, const QString& label, double lo, double hi, bool log,
-                                       int decimals, const QString& suffix, Parameter p, const QString& help) {
+                                       int decimals, const QString& suffix, const std::string& key, const QString& help) {
   auto* control = addSliderSpin(layout, label, lo, hi, log ? SliderSpin::Scale::Log : SliderSpin::Scale::Linear, decimals,
                                 suffix, help, this);
-  connect(control, &SliderSpin::edited, this, [this, p](double v) {
-    if (updating_) return;
-    const std::string controller = isDesignParameter(p) ? std::string() : selectedController();
-    if (!isDesignParameter(p) && controller.empty()) return;
-    Q_EMIT edited(ParameterKey{p, controller}, v);
+  connect(control, &SliderSpin::edited, this, [this, key](double v) {
+    if (!updating_) Q_EMIT edited(ParameterKey{key, std::string()}, v);
   });
   connect(control, &SliderSpin::editFinished, this, &ParameterPanel::editFinished);
   return control;
@@ -66,8 +59,7 @@ QWidget* ParameterPanel::buildControllerGroup() {
   auto* layout = new QVBoxLayout(group);
   auto* choice = new QHBoxLayout;
   controllerCombo_ = new QComboBox(group);
-  controllerCombo_->setToolTip(tr("The controller whose structure, γ, α, phase margin and frequency ratios the controls "
-                                  "below edit."));
+  controllerCombo_->setToolTip(tr("The controller whose structure and parameters the controls below edit."));
   choice->addWidget(controllerCombo_, 1);
   auto* add = new QToolButton(group);
   add->setText(tr("Add…"));
@@ -87,46 +79,6 @@ QWidget* ParameterPanel::buildControllerGroup() {
   layout->addWidget(structure_);
   connect(structure_, &StructurePanel::edited, this, &ParameterPanel::edited);
   connect(structure_, &StructurePanel::editFinished, this, &ParameterPanel::editFinished);
-
-  gamma_ = addControl(layout, tr("γ"), -0.99, 1.0, false, 3, QString(), Parameter::Gamma,
-                      tr("Reset factor γ of the reset element Σ_r (A_ρ = γ): when the error e crosses zero the "
-                         "reset state jumps to x_r⁺ = γ·x_r. γ = 1 is the base linear lag (no reset), γ = 0 full "
-                         "reset, γ → −1 extreme reset. The further γ is from 1, the more phase lead and the more "
-                         "nonlinearity (higher harmonics). Moving it fixes γ (switches \"auto\" off)."));
-  gammaAuto_ = new QCheckBox(tr("auto: solve γ for the phase margin"), group);
-  gammaAuto_->setToolTip(tr("On: γ ∈ (−1, 1) is solved so that ∠L_DF(jω_c) = −180° + the target phase margin "
-                            "(the paper's tuning of Controllers A and B). Off: γ stays at the slider's value and the "
-                            "phase margin follows from it."));
-  layout->addWidget(gammaAuto_);
-  connect(gammaAuto_, &QCheckBox::toggled, this, [this](bool on) {
-    if (updating_) return;
-    Q_EMIT edited(ParameterKey{Parameter::GammaAuto, selectedController()}, on ? 1.0 : 0.0);
-    Q_EMIT editFinished();
-  });
-  alpha_ = addControl(layout, tr("α"), 0.1, 2.0, false, 3, QString(), Parameter::Alpha,
-                      tr("Corner correction α: Σ_r = 1/(s/(αω_d) + 1). Reset moves the corner of the first-order "
-                         "reset element's describing function (the paper's cutoff ratio, Fig. 4); α compensates "
-                         "it. The paper uses α = 0.7."));
-  phaseMargin_ = addControl(layout, tr("PM"), 5.0, 85.0, false, 1, QStringLiteral("°"), Parameter::PhaseMarginDeg,
-                            tr("Target phase margin 180° + ∠L_DF(jω_c). The PID's lead and the Reset PID's "
-                               "automatic γ are tuned for it; the paper uses 45°."));
-  integratorRatio_ = addControl(layout, tr("ω_c/ω_i"), 1.0, 100.0, true, 2, QString(), Parameter::IntegratorRatio,
-                                tr("Integrator corner ω_i = ω_c / ratio in the factor (1 + ω_i/s). The paper uses 10."));
-  derivativeRatio_ = addControl(layout, tr("ω_c/ω_d"), 1.0, 50.0, true, 2, QString(), Parameter::DerivativeRatio,
-                                tr("Reset PID: derivative corner ω_d = ω_c / ratio in the factor (1 + s/ω_d); "
-                                   "the reset element's corner is αω_d. The paper uses 5."));
-  lowPassRatio_ = addControl(layout, tr("ω_l/ω_c"), 1.0, 50.0, true, 2, QString(), Parameter::LowPassRatio,
-                             tr("Low-pass corner ω_l = ratio · ω_c in the factor 1/(s/ω_l + 1). The paper uses 7."));
-  matchHf_ = new QCheckBox(tr("Kp: match the PID's high-frequency gain"), group);
-  matchHf_->setToolTip(tr("Kp rule of a Reset PID. Off: Kp makes |L_DF(jω_c)| = 1 (Controllers A and B as built "
-                          "in the paper's experiment). On: the paper's theoretical rule for B, Kp is raised until "
-                          "the controller gain at the high-frequency probe equals the PID's."));
-  layout->addWidget(matchHf_);
-  connect(matchHf_, &QCheckBox::toggled, this, [this](bool on) {
-    if (updating_) return;
-    Q_EMIT edited(ParameterKey{Parameter::GainRuleMatchHf, selectedController()}, on ? 1.0 : 0.0);
-    Q_EMIT editFinished();
-  });
   return group;
 }
 
@@ -168,17 +120,17 @@ QWidget* ParameterPanel::buildStageGroup() {
                         "it) and analyse the design on it."));
   connect(import, &QPushButton::clicked, this, &ParameterPanel::importFrfRequested);
   layout->addWidget(import);
-  designControls_[Parameter::Mass] = addControl(layout, tr("m"), 0.05, 50.0, true, 3, tr(" kg"), Parameter::Mass,
+  designControls_[kMass] = addControl(layout, tr("m"), 0.05, 50.0, true, 3, tr(" kg"), kMass,
                                        tr("Moving mass m of the Lorentz-actuated stage (kg)."));
-  designControls_[Parameter::Damping] = addControl(layout, tr("c"), 0.1, 5000.0, true, 2, tr(" N·s/m"), Parameter::Damping,
+  designControls_[kDamping] = addControl(layout, tr("c"), 0.1, 5000.0, true, 2, tr(" N·s/m"), kDamping,
                                           tr("Viscous damping c of the stage (N·s/m)."));
-  designControls_[Parameter::Damping]->setSpinRange(0.0, 5000.0);
-  designControls_[Parameter::Stiffness] = addControl(layout, tr("k"), 100.0, 1.0e7, true, 0, tr(" N/m"), Parameter::Stiffness,
+  designControls_[kDamping]->setSpinRange(0.0, 5000.0);
+  designControls_[kStiffness] = addControl(layout, tr("k"), 100.0, 1.0e7, true, 0, tr(" N/m"), kStiffness,
                                             tr("Stiffness k of the flexure guiding the stage (N/m); the resonance "
                                                "is √(k/m)/2π. 0 is a free mass."));
-  designControls_[Parameter::Stiffness]->setSpinRange(0.0, 1.0e7);
-  designControls_[Parameter::DelayMs] =
-      addControl(layout, tr("τ"), 0.0, 2.0, false, 3, tr(" ms"), Parameter::DelayMs,
+  designControls_[kStiffness]->setSpinRange(0.0, 1.0e7);
+  designControls_[kDelayMs] =
+      addControl(layout, tr("τ"), 0.0, 2.0, false, 3, tr(" ms"), kDelayMs,
                  tr("Transport delay τ of the stage, P(s)·e^(−sτ): on a measured FRF it adds to the delay the data "
                     "hold. The sampled loop realises it as whole samples plus a first-order fractional-delay "
                     "interpolation."));
@@ -200,8 +152,8 @@ QWidget* ParameterPanel::buildScenarioGroup() {
   auto* group = new QGroupBox(tr("Scenario"), this);
   group->setToolTip(tr("The time-domain experiments every controller is simulated on."));
   auto* layout = new QVBoxLayout(group);
-  designControls_[Parameter::SettleTime] =
-      addControl(layout, tr("settle"), 0.0, 1.0, false, 3, tr(" s"), Parameter::SettleTime,
+  designControls_[kSettleTime] =
+      addControl(layout, tr("settle"), 0.0, 1.0, false, 3, tr(" s"), kSettleTime,
                  tr("Rest after the last move of the triangular reference. It is simulated and plotted, but in no "
                     "metric: the RMS and max tracking errors run from the end of the first move to the end of the "
                     "last. Default 0.05 s."));
@@ -219,13 +171,14 @@ void ParameterPanel::rebuildControllerRows(const Design& design) {
   for (const ControllerSpec& c : design.controllers) {
     names_.push_back(c.name);
     controllerCombo_->addItem(controllerLabel(c), QString::fromStdString(c.name));
-    auto* control = new SliderSpin(controllerLabel(c), 10.0, 2000.0, SliderSpin::Scale::Log, 1, tr(" Hz"), this);
-    control->setHelp(tr("Crossover frequency f_c of %1: Kp makes |L_DF(j2πf_c)| = 1. The paper uses 150 Hz for "
-                        "the PID and Controller A, 200 Hz for Controller B; at most f_s/10.").arg(controllerLabel(c)));
+    const ParameterDescriptor* f = structureOf(c).parameter("crossover_hz");
+    auto* control = new SliderSpin(controllerLabel(c), f->sliderLow, f->sliderHigh, SliderSpin::Scale::Log, f->decimals,
+                                   tr(" Hz"), this);
+    control->setHelp(tr("%1: %2").arg(controllerLabel(c), QString::fromStdString(f->description)));
     crossoverLayout_->addWidget(control);
     const std::string name = c.name;
     connect(control, &SliderSpin::edited, this, [this, name](double v) {
-      if (!updating_) Q_EMIT edited(ParameterKey{Parameter::CrossoverHz, name}, v);
+      if (!updating_) Q_EMIT edited(ParameterKey{"crossover_hz", name}, v);
     });
     connect(control, &SliderSpin::editFinished, this, &ParameterPanel::editFinished);
     crossovers_[name] = control;
@@ -237,10 +190,13 @@ void ParameterPanel::rebuildControllerRows(const Design& design) {
     shown_[name] = box;
   }
   const int keep = controllerCombo_->findData(QString::fromStdString(previous));
-  // Start on the first Reset PID: it has the most to edit.
+  // Start on the first controller with a reset element: it has the most to edit.
   int first = 0;
   for (std::size_t i = 0; i < design.controllers.size(); ++i)
-    if (design.controllers[i].kind == ControllerKind::ResetPid) { first = static_cast<int>(i); break; }
+    if (structureOf(design.controllers[i]).info().hasResetElement) {
+      first = static_cast<int>(i);
+      break;
+    }
   controllerCombo_->setCurrentIndex(keep >= 0 ? keep : first);
 }
 
@@ -257,12 +213,12 @@ void ParameterPanel::setDesign(const Design& design) {
   }
   const PlantSpec& stage = design.plant;
   const bool measured = stage.kind == PlantKind::MeasuredFrf;
-  designControls_[Parameter::Mass]->setValue(stage.model.mass);
-  designControls_[Parameter::Damping]->setValue(stage.model.damping);
-  designControls_[Parameter::Stiffness]->setValue(stage.model.stiffness);
-  designControls_[Parameter::DelayMs]->setValue(stage.delay * 1e3);
-  designControls_[Parameter::SettleTime]->setValue(design.scenario.trajectory.settle);
-  for (Parameter p : {Parameter::Mass, Parameter::Damping, Parameter::Stiffness}) {
+  designControls_[kMass]->setValue(stage.model.mass);
+  designControls_[kDamping]->setValue(stage.model.damping);
+  designControls_[kStiffness]->setValue(stage.model.stiffness);
+  designControls_[kDelayMs]->setValue(stage.delay * 1e3);
+  designControls_[kSettleTime]->setValue(design.scenario.trajectory.settle);
+  for (const std::string& p : {kMass, kDamping, kStiffness}) {
     designControls_[p]->setEnabled(!measured);
     designControls_[p]->setToolTip(measured ? tr("The fitted model of the measured FRF (the time domain simulates it); "
                                                  "analyse on the model to edit it.")
@@ -301,9 +257,9 @@ void ParameterPanel::setStageResult(const StudyResult& study) {
   const PlantSpec& stage = study.design.plant;
   if (stage.kind == PlantKind::MeasuredFrf && study.fit) {
     updating_ = true;
-    designControls_[Parameter::Mass]->setValue(study.fit->model.mass);
-    designControls_[Parameter::Damping]->setValue(study.fit->model.damping);
-    designControls_[Parameter::Stiffness]->setValue(study.fit->model.stiffness);
+    designControls_[kMass]->setValue(study.fit->model.mass);
+    designControls_[kDamping]->setValue(study.fit->model.damping);
+    designControls_[kStiffness]->setValue(study.fit->model.stiffness);
     updating_ = false;
   }
   QStringList lines;
@@ -328,32 +284,11 @@ void ParameterPanel::showSelected() {
   const ControllerSpec* c = design_.find(selectedController());
   if (!c) return;
   updating_ = true;
-  const bool reset = c->kind == ControllerKind::ResetPid;
-  const std::pair<QWidget*, Parameter> controls[] = {
-      {gamma_, Parameter::Gamma},
-      {gammaAuto_, Parameter::GammaAuto},
-      {alpha_, Parameter::Alpha},
-      {integratorRatio_, Parameter::IntegratorRatio},
-      {derivativeRatio_, Parameter::DerivativeRatio},
-      {lowPassRatio_, Parameter::LowPassRatio},
-      {matchHf_, Parameter::GainRuleMatchHf}};
-  for (const auto& [w, p] : controls) w->setEnabled(appliesTo(p, *c));
-  gammaAuto_->setChecked(appliesTo(Parameter::GammaAuto, *c) && !c->gamma);
-  gamma_->setValue(c->gamma ? *c->gamma : solvedGamma(c->name));
-  alpha_->setValue(c->alpha);
-  phaseMargin_->setValue(c->phaseMarginDeg);
-  integratorRatio_->setValue(c->ratios.integrator);
-  derivativeRatio_->setValue(c->ratios.derivative);
-  lowPassRatio_->setValue(c->ratios.lowPass);
-  matchHf_->setChecked(c->gainRule == GainRule::MatchHighFrequencyGain);
   const ControllerResult* tuned = study_ ? study_->find(c->name) : nullptr;
   int index = 0;
   for (std::size_t i = 0; i < design_.controllers.size(); ++i)
     if (design_.controllers[i].name == c->name) index = static_cast<int>(i);
   structure_->showController(*c, tuned, controllerColor(c->name, index), studyError_);
-  phaseMargin_->setToolTip(reset && c->gamma ? tr("γ is fixed: the target phase margin is not used until γ is "
-                                                  "automatic again.")
-                                             : QString());
   updating_ = false;
 }
 
@@ -361,21 +296,6 @@ void ParameterPanel::setStudy(std::shared_ptr<const StudyResult> study, const QS
   study_ = std::move(study);
   studyError_ = error.isEmpty() ? QString() : tr("The design cannot be computed: %1").arg(error);
   showSelected();
-}
-
-void ParameterPanel::setSolvedGammas(const std::map<std::string, double>& gammas) {
-  solvedGammas_ = gammas;
-  const ControllerSpec* c = design_.find(selectedController());
-  if (c && appliesTo(Parameter::GammaAuto, *c) && !c->gamma) {
-    updating_ = true;
-    gamma_->setValue(solvedGamma(c->name));
-    updating_ = false;
-  }
-}
-
-double ParameterPanel::solvedGamma(const std::string& controller) const {
-  const auto it = solvedGammas_.find(controller);
-  return it == solvedGammas_.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
 }
 
 std::vector<std::string> ParameterPanel::shownControllers() const {
@@ -407,8 +327,14 @@ SliderSpin* ParameterPanel::crossoverControl(const std::string& controller) cons
   return it == crossovers_.end() ? nullptr : it->second;
 }
 
-SliderSpin* ParameterPanel::designControl(Parameter p) const {
-  const auto it = designControls_.find(p);
+SliderSpin* ParameterPanel::control(const std::string& key) const { return structure_->control(key); }
+
+QCheckBox* ParameterPanel::autoBox(const std::string& key) const { return structure_->autoBox(key); }
+
+QComboBox* ParameterPanel::choiceBox(const std::string& key) const { return structure_->choiceBox(key); }
+
+SliderSpin* ParameterPanel::designControl(const std::string& key) const {
+  const auto it = designControls_.find(key);
   return it == designControls_.end() ? nullptr : it->second;
 }
 

@@ -2,11 +2,11 @@
 #pragma once
 /// @file parameter_panel.hpp
 /// The parameter panel: the controller being edited (its structure with that structure's own
-/// parameters and block diagram, structure_panel.hpp; γ with its "auto" toggle, α, target phase
-/// margin, frequency ratios, Kp rule; buttons to add and remove controllers), the crossover of every controller, the stage (collapsible:
-/// the model's m, c, k or a measured FRF with its fitted model, the delay, and which of the two the
-/// analysis uses), the scenario's rest after the last move, and which controllers the plots show.
-/// It emits edits; the document applies them.
+/// parameters and block diagram, structure_panel.hpp; buttons to add and remove controllers), the
+/// crossover of every controller, the stage (collapsible: the model's m, c, k or a measured FRF
+/// with its fitted model, the delay, and which of the two the analysis uses), the scenario's rest
+/// after the last move, and which controllers the plots show. It emits edits; the document
+/// applies them.
 #include <QStringList>
 #include <QWidget>
 #include <map>
@@ -39,15 +39,11 @@ public:
   /// Shows the design's values (rebuilds the per-controller rows when the controllers changed).
   /// Emits nothing.
   void setDesign(const Design& design);
-  /// The γ each Reset PID's tuning found (shown while γ is automatic).
-  void setSolvedGammas(const std::map<std::string, double>& gammas);
-  /// The last solved γ of a controller (NaN if unknown).
-  double solvedGamma(const std::string& controller) const;
   /// What the last study found about the stage: the fit of a measured FRF (shown, and its values
   /// put in the model's disabled controls while the data are used) and the stage's description.
   void setStageResult(const StudyResult& study);
-  /// The last study: the block diagram draws its tuned controllers, or says `error` when the
-  /// design as a whole could not be computed.
+  /// The last study: the block diagram draws its tuned controllers and the "auto" parameters show
+  /// what the rules solved, or it says `error` when the design as a whole could not be computed.
   void setStudy(std::shared_ptr<const StudyResult> study, const QString& error = {});
 
   /// The "analyse on" choice: 0 the model, 1 the measured FRF.
@@ -58,22 +54,23 @@ public:
   /// Shows exactly the named controllers (the others' boxes unticked); one shownChanged.
   void setShownControllers(const std::vector<std::string>& names);
 
-  /// Chooses the controller whose γ, α, phase margin and ratios the panel edits.
+  /// Chooses the controller whose structure and parameters the panel edits.
   void selectController(const std::string& name);
   std::string selectedController() const;
 
   StructurePanel* structurePanel() const { return structure_; }
-  SliderSpin* gammaControl() const { return gamma_; }
-  QCheckBox* gammaAutoBox() const { return gammaAuto_; }
-  SliderSpin* alphaControl() const { return alpha_; }
-  SliderSpin* phaseMarginControl() const { return phaseMargin_; }
+  /// The slider of the edited controller's parameter `key` ("gamma", "alpha", "phase_margin_deg"),
+  /// its "auto" box, its list of choices (StructurePanel), or nullptr where it has none.
+  SliderSpin* control(const std::string& key) const;
+  QCheckBox* autoBox(const std::string& key) const;
+  QComboBox* choiceBox(const std::string& key) const;
   /// The crossover control of a controller, or nullptr.
   SliderSpin* crossoverControl(const std::string& controller) const;
-  /// The control of a parameter of the whole design (isDesignParameter), or nullptr.
-  SliderSpin* designControl(Parameter p) const;
+  /// The control of a parameter of the whole design (isDesignParameter: kMass …), or nullptr.
+  SliderSpin* designControl(const std::string& key) const;
 
 Q_SIGNALS:
-  void edited(const resetlab::ui::ParameterKey& key, double value);
+  void edited(const resetlab::ui::ParameterKey& key, const resetlab::ParameterValue& value);
   void editFinished();
   void shownChanged();
   /// The user chose to analyse on the measured FRF (true) or on the model (false).
@@ -91,30 +88,21 @@ private:
   void rebuildControllerRows(const Design& design);
   void showSelected();
   SliderSpin* addControl(QVBoxLayout* layout, const QString& label, double lo, double hi, bool log, int decimals,
-                         const QString& suffix, Parameter p, const QString& help);
+                         const QString& suffix, const std::string& key, const QString& help);
 
   Design design_;
   std::vector<std::string> names_;
-  std::map<std::string, double> solvedGammas_;
   std::shared_ptr<const StudyResult> study_;
   QString studyError_;
   bool updating_ = false;
 
   QComboBox* controllerCombo_ = nullptr;
   StructurePanel* structure_ = nullptr;
-  SliderSpin* gamma_ = nullptr;
-  QCheckBox* gammaAuto_ = nullptr;
-  SliderSpin* alpha_ = nullptr;
-  SliderSpin* phaseMargin_ = nullptr;
-  SliderSpin* integratorRatio_ = nullptr;
-  SliderSpin* derivativeRatio_ = nullptr;
-  SliderSpin* lowPassRatio_ = nullptr;
-  QCheckBox* matchHf_ = nullptr;
   QVBoxLayout* crossoverLayout_ = nullptr;
   std::map<std::string, SliderSpin*> crossovers_;
   QVBoxLayout* shownLayout_ = nullptr;
   std::map<std::string, QCheckBox*> shown_;
-  std::map<Parameter, SliderSpin*> designControls_;
+  std::map<std::string, SliderSpin*> designControls_;
   QLabel* stageSummary_ = nullptr;
   QLabel* stageNote_ = nullptr;
   QComboBox* stageBasis_ = nullptr;

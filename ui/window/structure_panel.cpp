@@ -5,11 +5,13 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QStringList>
 #include <QVBoxLayout>
 #include <cmath>
+#include <limits>
 
 #include "figures/display_format.hpp"
-#include "figures/structure_names.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "window/block_diagram_view.hpp"
 #include "window/controller_edit.hpp"
 #include "window/slider_spin.hpp"
@@ -24,6 +26,21 @@ bool isWindowShapingFilter(const TransferFunction& g) {
   return std::isfinite(corner) && g == shapingLead(corner);
 }
 
+QString text(const std::string& s) { return QString::fromStdString(s); }
+
+QString suffixOf(const ParameterDescriptor& d) {
+  if (d.unit.empty()) return {};
+  return d.unit == "°" ? text(d.unit) : QStringLiteral(" ") + text(d.unit);
+}
+
+QLabel* note(QWidget* parent) {
+  auto* label = new QLabel(parent);
+  label->setWordWrap(true);
+  label->setStyleSheet(QStringLiteral("color: #555;"));
+  label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  return label;
+}
+
 }  // namespace
 
 StructurePanel::StructurePanel(QWidget* parent) : QWidget(parent) {
@@ -32,127 +49,188 @@ StructurePanel::StructurePanel(QWidget* parent) : QWidget(parent) {
   auto* row = new QHBoxLayout;
   row->addWidget(new QLabel(tr("Structure"), this));
   structure_ = new QComboBox(this);
-  for (ControllerKind k : choosableStructures()) structure_->addItem(structureName(k), static_cast<int>(k));
+  for (const Structure* s : choosableStructures()) structure_->addItem(text(s->info().name), text(s->info().kind));
   structure_->setToolTip(tr("The controller's structure, every one the chain e → C_pre → [R ∥ C_par] → C_pos → u "
                             "with a reset element R (none for the PID). Switching keeps f_c, the phase margin and "
-                            "the ratios; a general reset chain is edited in its design file."));
+                            "the parameters both structures have; a general reset chain is edited in its design "
+                            "file."));
   row->addWidget(structure_, 1);
   layout->addLayout(row);
   connect(structure_, &QComboBox::activated, this, [this](int index) {
     const QVariant kind = structure_->itemData(index);
-    if (kind.isValid()) emitEdit(Parameter::Structure, kind.toInt(), true);
+    if (kind.isValid()) emitEdit(kStructure, kind.toString().toStdString(), true);
   });
-  summary_ = new QLabel(this);
-  summary_->setWordWrap(true);
-  summary_->setStyleSheet(QStringLiteral("color: #555;"));
+  summary_ = note(this);
   layout->addWidget(summary_);
-
   diagram_ = new BlockDiagramView(this);
   layout->addWidget(diagram_);
-
-  placementRow_ = new QWidget(this);
-  auto* placementLayout = new QHBoxLayout(placementRow_);
-  placementLayout->setContentsMargins(0, 0, 0, 0);
-  placementLayout->addWidget(new QLabel(tr("Σ_r"), placementRow_));
-  placement_ = new QComboBox(placementRow_);
-  placement_->addItem(tr("before Σ_nr (eq. rpid1)"));
-  placement_->addItem(tr("after Σ_nr"));
-  placement_->setToolTip(tr("Where the reset element Σ_r sits. Before Σ_nr (the paper): it resets on the zero "
-                            "crossings of e. After: it resets on those of Σ_nr e; the same describing function, "
-                            "other harmonics and another reset instant."));
-  placementLayout->addWidget(placement_, 1);
-  layout->addWidget(placementRow_);
-  connect(placement_, &QComboBox::activated, this, [this](int index) { emitEdit(Parameter::PlacementAfter, index, true); });
-
-  addControl(tr("CgLp ∠"), 1.0, 80.0, false, 1, QStringLiteral("°"), Parameter::CglpPhaseDeg,
-             tr("The CgLp's describing-function phase at ω_c: with γ automatic, γ is solved for it and the PID's "
-                "linear lead supplies the rest of the phase margin."));
-  addControl(tr("ω_c/ω_r"), 1.0, 50.0, true, 2, QString(), Parameter::ResetRatio,
-             tr("CgLp: ω_r = ω_c / ratio is the corner of its lead (s/ω_r + 1); the GFORE's corner is αω_r."));
-  addControl(tr("ω_t/ω_c"), 1.0, 100.0, true, 2, QString(), Parameter::TamingRatio,
-             tr("CgLp: the taming pole ω_t = ratio · ω_c of its lead (s/ω_r + 1)/(s/ω_t + 1)."));
-  addControl(tr("p"), 0.0, 1.0, false, 3, QString(), Parameter::PciWeight,
-             tr("PCI weight p: the integrator is p[1/s]₀ + (1 − p)/s, a Clegg path reset to zero next to a linear "
-                "one. p = 0 is the linear PID, p = 1 the Clegg integrator."));
+  pages_ = new QVBoxLayout;
+  pages_->setContentsMargins(0, 0, 0, 0);
+  layout->addLayout(pages_);
 
   shaping_ = new QCheckBox(tr("Shaping filter C_s in the reset trigger"), this);
   shaping_->setToolTip(tr("R resets when C_s·v crosses zero instead of v. The window's C_s is the lead "
                           "(s/ω_s + 1)/(s/(10ω_s) + 1): it advances the reset instant and can remove the extra resets "
                           "per period that spoil the describing function's prediction."));
   layout->addWidget(shaping_);
-  connect(shaping_, &QCheckBox::toggled, this, [this](bool on) { emitEdit(Parameter::ShapingFilter, on ? 1.0 : 0.0, true); });
-  addControl(tr("f_s"), 1.0, 2000.0, true, 1, tr(" Hz"), Parameter::ShapingCornerHz,
-             tr("Corner f_s = ω_s/2π of the shaping filter (s/ω_s + 1)/(s/(10ω_s) + 1). Moving it replaces a filter "
-                "read from the design file by this form."));
-  shapingNote_ = new QLabel(this);
-  shapingNote_->setWordWrap(true);
-  shapingNote_->setStyleSheet(QStringLiteral("color: #555;"));
-  shapingNote_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  connect(shaping_, &QCheckBox::toggled, this, [this](bool on) { emitEdit(kShapingFilter, on ? 1.0 : 0.0, true); });
+  shapingCorner_ = addSliderSpin(layout, tr("f_s"), 1.0, 2000.0, SliderSpin::Scale::Log, 1, tr(" Hz"),
+                                 tr("Corner f_s = ω_s/2π of the shaping filter (s/ω_s + 1)/(s/(10ω_s) + 1). Moving it "
+                                    "replaces a filter read from the design file by this form."),
+                                 this);
+  connect(shapingCorner_, &SliderSpin::edited, this, [this](double v) { emitEdit(kShapingCornerHz, v, false); });
+  connect(shapingCorner_, &SliderSpin::editFinished, this, &StructurePanel::editFinished);
+  shapingNote_ = note(this);
   layout->addWidget(shapingNote_);
 }
 
-SliderSpin* StructurePanel::addControl(const QString& label, double lo, double hi, bool log, int decimals,
-                                       const QString& suffix, Parameter p, const QString& help) {
-  auto* control = addSliderSpin(static_cast<QBoxLayout*>(layout()), label, lo, hi,
-                                log ? SliderSpin::Scale::Log : SliderSpin::Scale::Linear, decimals, suffix, help, this);
-  connect(control, &SliderSpin::edited, this, [this, p](double v) { emitEdit(p, v, false); });
-  connect(control, &SliderSpin::editFinished, this, &StructurePanel::editFinished);
-  controls_[p] = control;
-  return control;
+StructurePanel::Page& StructurePanel::pageOf(const Structure& structure) {
+  const auto found = pageByKind_.find(structure.info().kind);
+  if (found != pageByKind_.end()) return found->second;
+  Page& page = pageByKind_[structure.info().kind];
+  page.widget = new QWidget(this);
+  auto* layout = new QVBoxLayout(page.widget);
+  layout->setContentsMargins(0, 0, 0, 0);
+  QStringList fromFile;
+  for (const ParameterDescriptor& d : structure.parameters()) {
+    if (d.key == "crossover_hz") continue;  // every controller's, in the crossover group
+    const std::string key = d.key;
+    if (!d.editable || d.type == ParameterType::Block || d.type == ParameterType::Matrix) {
+      if (d.type != ParameterType::Name) fromFile << text(d.symbol);
+      continue;
+    }
+    if (d.type == ParameterType::Choice) {
+      auto* row = new QHBoxLayout;
+      row->addWidget(new QLabel(text(d.symbol), page.widget));
+      auto* box = new QComboBox(page.widget);
+      for (const ParameterChoice& c : d.choices) box->addItem(text(c.label), text(c.value));
+      box->setToolTip(text(d.description));
+      row->addWidget(box, 1);
+      layout->addLayout(row);
+      connect(box, &QComboBox::activated, this,
+              [this, box, key](int index) { emitEdit(key, box->itemData(index).toString().toStdString(), true); });
+      page.choices[key] = box;
+      continue;
+    }
+    SliderSpin* control =
+        addSliderSpin(layout, text(d.symbol), d.sliderLow, d.sliderHigh,
+                      d.logarithmic ? SliderSpin::Scale::Log : SliderSpin::Scale::Linear, d.decimals, suffixOf(d),
+                      text(d.description), page.widget);
+    connect(control, &SliderSpin::edited, this, [this, key](double v) { emitEdit(key, v, false); });
+    connect(control, &SliderSpin::editFinished, this, &StructurePanel::editFinished);
+    page.numbers[key] = control;
+    if (d.autoAllowed) {
+      auto* box = new QCheckBox(tr("auto: %1 solved by the tuning rule").arg(text(d.symbol)), page.widget);
+      box->setToolTip(tr("On: the structure's rule solves %1. Off: %1 stays at the slider's value. %2")
+                          .arg(text(d.symbol), text(d.description)));
+      layout->addWidget(box);
+      connect(box, &QCheckBox::toggled, this, [this, control, key](bool on) {
+        const double shown = control->value();
+        emitEdit(key, on ? ParameterValue(Auto{}) : ParameterValue(std::isfinite(shown) ? shown : 0.0), true);
+      });
+      page.autos[key] = box;
+    }
+  }
+  if (!fromFile.isEmpty()) {
+    page.fileNote = note(page.widget);
+    page.fileNote->setText(tr("%1: from the design file (edit them there).").arg(fromFile.join(QStringLiteral(", "))));
+    layout->addWidget(page.fileNote);
+  }
+  pages_->addWidget(page.widget);
+  return page;
 }
 
-void StructurePanel::emitEdit(Parameter p, double value, bool finished) {
+void StructurePanel::showValues(Page& page, const Structure& structure, const ControllerSpec& spec,
+                                const ControllerResult* tuned) {
+  for (auto& [key, control] : page.numbers) {
+    const ParameterValue v = structure.parameter(key)->valueIn(spec);
+    if (const double* x = std::get_if<double>(&v)) {
+      control->setValue(*x);
+    } else {
+      const auto solved = tuned ? tuned->solved.find(key) : std::map<std::string, double>::const_iterator{};
+      control->setValue(tuned && solved != tuned->solved.end() ? solved->second
+                                                               : std::numeric_limits<double>::quiet_NaN());
+    }
+    if (const auto box = page.autos.find(key); box != page.autos.end()) box->second->setChecked(std::holds_alternative<Auto>(v));
+  }
+  for (auto& [key, box] : page.choices) box->setCurrentIndex(box->findData(text(std::get<std::string>(structure.parameter(key)->valueIn(spec)))));
+  // A target has an effect only while what it solves is automatic.
+  for (const ParameterDescriptor& d : structure.parameters()) {
+    if (d.targetOf.empty()) continue;
+    const bool used = std::holds_alternative<Auto>(structure.parameter(d.targetOf)->valueIn(spec));
+    const QString hint = used ? QString() : tr("%1 is fixed: %2 has no effect until %1 is automatic again.")
+                                                .arg(text(structure.parameter(d.targetOf)->symbol), text(d.symbol));
+    if (SliderSpin* c = control(d.key)) {
+      c->setEnabled(used);
+      c->setToolTip(hint);
+    }
+  }
+}
+
+void StructurePanel::emitEdit(const std::string& key, const ParameterValue& value, bool finished) {
   if (updating_ || controller_.empty()) return;
-  Q_EMIT edited(ParameterKey{p, controller_}, value);
+  Q_EMIT edited(ParameterKey{key, controller_}, value);
   if (finished) Q_EMIT editFinished();
 }
 
-SliderSpin* StructurePanel::control(Parameter p) const {
-  const auto it = controls_.find(p);
-  return it == controls_.end() ? nullptr : it->second;
+SliderSpin* StructurePanel::control(const std::string& key) const {
+  const auto page = pageByKind_.find(kind_);
+  if (page == pageByKind_.end()) return nullptr;
+  const auto it = page->second.numbers.find(key);
+  return it == page->second.numbers.end() ? nullptr : it->second;
+}
+
+QCheckBox* StructurePanel::autoBox(const std::string& key) const {
+  const auto page = pageByKind_.find(kind_);
+  if (page == pageByKind_.end()) return nullptr;
+  const auto it = page->second.autos.find(key);
+  return it == page->second.autos.end() ? nullptr : it->second;
+}
+
+QComboBox* StructurePanel::choiceBox(const std::string& key) const {
+  const auto page = pageByKind_.find(kind_);
+  if (page == pageByKind_.end()) return nullptr;
+  const auto it = page->second.choices.find(key);
+  return it == page->second.choices.end() ? nullptr : it->second;
 }
 
 void StructurePanel::showController(const ControllerSpec& spec, const ControllerResult* tuned, const QColor& accent,
                                     const QString& unavailable) {
   updating_ = true;
   controller_ = spec.name;
-  // A general chain is shown as it is, not chosen.
-  const int general = structure_->findData(static_cast<int>(ControllerKind::Reset));
-  if (spec.kind == ControllerKind::Reset && general < 0)
-    structure_->addItem(tr("General reset chain (from the file)"), static_cast<int>(ControllerKind::Reset));
-  structure_->setCurrentIndex(structure_->findData(static_cast<int>(spec.kind)));
-  structure_->setEnabled(appliesTo(Parameter::Structure, spec));
-  if (spec.kind != ControllerKind::Reset && general >= 0) structure_->removeItem(general);
-  summary_->setText(structureSummary(spec.kind));
+  const Structure& structure = structureOf(spec);
+  const StructureInfo& info = structure.info();
+  // A structure the window does not build (a general chain) is shown as it is, not chosen.
+  for (int i = structure_->count() - 1; i >= 0; --i)
+    if (!isChoosable(structure_->itemData(i).toString().toStdString())) structure_->removeItem(i);
+  if (!info.choosable) structure_->addItem(tr("%1 (from the file)").arg(text(info.name)), text(info.kind));
+  structure_->setCurrentIndex(structure_->findData(text(info.kind)));
+  structure_->setEnabled(info.choosable);
+  summary_->setText(text(info.summary));
 
-  placementRow_->setVisible(appliesTo(Parameter::PlacementAfter, spec));
-  placement_->setCurrentIndex(spec.placement == ResetPlacement::AfterLinearPart ? 1 : 0);
-  for (auto& [p, control] : controls_) control->setVisible(appliesTo(p, spec));
-  controls_[Parameter::CglpPhaseDeg]->setValue(spec.cglpPhaseDeg);
-  controls_[Parameter::CglpPhaseDeg]->setEnabled(!spec.gamma);
-  controls_[Parameter::CglpPhaseDeg]->setToolTip(spec.gamma ? tr("γ is fixed: the CgLp's phase follows from it.") : QString());
-  controls_[Parameter::ResetRatio]->setValue(spec.resetRatio);
-  controls_[Parameter::TamingRatio]->setValue(spec.tamingRatio);
-  controls_[Parameter::PciWeight]->setValue(spec.pciWeight);
+  kind_ = info.kind;
+  Page& page = pageOf(structure);
+  for (auto& [kind, other] : pageByKind_) other.widget->setVisible(kind == kind_);
+  // The values "auto" took: from the last tuning of this controller, until the next one arrives.
+  showValues(page, structure, spec, tuned);
+  const bool sameTuning = tuned && tuned->spec == spec;
 
-  const bool shapable = appliesTo(Parameter::ShapingFilter, spec);
-  shaping_->setVisible(shapable);
+  shaping_->setVisible(info.hasResetElement);
   shaping_->setChecked(spec.shapingFilter.has_value());
-  SliderSpin* corner = controls_[Parameter::ShapingCornerHz];
-  corner->setVisible(shapable && spec.shapingFilter);
-  QString note;
+  shapingCorner_->setVisible(info.hasResetElement && spec.shapingFilter);
+  QString shapingText;
   if (spec.shapingFilter) {
-    corner->setValue(shapingCornerHz(*spec.shapingFilter));
+    shapingCorner_->setValue(shapingCornerHz(*spec.shapingFilter));
     if (!isWindowShapingFilter(*spec.shapingFilter))
-      note = tr("C_s(s) = %1, order %2, from the design file; f_s shows its lowest zero.")
-                 .arg(displayTransferFunction(*spec.shapingFilter, 3))
-                 .arg(spec.shapingFilter->order());
+      shapingText = tr("C_s(s) = %1, order %2, from the design file; f_s shows its lowest zero.")
+                        .arg(displayTransferFunction(*spec.shapingFilter, 3))
+                        .arg(spec.shapingFilter->order());
   }
-  shapingNote_->setText(note);
-  shapingNote_->setVisible(shapable && !note.isEmpty());
+  shapingNote_->setText(shapingText);
+  shapingNote_->setVisible(info.hasResetElement && !shapingText.isEmpty());
 
-  if (tuned && tuned->spec == spec && tuned->ok()) diagram_->setController(tuned->controller, accent);
-  else if (tuned && tuned->spec == spec) diagram_->showMessage(tr("%1 cannot be tuned: %2").arg(QString::fromStdString(spec.label), QString::fromStdString(*tuned->error)));
+  if (sameTuning && tuned->ok()) diagram_->setController(tuned->controller, accent, tuned->chainLabels);
+  else if (sameTuning) diagram_->showMessage(tr("%1 cannot be tuned: %2").arg(text(spec.label), text(*tuned->error)));
   else diagram_->showMessage(unavailable.isEmpty() ? tr("Tuning…") : unavailable);
   updating_ = false;
 }

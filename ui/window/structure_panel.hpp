@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file structure_panel.hpp
-/// The structure of the controller being edited (DESIGN §3.13): a choice of PID, Reset PID,
-/// PID + CgLp, PID + Clegg integrator or PID + PCI (a general reset chain from a file is shown
-/// as it is), that structure's own parameters (the CgLp's phase at ω_c and ratios, the PCI's p,
-/// the Reset PID's placement, the shaping filter in the reset trigger) and the block diagram of
-/// the tuned chain. γ, α, the phase margin and the frequency ratios stay in the parameter panel.
-/// It emits edits; the document applies them.
+/// The structure of the controller being edited and its parameters: a choice among the
+/// structures the window builds (a general reset chain from a file is shown as it is), the
+/// structure's summary, the block diagram of the tuned chain, one control per editable parameter
+/// of its descriptors (a slider for a number, with an "auto" box where the rule can solve it; a
+/// list for a choice), and the shaping filter of the reset trigger. The crossover of every
+/// controller stays in the parameter panel. It emits edits; the document applies them.
 #include <QColor>
 #include <QWidget>
 #include <map>
@@ -18,6 +18,7 @@
 class QCheckBox;
 class QComboBox;
 class QLabel;
+class QVBoxLayout;
 
 namespace resetlab::ui {
 
@@ -30,38 +31,50 @@ class StructurePanel : public QWidget {
 public:
   explicit StructurePanel(QWidget* parent = nullptr);
 
-  /// Shows `spec`'s structure and parameters, and the diagram of `tuned` when it is the tuning of
-  /// this very spec (else `unavailable` when set, or a note that it is being tuned). Emits nothing.
+  /// Shows `spec`'s structure and parameters (the values "auto" takes from `tuned` when it is the
+  /// tuning of this very spec), and the diagram of `tuned` (else `unavailable` when set, or a note
+  /// that it is being tuned). Emits nothing.
   void showController(const ControllerSpec& spec, const ControllerResult* tuned, const QColor& accent,
                       const QString& unavailable = {});
 
   QComboBox* structureBox() const { return structure_; }
-  QComboBox* placementBox() const { return placement_; }
+  /// The controls of the shown structure's parameter `key`, or nullptr where it has none: the
+  /// slider of a number, the "auto" box of a number the rule can solve, the list of a choice.
+  SliderSpin* control(const std::string& key) const;
+  QCheckBox* autoBox(const std::string& key) const;
+  QComboBox* choiceBox(const std::string& key) const;
   QCheckBox* shapingBox() const { return shaping_; }
-  /// The control of one of the structure's parameters (CglpPhaseDeg, ResetRatio, TamingRatio,
-  /// PciWeight, ShapingCornerHz), or nullptr.
-  SliderSpin* control(Parameter p) const;
+  SliderSpin* shapingCornerControl() const { return shapingCorner_; }
   BlockDiagramView* diagram() const { return diagram_; }
 
 Q_SIGNALS:
-  void edited(const resetlab::ui::ParameterKey& key, double value);
+  void edited(const resetlab::ui::ParameterKey& key, const resetlab::ParameterValue& value);
   void editFinished();
 
 private:
-  SliderSpin* addControl(const QString& label, double lo, double hi, bool log, int decimals, const QString& suffix,
-                         Parameter p, const QString& help);
-  void emitEdit(Parameter p, double value, bool finished);
+  /// The controls of one structure, built the first time it is shown.
+  struct Page {
+    QWidget* widget = nullptr;
+    std::map<std::string, SliderSpin*> numbers;
+    std::map<std::string, QCheckBox*> autos;
+    std::map<std::string, QComboBox*> choices;
+    QLabel* fileNote = nullptr;  // the parameters edited in the design file
+  };
+  Page& pageOf(const Structure& structure);
+  void showValues(Page& page, const Structure& structure, const ControllerSpec& spec, const ControllerResult* tuned);
+  void emitEdit(const std::string& key, const ParameterValue& value, bool finished);
 
   std::string controller_;
+  std::string kind_;
   bool updating_ = false;
   QComboBox* structure_ = nullptr;
   QLabel* summary_ = nullptr;
-  QComboBox* placement_ = nullptr;
-  QWidget* placementRow_ = nullptr;
-  QCheckBox* shaping_ = nullptr;
-  QLabel* shapingNote_ = nullptr;
-  std::map<Parameter, SliderSpin*> controls_;
   BlockDiagramView* diagram_ = nullptr;
+  QVBoxLayout* pages_ = nullptr;
+  std::map<std::string, Page> pageByKind_;
+  QCheckBox* shaping_ = nullptr;
+  SliderSpin* shapingCorner_ = nullptr;
+  QLabel* shapingNote_ = nullptr;
 };
 
 }  // namespace resetlab::ui

@@ -99,7 +99,7 @@ std::shared_ptr<const StudyResult> StudyWorker::runFast(const StudyJob& job) {
 
 void StudyWorker::runLandscape(const StudyJob& job, const std::shared_ptr<const StudyResult>& base) {
   const ControllerSpec* spec = base->design.find(job.landscapeController);
-  if (!spec || spec->kind != ControllerKind::ResetPid) return;
+  if (!spec || !hasLandscape(*spec)) return;
   StudyRequest request;
   request.landscape = LandscapeRequest{job.landscapeController, LandscapeGridSpec{}, true};
   request.landscapeCache = &landscapes_;

@@ -16,40 +16,25 @@
 #include <cstdint>
 
 #include "figures/figure_helpers.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/tuning/tuning_problem.hpp"
 
 namespace resetlab::ui {
 
 namespace {
 
-QString variableLabel(TuningVariable v) {
-  switch (v) {
-    case TuningVariable::Gamma: return QStringLiteral("γ, reset value");
-    case TuningVariable::Alpha: return QStringLiteral("α, corner correction");
-    case TuningVariable::Crossover: return QStringLiteral("f_c, crossover [Hz]");
-    case TuningVariable::IntegratorRatio: return QStringLiteral("ω_c/ω_i, integrator ratio");
-    case TuningVariable::DerivativeRatio: return QStringLiteral("ω_c/ω_d, derivative ratio");
-    case TuningVariable::LowPassRatio: return QStringLiteral("ω_l/ω_c, low-pass ratio");
-    case TuningVariable::PhaseMargin: return QStringLiteral("PM target [°] (γ solved for it)");
-  }
-  return {};
+// "γ", "f_c [Hz]": the variable's parameter as its structures describe it.
+QString variableLabel(const TuningVariable& v) {
+  const ParameterDescriptor* d = tuningParameter(v);
+  return d ? QString::fromStdString(d->labelWithUnit()) : QString::fromStdString(v);
 }
 
-int decimalsOf(TuningVariable v) {
-  return v == TuningVariable::Crossover || v == TuningVariable::PhaseMargin ? 1 : 3;
-}
-
-// The variables a controller of `kind` has (a PID and the other structures: no γ, α, ω_c/ω_d).
-bool applies(TuningVariable v, ControllerKind kind) {
-  return kind == ControllerKind::ResetPid ||
-         (v != TuningVariable::Gamma && v != TuningVariable::Alpha && v != TuningVariable::DerivativeRatio);
-}
-
-QDoubleSpinBox* boundBox(TuningVariable v) {
+QDoubleSpinBox* boundBox(const TuningVariable& v) {
+  const ParameterDescriptor* d = tuningParameter(v);
   auto* box = new QDoubleSpinBox;
-  box->setDecimals(decimalsOf(v));
+  box->setDecimals(d ? std::max(d->decimals, 1) : 3);
   box->setRange(-1e6, 1e6);  // wide: validation says what a variable's range is
-  box->setSingleStep(v == TuningVariable::Crossover ? 10.0 : (v == TuningVariable::PhaseMargin ? 1.0 : 0.05));
+  box->setSingleStep(d && d->logarithmic ? 10.0 : (d && d->unit == "°" ? 1.0 : 0.05));
   box->setKeyboardTracking(false);
   return box;
 }
@@ -80,9 +65,10 @@ QWidget* TuningSettingsForm::buildVariables() {
   grid->addWidget(new QLabel(tr("Low")), 0, 1);
   grid->addWidget(new QLabel(tr("High")), 0, 2);
   int row = 1;
-  for (TuningVariable v : kTuningVariables) {
+  for (const TuningVariable& v : tuningVariableNames()) {
     VariableRow r{new QCheckBox(variableLabel(v)), boundBox(v), boundBox(v)};
-    r.vary->setObjectName(QStringLiteral("vary_") + QLatin1String(toString(v)));
+    if (const ParameterDescriptor* d = tuningParameter(v)) r.vary->setToolTip(QString::fromStdString(d->description));
+    r.vary->setObjectName(QStringLiteral("vary_") + QString::fromStdString(v));
     grid->addWidget(r.vary, row, 0);
     grid->addWidget(r.low, row, 1);
     grid->addWidget(r.high, row, 2);
@@ -95,9 +81,10 @@ QWidget* TuningSettingsForm::buildVariables() {
         if (!filling_) Q_EMIT changed();
       });
     rows_[v] = r;
+    order_.push_back(v);
     ++row;
   }
-  auto* note = new QLabel(tr("f_c and the ratios on a log scale; γ and the PM target not together."));
+  auto* note = new QLabel(tr("f_c and the ratios on a log scale; γ and the PM target it solves not together."));
   note->setToolTip(tr("The search maps each variable onto its bounds: f_c and the ratios logarithmically, γ, α and "
                       "the PM linearly. A varied PM keeps γ \"auto\" (solved for it), so γ cannot vary with it."));
   grid->addWidget(note, row, 0, 1, 3);
@@ -189,7 +176,7 @@ void TuningSettingsForm::setDesign(const Design& design) {
   }
   std::string name = design.controllers.empty() ? std::string() : design.controllers.front().name;
   for (const ControllerSpec& c : design.controllers)
-    if (c.kind == ControllerKind::ResetPid) name = c.name;
+    if (structureOf(c).info().hasResetElement) name = c.name;
   TuningSettings defaults;
   defaults.controller = name;
   setSettings(defaults);
@@ -208,9 +195,13 @@ void TuningSettingsForm::setSettings(const TuningSettings& s) {
   if (!spec) return;
   filling_ = true;
   controller_->setCurrentIndex(controller_->findData(QString::fromStdString(s.controller)));
-  const std::vector<TuningVariable> vary = s.vary.empty() ? defaultVariables(spec->kind) : s.vary;
+  const std::vector<TuningVariable> vary = s.vary.empty() ? defaultVariables(*spec) : s.vary;
+  // settings() lists the variables in the order they were given (the search's order), then the rest.
+  order_ = vary;
+  for (const TuningVariable& v : tuningVariableNames())
+    if (std::find(order_.begin(), order_.end(), v) == order_.end()) order_.push_back(v);
   for (auto& [v, r] : rows_) {
-    const bool ok = applies(v, spec->kind);
+    const bool ok = structureOf(*spec).tuningVariable(v) != nullptr;
     r.vary->setEnabled(ok);
     r.vary->setChecked(ok && std::find(vary.begin(), vary.end(), v) != vary.end());
     const auto given = s.bounds.find(v);
@@ -263,7 +254,7 @@ void TuningSettingsForm::setSettings(const TuningSettings& s) {
 TuningSettings TuningSettingsForm::settings() const {
   TuningSettings s;
   s.controller = controller_->currentData().toString().toStdString();
-  for (TuningVariable v : kTuningVariables) {
+  for (const TuningVariable& v : order_) {
     const VariableRow& r = rows_.at(v);
     if (!r.vary->isEnabled() || !r.vary->isChecked()) continue;
     s.vary.push_back(v);

@@ -38,9 +38,9 @@ public:
   TuningSettings settings() const;
 
   QComboBox* controllerBox() const { return controller_; }
-  QCheckBox* varyBox(TuningVariable v) const { return rows_.at(v).vary; }
-  QDoubleSpinBox* lowBox(TuningVariable v) const { return rows_.at(v).low; }
-  QDoubleSpinBox* highBox(TuningVariable v) const { return rows_.at(v).high; }
+  QCheckBox* varyBox(const TuningVariable& v) const { return rows_.at(v).vary; }
+  QDoubleSpinBox* lowBox(const TuningVariable& v) const { return rows_.at(v).low; }
+  QDoubleSpinBox* highBox(const TuningVariable& v) const { return rows_.at(v).high; }
 
 Q_SIGNALS:
   /// The user changed something.
@@ -63,6 +63,7 @@ private:
   Design design_;
   QComboBox* controller_;
   std::map<TuningVariable, VariableRow> rows_;
+  std::vector<TuningVariable> order_;  // settings()'s order: the variables given first, then the rest
   QComboBox* objective_ = nullptr;
   QComboBox* precision_ = nullptr;
   QDoubleSpinBox* weight_ = nullptr;

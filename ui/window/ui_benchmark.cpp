@@ -67,7 +67,7 @@ void prepareWindow(MainWindow& window) {
   window.show();
   waitFor([&] { return window.isUpToDate(); }, 30000);
   window.parameterPanel()->selectController("reset_a");
-  window.parameterPanel()->gammaAutoBox()->setChecked(false);
+  window.parameterPanel()->autoBox("gamma")->setChecked(false);
   waitFor([&] { return window.isUpToDate(); }, 30000);
 }
 
@@ -81,7 +81,7 @@ UiLatency measureUiUpdateLatency(int moves) {
     prepareWindow(window);
     if (!window.isUpToDate()) return out;
     ParameterPanel* panel = window.parameterPanel();
-    const std::vector<QSlider*> sliders = {panel->gammaControl()->slider(), panel->alphaControl()->slider(),
+    const std::vector<QSlider*> sliders = {panel->control("gamma")->slider(), panel->control("alpha")->slider(),
                                            panel->crossoverControl("reset_a")->slider()};
 
     // Paint bookkeeping: which plots have painted since the result arrived.
@@ -169,7 +169,7 @@ StreamLatency measureStreamLatency(int moves) {
   };
   // γ changes the sweep; the landscape over (γ, α) is cached by the rest of the design, so its
   // moves are of A's crossover, which changes it.
-  slider = window.parameterPanel()->gammaControl()->slider();
+  slider = window.parameterPanel()->control("gamma")->slider();
   const std::vector<double> sweep = timeMoves();
   auto* tabs = window.findChild<QTabWidget*>();
   if (!tabs) return out;

@@ -4,7 +4,7 @@
 // design-file reader and writer, design_io.cpp).
 #include <nlohmann/json.hpp>
 
-#include "json_object_reader.hpp"
+#include "base/json_object_reader.hpp"
 #include "resetlab/design/design.hpp"
 
 namespace resetlab::detail {

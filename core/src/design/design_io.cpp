@@ -11,7 +11,7 @@
 
 #include "design_controllers_io.hpp"
 #include "design_tuning_io.hpp"
-#include "json_object_reader.hpp"
+#include "base/json_object_reader.hpp"
 #include "paper_design_json.hpp"
 #include "resetlab/base/errors.hpp"
 

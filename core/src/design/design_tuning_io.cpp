@@ -94,10 +94,10 @@ nlohmann::ordered_json tuningJson(const TuningSettings& s) {
   j["precision"] = toString(s.precision);
   j["weight"] = s.trackingWeight;
   ordered vary = ordered::array();
-  for (TuningVariable v : s.vary) vary.push_back(toString(v));
+  for (const TuningVariable& v : s.vary) vary.push_back(v);
   j["vary"] = vary;
   ordered bounds = ordered::object();
-  for (const auto& [v, b] : s.bounds) bounds[toString(v)] = ordered::array({b.low, b.high});
+  for (const auto& [v, b] : s.bounds) bounds[v] = ordered::array({b.low, b.high});
   j["bounds"] = bounds;
   ordered constraints = ordered::array();
   for (const TuningConstraint& c : s.constraints) constraints.push_back(toString(c));

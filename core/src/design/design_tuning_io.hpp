@@ -4,7 +4,7 @@
 // Internal to the core.
 #include <nlohmann/json.hpp>
 
-#include "json_object_reader.hpp"
+#include "base/json_object_reader.hpp"
 #include "resetlab/design/tuning_settings.hpp"
 
 namespace resetlab::detail {

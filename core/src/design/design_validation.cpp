@@ -9,6 +9,8 @@
 #include "resetlab/design/design.hpp"
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
+#include "resetlab/structures/structure_registry.hpp"
+#include "structures/blocks.hpp"
 
 namespace resetlab {
 
@@ -41,143 +43,33 @@ bool isIdentifier(const std::string& s) {
   return true;
 }
 
-constexpr int kMaxBlockOrder = 20;
-
-std::string size(Eigen::Index rows, Eigen::Index cols) { return std::to_string(rows) + "×" + std::to_string(cols); }
-
-void finiteMatrix(const std::string& key, const Eigen::MatrixXd& m) {
-  if (!m.allFinite()) fail(key, "a matrix of finite numbers", "a non-finite entry");
-}
-
-void shape(const std::string& key, const Eigen::MatrixXd& m, Eigen::Index rows, Eigen::Index cols) {
-  if (m.rows() != rows || m.cols() != cols) fail(key, size(rows, cols), size(m.rows(), m.cols()));
-  finiteMatrix(key, m);
-}
-
-// A proper SISO block with finite entries and at most kMaxBlockOrder states (at least one if asked).
-void validateBlock(const std::string& key, const LinearBlock& block, bool needsState) {
-  Eigen::Index order = 0;
-  if (const TransferFunction* g = std::get_if<TransferFunction>(&block)) {
-    for (double v : g->num)
-      if (!std::isfinite(v)) fail(key + ".num", "finite numbers", v);
-    for (double v : g->den)
-      if (!std::isfinite(v)) fail(key + ".den", "finite numbers", v);
-    if (std::all_of(g->den.begin(), g->den.end(), [](double v) { return v == 0.0; }))
-      fail(key + ".den", "a polynomial that is not zero", g->den.empty() ? "an empty list" : "zeros only");
-    const TransferFunction n = tf(g->num, g->den);
-    if (!n.isProper())
-      fail(key, "a proper transfer function (degree of num <= degree of den)",
-           "num of degree " + std::to_string(n.num.size() - 1) + " over den of degree " + std::to_string(n.den.size() - 1));
-    order = n.order();
-  } else {
-    const StateSpace& m = std::get<StateSpace>(block);
-    order = m.A.rows();
-    shape(key + ".A", m.A, order, order);
-    shape(key + ".B", m.B, order, 1);
-    shape(key + ".C", m.C, 1, order);
-    shape(key + ".D", m.D, 1, 1);
-  }
-  if (order > kMaxBlockOrder) fail(key, "of order <= " + std::to_string(kMaxBlockOrder), static_cast<int>(order));
-  if (needsState && order < 1) fail(key, "a block with at least one state", "a static gain");
-}
-
-void gammaInRange(const std::string& key, const std::optional<double>& gamma, bool autoAllowed) {
-  if (!gamma) {
-    if (!autoAllowed) fail(key, "a number in (-1, 1]", "\"auto\"");
-    return;
-  }
-  if (!std::isfinite(*gamma) || *gamma <= -1.0 || *gamma > 1.0)
-    fail(key, autoAllowed ? "a number in (-1, 1] or \"auto\"" : "a number in (-1, 1]", *gamma);
-}
-
-void validateStructure(const ControllerSpec& c, const std::string& key) {
-  if (!c.structure) fail(key + ".reset", "present for a controller of kind reset (its reset element R)", "nothing");
-  const ResetStructureSpec& s = *c.structure;
-  validateBlock(key + ".reset", s.reset, true);
-  if (s.pre) validateBlock(key + ".pre", *s.pre, false);
-  if (s.parallel) validateBlock(key + ".parallel", *s.parallel, false);
-  if (s.post) validateBlock(key + ".post", *s.post, false);
-  const Eigen::Index n = std::holds_alternative<StateSpace>(s.reset) ? std::get<StateSpace>(s.reset).A.rows()
-                                                                    : transferFunctionOf(s.reset).order();
-  if (s.aRho) {
-    shape(key + ".reset.A_rho", *s.aRho, n, n);
-    if (c.gamma) fail(key + ".gamma", "absent when reset.A_rho is given (A_rho sets the reset)", *c.gamma);
-  } else {
-    gammaInRange(key + ".gamma", c.gamma, true);
-    if (!c.gamma && c.kp) fail(key + ".kp", "\"auto\" when gamma is \"auto\" (the phase margin is taken at crossover_hz)", *c.kp);
-  }
-  if (c.kp) positive(key + ".kp", *c.kp);
-}
-
 void validateController(const Design& d, const ControllerSpec& c, const std::string& key) {
   if (!isIdentifier(c.name)) fail(key + ".name", "lower-case letters, digits, '_' or '-' (1–64)", "'" + c.name + "'");
-  positive(key + ".crossover_hz", c.crossoverHz);
-  if (!std::isfinite(c.phaseMarginDeg) || c.phaseMarginDeg <= 0.0 || c.phaseMarginDeg >= 180.0)
-    fail(key + ".phase_margin_deg", "in (0, 180) degrees", c.phaseMarginDeg);
-  positive(key + ".integrator_ratio", c.ratios.integrator);
-  positive(key + ".lowpass_ratio", c.ratios.lowPass);
+  const Structure* structure = findStructure(c.kind);
+  if (!structure) {
+    std::string kinds;
+    for (const std::string& k : structureKinds()) kinds += (kinds.empty() ? "\"" : ", \"") + k + "\"";
+    fail(key + ".kind", "one of " + kinds, "\"" + c.kind + "\"");
+  }
   if (c.shapingFilter) {
-    if (c.kind == ControllerKind::Pid) fail(key + ".shaping_filter", "absent for a pid (it has no reset element to trigger)", "a filter");
-    validateBlock(key + ".shaping_filter", *c.shapingFilter, false);
+    if (!structure->info().hasResetElement)
+      fail(key + ".shaping_filter", "absent for a " + c.kind + " (it has no reset element to trigger)", "a filter");
+    detail::checkBlock(key + ".shaping_filter", *c.shapingFilter, false);
   }
-  if (c.kind != ControllerKind::ResetPid && c.gainRule != GainRule::Crossover)
-    fail(key + ".gain_rule", "\"crossover\" for a controller of kind " + std::string(toString(c.kind)), "\"match_pid_hf\"");
-  switch (c.kind) {
-    case ControllerKind::Cglp:
-      positive(key + ".alpha", c.alpha);
-      gammaInRange(key + ".gamma", c.gamma, true);
-      if (!std::isfinite(c.cglpPhaseDeg) || c.cglpPhaseDeg <= 0.0 || c.cglpPhaseDeg >= 90.0)
-        fail(key + ".cglp_phase_deg", "in (0, 90) degrees", c.cglpPhaseDeg);
-      positive(key + ".reset_ratio", c.resetRatio);
-      positive(key + ".taming_ratio", c.tamingRatio);
-      break;
-    case ControllerKind::Clegg: gammaInRange(key + ".gamma", c.gamma, false); break;
-    case ControllerKind::Pci:
-      if (!(c.pciWeight >= 0.0 && c.pciWeight <= 1.0)) fail(key + ".pci_weight", "in [0, 1]", c.pciWeight);
-      break;
-    case ControllerKind::Reset: validateStructure(c, key); break;
-    case ControllerKind::Pid:
-    case ControllerKind::ResetPid: break;
-  }
-  if (c.kind == ControllerKind::ResetPid) {
-    positive(key + ".derivative_ratio", c.ratios.derivative);
-    positive(key + ".alpha", c.alpha);
-    if (c.gamma && (!std::isfinite(*c.gamma) || *c.gamma <= -1.0 || *c.gamma > 1.0))
-      fail(key + ".gamma", "a number in (-1, 1] or \"auto\"", *c.gamma);
-    if (c.gainRule == GainRule::MatchHighFrequencyGain) {
-      const ControllerSpec* ref = d.find(c.reference);
-      if (!ref || ref->kind != ControllerKind::Pid)
-        fail(key + ".reference", "the name of a pid controller of this design", "'" + c.reference + "'");
-    }
-  }
+  structure->validate(c, key, [&d](const std::string& name) { return d.find(name); });
 }
 
 // --- the tuner's settings ---
 
-bool appliesTo(TuningVariable v, ControllerKind kind) {
-  if (kind == ControllerKind::ResetPid) return true;
-  return v != TuningVariable::Gamma && v != TuningVariable::Alpha && v != TuningVariable::DerivativeRatio;
-}
-
 // The range a variable's bounds must lie in, as text for the message; empty if they do.
-std::string outOfRange(TuningVariable v, const VariableBounds& b, const Design& design) {
-  switch (v) {
-    case TuningVariable::Gamma:
-      return b.low > -1.0 && b.high <= 1.0 ? "" : "inside (-1, 1]";
-    case TuningVariable::Crossover:
-      if (!(b.low > 0.0)) return "> 0 Hz";
-      return b.high <= design.samplingHz / 10.0
-                 ? ""
-                 : "at most f_s/10 = " + formatNumber(design.samplingHz / 10.0) + " Hz (a " +
-                       formatNumber(design.samplingHz) + " Hz loop cannot realise more)";
-    case TuningVariable::PhaseMargin:
-      return b.low > 0.0 && b.high < 180.0 ? "" : "inside (0, 180) degrees";
-    case TuningVariable::Alpha:
-    case TuningVariable::IntegratorRatio:
-    case TuningVariable::DerivativeRatio:
-    case TuningVariable::LowPassRatio:
-      return b.low > 0.0 ? "" : "> 0";
+std::string outOfRange(const ParameterDescriptor& p, const VariableBounds& b, const Design& design) {
+  if (!p.range.contains(b.low) || !p.range.contains(b.high)) {
+    const std::string range = p.range.text(p.unit);
+    return range.rfind("in ", 0) == 0 ? "inside " + range.substr(3) : range;
   }
+  if (p.key == "crossover_hz" && b.high > design.samplingHz / 10.0)
+    return "at most f_s/10 = " + formatNumber(design.samplingHz / 10.0) + " Hz (a " + formatNumber(design.samplingHz) +
+           " Hz loop cannot realise more)";
   return "";
 }
 
@@ -239,28 +131,42 @@ void validateTuningSettings(const TuningSettings& s, const Design& design, const
     spec = design.find(s.controller);
     if (!spec) failTuning(field(key, "controller", "--controller"), "the design has no controller named '" + s.controller + "'");
   }
+  const Structure* structure = spec ? findStructure(spec->kind) : nullptr;
   for (std::size_t i = 0; i < s.vary.size(); ++i) {
-    const TuningVariable v = s.vary[i];
+    const TuningVariable& v = s.vary[i];
     if (std::find(s.vary.begin(), s.vary.begin() + static_cast<std::ptrdiff_t>(i), v) != s.vary.begin() + static_cast<std::ptrdiff_t>(i))
-      failTuning(field(key, "vary", "--vary"), "'" + std::string(toString(v)) + "' is named twice");
-    if (spec && !appliesTo(v, spec->kind))
-      failTuning(field(key, "vary", "--vary"), "controller '" + spec->name + "' is a PID and has no " + toString(v) +
-                              "; a PID can vary crossover, phase_margin, integrator_ratio, lowpass_ratio");
+      failTuning(field(key, "vary", "--vary"), "'" + v + "' is named twice");
+    if (!tuningParameter(v)) failTuning(field(key, "vary", "--vary"), "unknown tuning variable '" + v + "'");
+    if (structure && !structure->tuningVariable(v)) {
+      std::string names;
+      for (const ParameterDescriptor& d : structure->parameters())
+        if (!d.tuningName.empty()) names += (names.empty() ? "" : ", ") + d.tuningName;
+      const std::string& name = structure->info().name;
+      failTuning(field(key, "vary", "--vary"), "controller '" + spec->name + "' is a " + name + " and has no " + v +
+                                                   "; a " + name + " can vary " + names);
+    }
   }
-  // No variables named: the defaults of the controller's kind (unknown without a controller).
-  const std::vector<TuningVariable> varied = s.vary.empty() && spec ? defaultVariables(spec->kind) : s.vary;
-  const auto varies = [&](TuningVariable v) {
+  // No variables named: the defaults of the controller's structure (unknown without a controller).
+  const std::vector<TuningVariable> varied = s.vary.empty() && spec ? defaultVariables(*spec) : s.vary;
+  const auto varies = [&](const TuningVariable& v) {
     return (s.vary.empty() && !spec) || std::find(varied.begin(), varied.end(), v) != varied.end();
   };
-  if (varies(TuningVariable::Gamma) && varies(TuningVariable::PhaseMargin))
-    failTuning(field(key, "vary", "--vary"), "gamma and phase_margin cannot vary together: with γ a number the phase-margin target has no "
-                        "effect (vary phase_margin to keep γ \"auto\", solved for it)");
+  // What the phase-margin target solves (a Reset PID's γ) cannot vary with it.
+  for (const Structure* candidate : structure ? std::vector<const Structure*>{structure} : structures()) {
+    for (const ParameterDescriptor& d : candidate->parameters()) {
+      if (!d.solvedForPhaseMargin || d.tuningName.empty() || !varies(d.tuningName) || !varies("phase_margin")) continue;
+      failTuning(field(key, "vary", "--vary"), d.tuningName + " and phase_margin cannot vary together: with " + d.symbol +
+                                                   " a number the phase-margin target has no effect (vary phase_margin to "
+                                                   "keep " + d.symbol + " \"auto\", solved for it)");
+    }
+  }
   for (const auto& [v, b] : s.bounds) {
-    const std::string k = field(key, "bounds." + std::string(toString(v)), "--bounds " + std::string(toString(v)));
-    if (!varies(v)) failTuning(k, std::string(toString(v)) + " is not a varied variable; add it to the variables or drop its bounds");
+    const std::string k = field(key, "bounds." + v, "--bounds " + v);
+    if (!varies(v)) failTuning(k, v + " is not a varied variable; add it to the variables or drop its bounds");
     if (!std::isfinite(b.low) || !std::isfinite(b.high) || !(b.low < b.high))
       failTuning(k, "the bounds " + formatNumber(b.low) + ":" + formatNumber(b.high) + " are empty; expected LOW < HIGH");
-    const std::string range = outOfRange(v, b, design);
+    const ParameterDescriptor* p = structure ? structure->tuningVariable(v) : tuningParameter(v);
+    const std::string range = p ? outOfRange(*p, b, design) : std::string();
     if (!range.empty())
       failTuning(k, "the bounds " + formatNumber(b.low) + ":" + formatNumber(b.high) + " must be " + range);
   }

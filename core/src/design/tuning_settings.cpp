@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// @file tuning_settings.cpp
-/// Names of the tuner's variables and objectives, and the variables varied by default.
+/// Names of the tuner's variables (its structures' tunable parameters) and objectives, and the
+/// variables varied by default.
 /// Their check against a design is design_validation.cpp's.
 #include "resetlab/design/tuning_settings.hpp"
 
@@ -9,6 +10,7 @@
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 
 namespace resetlab {
 
@@ -16,34 +18,14 @@ namespace {
 
 std::string variableNames() {
   std::string names;
-  for (TuningVariable v : kTuningVariables) names += (names.empty() ? "" : ", ") + std::string(toString(v));
+  for (const std::string& v : tuningVariableNames()) names += (names.empty() ? "" : ", ") + v;
   return names;
 }
 
 }  // namespace
 
-const char* toString(TuningVariable v) {
-  switch (v) {
-    case TuningVariable::Gamma: return "gamma";
-    case TuningVariable::Alpha: return "alpha";
-    case TuningVariable::Crossover: return "crossover";
-    case TuningVariable::IntegratorRatio: return "integrator_ratio";
-    case TuningVariable::DerivativeRatio: return "derivative_ratio";
-    case TuningVariable::LowPassRatio: return "lowpass_ratio";
-    case TuningVariable::PhaseMargin: return "phase_margin";
-  }
-  return "?";
-}
-
-const char* unitOf(TuningVariable v) {
-  if (v == TuningVariable::Crossover) return "Hz";
-  if (v == TuningVariable::PhaseMargin) return "°";
-  return "";
-}
-
 TuningVariable parseTuningVariable(const std::string& name) {
-  for (TuningVariable v : kTuningVariables)
-    if (name == toString(v)) return v;
+  if (tuningParameter(name)) return name;
   throw InputError("unknown tuning variable '" + name + "'; expected one of " + variableNames());
 }
 
@@ -61,6 +43,26 @@ std::vector<TuningVariable> parseTuningVariables(const std::string& list) {
     start = comma + 1;
   }
   return out;
+}
+
+const ParameterDescriptor* tuningParameter(const TuningVariable& v, const std::string& kind) {
+  if (!kind.empty()) {
+    const Structure* s = findStructure(kind);
+    return s ? s->tuningVariable(v) : nullptr;
+  }
+  for (const Structure* s : structures())
+    if (const ParameterDescriptor* d = s->tuningVariable(v)) return d;
+  return nullptr;
+}
+
+std::string unitOf(const TuningVariable& v) {
+  const ParameterDescriptor* d = tuningParameter(v);
+  return d ? d->unit : std::string();
+}
+
+std::string symbolOf(const TuningVariable& v) {
+  const ParameterDescriptor* d = tuningParameter(v);
+  return d ? d->symbol : v;
 }
 
 const char* toString(TuningObjective o) {
@@ -86,9 +88,8 @@ PrecisionMeasure parsePrecisionMeasure(const std::string& name) {
   throw InputError("precision measure must be rms or max; got '" + name + "'");
 }
 
-std::vector<TuningVariable> defaultVariables(ControllerKind kind) {
-  if (kind == ControllerKind::ResetPid) return {TuningVariable::Gamma, TuningVariable::Alpha, TuningVariable::Crossover};
-  return {TuningVariable::Crossover, TuningVariable::PhaseMargin};
+std::vector<TuningVariable> defaultVariables(const ControllerSpec& spec) {
+  return structureOf(spec).info().defaultTuningVariables;
 }
 
 }  // namespace resetlab

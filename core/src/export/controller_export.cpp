@@ -16,27 +16,13 @@ namespace {
 bool isLetter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-// The gains a rig engineer checks against the design, frequencies in Hz.
+// The gains a rig engineer checks against the design (its structure's tuned values by their
+// analyze --json keys), frequencies in Hz.
 std::vector<ExportParameter> parametersOf(const ControllerResult& c) {
   std::vector<ExportParameter> p{{"Kp", c.kp}, {"f_c (Hz)", radPerSecToHz(c.crossover)}};
   if (c.gamma) p.push_back({"gamma", *c.gamma});
-  if (c.resetPid) {
-    p.push_back({"alpha", c.resetPid->alpha});
-    p.push_back({"f_i (Hz)", radPerSecToHz(c.resetPid->integratorCorner)});
-    p.push_back({"f_d (Hz)", radPerSecToHz(c.resetPid->derivativeCorner)});
-    p.push_back({"f_l (Hz)", radPerSecToHz(c.resetPid->lowPassCorner)});
-  }
-  if (c.pid) {
-    p.push_back({"f_i (Hz)", radPerSecToHz(c.pid->integratorCorner)});
-    p.push_back({"f_d (Hz)", radPerSecToHz(c.pid->derivativeCorner)});
-    p.push_back({"f_t (Hz)", radPerSecToHz(c.pid->tamingCorner)});
-    p.push_back({"f_l (Hz)", radPerSecToHz(c.pid->lowPassCorner)});
-  }
-  if (c.cglp) {
-    p.push_back({"CgLp f_r (Hz)", radPerSecToHz(c.cglp->resetCorner)});
-    p.push_back({"CgLp alpha", c.cglp->alpha});
-  }
-  if (c.pciWeight) p.push_back({"PCI weight p", *c.pciWeight});
+  for (const TunedValue& v : c.tunedValues)
+    if (v.text.empty()) p.push_back({v.key, v.value});
   return p;
 }
 
@@ -95,7 +81,7 @@ ControllerExport controllerExport(const StudyResult& study, const std::string& n
   e.name = name;
   e.cName = identifier;
   e.label = c->spec.label;
-  e.kind = toString(c->spec.kind);
+  e.kind = c->spec.kind;
   e.designName = study.design.name;
   e.designSha256 = sha256Hex(designText);
   e.parameters = parametersOf(*c);

@@ -37,18 +37,6 @@ Complex resetHarmonic(const Controller& c, double omega, int order) {
 
 }  // namespace
 
-const char* toString(ControllerKind kind) {
-  switch (kind) {
-    case ControllerKind::Pid: return "pid";
-    case ControllerKind::ResetPid: return "reset_pid";
-    case ControllerKind::Cglp: return "cglp";
-    case ControllerKind::Clegg: return "clegg";
-    case ControllerKind::Pci: return "pci";
-    case ControllerKind::Reset: return "reset";
-  }
-  return "?";
-}
-
 bool Controller::isSeries() const { return isUnity(pre) && isZero(parallel) && !shapingFilter; }
 
 void validate(const Controller& c) {
@@ -77,14 +65,12 @@ ResetElement resetElementOf(const ResetPidParameters& p) { return gfore(p.alpha 
 
 Controller makePid(const PidParameters& p) {
   Controller c;
-  c.kind = ControllerKind::Pid;
   c.linearPart = p.kp * product(linearFactors(p));
   return c;
 }
 
 Controller makeResetPid(const ResetPidParameters& p) {
   Controller c;
-  c.kind = ControllerKind::ResetPid;
   c.resetElement = resetElementOf(p);
   if (p.placement == ResetPlacement::BeforeLinearPart) {
     c.linearPart = p.kp * product(linearFactors(p));

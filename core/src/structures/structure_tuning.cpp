@@ -163,6 +163,19 @@ CglpPidTuning tuneCglpPid(const PlantResponse& plant, double crossover, double p
   return t;
 }
 
+PidParameters tunePidAround(const PlantResponse& plant, double crossover, double phaseMarginDeg,
+                            const TuningRatios& ratios, const Controller& block, const std::string& what) {
+  PidParameters p = pidShape(crossover, ratios);
+  double otherDeg = continuousPhaseDeg(plant, crossover) + radToDeg(std::arg(controllerResponse(block, crossover)));
+  for (const TransferFunction& f : linearFactors(p)) otherDeg += radToDeg(std::arg(f.at(crossover)));
+  placeLead(p, crossover, phaseMarginDeg, otherDeg, what);
+  p.kp = 1.0;
+  Controller c = block;
+  c.linearPart = block.linearPart * makePid(p).linearPart;
+  p.kp = crossoverGain(c, plant, crossover);
+  return p;
+}
+
 CleggPidParameters tuneCleggPid(const PlantResponse& plant, double crossover, double phaseMarginDeg,
                                 const TuningRatios& ratios, double gamma, const std::optional<TransferFunction>& shaping) {
   requireGamma(gamma);

@@ -33,9 +33,8 @@ TransferFunction pidWithoutIntegralAction(const PidParameters& p) {
 }
 
 // The reset-integrator PID: R = pω_i[1/s]_γ, C_par = 1 + (1 − p)ω_i/s.
-Controller resetIntegratorPid(ControllerKind kind, const PidParameters& pid, double p, double gamma) {
+Controller resetIntegratorPid(const PidParameters& pid, double p, double gamma) {
   Controller c;
-  c.kind = kind;
   c.resetElement = resetIntegrator(p * pid.integratorCorner, gamma);
   const double linearShare = (1.0 - p) * pid.integratorCorner;
   c.parallel = linearShare == 0.0 ? constant(1.0) : TransferFunction{{1.0, linearShare}, {1.0, 0.0}};
@@ -62,7 +61,6 @@ TransferFunction leadOf(const CglpParameters& p) { return lead(p.resetCorner, p.
 
 Controller makeCglp(const CglpParameters& p, const TransferFunction& linear) {
   Controller c;
-  c.kind = ControllerKind::Cglp;
   c.resetElement = resetElementOf(p);
   c.linearPart = leadOf(p) * linear;
   return c;
@@ -72,14 +70,12 @@ Controller makeCglpPid(const CglpPidParameters& p) { return makeCglp(p.cglp, mak
 
 Controller makeClegg(const CleggParameters& p) {
   Controller c;
-  c.kind = ControllerKind::Clegg;
   c.resetElement = resetIntegrator(p.gain, p.gamma);
   return c;
 }
 
 Controller makeFore(const ForeParameters& p) {
   Controller c;
-  c.kind = ControllerKind::Reset;
   c.resetElement = gfore(p.corner, p.gamma);
   c.linearPart = constant(p.gain);
   return c;
@@ -88,7 +84,6 @@ Controller makeFore(const ForeParameters& p) {
 Controller makePci(const PciParameters& p) {
   requireWeight(p.p);
   Controller c;
-  c.kind = ControllerKind::Pci;
   c.resetElement = resetIntegrator(p.p * p.gain, 0.0);
   const double linearShare = (1.0 - p.p) * p.gain;
   c.parallel = TransferFunction{{linearShare}, {1.0, 0.0}};
@@ -96,12 +91,12 @@ Controller makePci(const PciParameters& p) {
 }
 
 Controller makeCleggPid(const CleggPidParameters& p) {
-  return resetIntegratorPid(ControllerKind::Clegg, p.pid, 1.0, p.gamma);
+  return resetIntegratorPid(p.pid, 1.0, p.gamma);
 }
 
 Controller makePciPid(const PciPidParameters& p) {
   requireWeight(p.p);
-  return resetIntegratorPid(ControllerKind::Pci, p.pid, p.p, 0.0);
+  return resetIntegratorPid(p.pid, p.p, 0.0);
 }
 
 double controllerPhase(const CglpPidParameters& p, double omega, const std::optional<TransferFunction>& shaping) {

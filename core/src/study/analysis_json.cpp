@@ -102,10 +102,25 @@ json structureJson(const Controller& c) {
   return o;
 }
 
+// What the structure's rule found, by key; a dot in a key nests ("cglp.alpha").
+json parametersJson(const std::vector<TunedValue>& values) {
+  json o = json::object();
+  for (const TunedValue& v : values) {
+    json* at = &o;
+    std::string key = v.key;
+    for (std::size_t dot = key.find('.'); dot != std::string::npos; dot = key.find('.')) {
+      at = &(*at)[key.substr(0, dot)];
+      key = key.substr(dot + 1);
+    }
+    (*at)[key] = v.text.empty() ? number(v.value) : json(v.text);
+  }
+  return o;
+}
+
 json controllerJson(const ControllerResult& c) {
   json o;
   o["label"] = c.spec.label;
-  o["kind"] = toString(c.spec.kind);
+  o["kind"] = c.spec.kind;
   o["error"] = c.error ? json(*c.error) : json(nullptr);
   o["design_crossover_hz"] = number(c.spec.crossoverHz);
   if (!c.ok()) {
@@ -126,26 +141,7 @@ json controllerJson(const ControllerResult& c) {
   o["peak_sensitivity_hz"] = number(radPerSecToHz(m.peakSensitivityFrequency));
   o["lf_gain_db"] = number(m.lowFrequencyGainDb);
   o["hf_gain_db"] = number(m.highFrequencyGainDb);
-  if (c.pid) {
-    o["parameters"] = {{"integrator_hz", number(radPerSecToHz(c.pid->integratorCorner))},
-                       {"derivative_hz", number(radPerSecToHz(c.pid->derivativeCorner))},
-                       {"taming_hz", number(radPerSecToHz(c.pid->tamingCorner))},
-                       {"lowpass_hz", number(radPerSecToHz(c.pid->lowPassCorner))}};
-  } else if (c.resetPid) {
-    o["parameters"] = {{"integrator_hz", number(radPerSecToHz(c.resetPid->integratorCorner))},
-                       {"derivative_hz", number(radPerSecToHz(c.resetPid->derivativeCorner))},
-                       {"reset_corner_hz", number(radPerSecToHz(c.resetPid->alpha * c.resetPid->derivativeCorner))},
-                       {"lowpass_hz", number(radPerSecToHz(c.resetPid->lowPassCorner))},
-                       {"alpha", number(c.resetPid->alpha)},
-                       {"placement", c.resetPid->placement == ResetPlacement::BeforeLinearPart ? "before" : "after"}};
-  }
-  if (c.cglp) {
-    o["parameters"]["cglp"] = {{"reset_corner_hz", number(radPerSecToHz(c.cglp->resetCorner))},
-                               {"gfore_corner_hz", number(radPerSecToHz(c.cglp->alpha * c.cglp->resetCorner))},
-                               {"taming_hz", number(radPerSecToHz(c.cglp->tamingCorner))},
-                               {"alpha", number(c.cglp->alpha)}};
-  }
-  if (c.pciWeight) o["parameters"]["pci_weight"] = number(*c.pciWeight);
+  if (!c.tunedValues.empty()) o["parameters"] = parametersJson(c.tunedValues);
   o["structure"] = structureJson(c.controller);
   const StabilityReport& s = c.stability;
   json interval = nullptr;

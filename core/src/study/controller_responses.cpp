@@ -4,7 +4,6 @@
 #include <algorithm>
 
 #include "resetlab/base/errors.hpp"
-#include "resetlab/structures/structures.hpp"
 
 namespace resetlab {
 
@@ -52,35 +51,10 @@ ControllerResponses controllerResponses(const ControllerResult& c, const Design&
   }
   r.leadOmega = logspace(w0, w1, kLeadResponsePoints);
   r.lead.resize(r.leadOmega.size());
-  if (c.resetPid) {
-    const ResetPidParameters& p = *c.resetPid;
-    const ResetElement sigmaR = resetElementOf(p);
-    const TransferFunction zeroPart = zero(p.derivativeCorner);
-    const TransferFunction base = lowPass(p.alpha * p.derivativeCorner) * zeroPart;
-    const std::optional<TransferFunction>& shaping = c.controller.shapingFilter;
-    r.leadWithoutReset.resize(r.leadOmega.size());
-    r.leadThirdHarmonic.resize(r.leadOmega.size());
-    for (std::size_t i = 0; i < r.leadOmega.size(); ++i) {
-      const double w = r.leadOmega[i];
-      const double phi = shaping ? shapingPhase(*shaping, w) : 0.0;
-      r.lead[i] = (shaping ? shapedSidf(sigmaR, w, 1, phi) : describingFunction(sigmaR, w)) * zeroPart.at(w);
-      r.leadWithoutReset[i] = base.at(w);
-      r.leadThirdHarmonic[i] = (shaping ? shapedSidf(sigmaR, w, 3, phi) : sidf(sigmaR, w, 3)) * zeroPart.at(3.0 * w);
-    }
-  } else if (c.cglp) {
-    // The CgLp alone (its shaping filter included), as the reset lead.
-    Controller cglp = makeCglp(*c.cglp);
-    cglp.shapingFilter = c.controller.shapingFilter;
-    fillResetLead(cglp, r);
-  } else if (c.pid) {
-    const TransferFunction l = lead(c.pid->derivativeCorner, c.pid->tamingCorner);
-    for (std::size_t i = 0; i < r.leadOmega.size(); ++i) r.lead[i] = l.at(r.leadOmega[i]);
-  } else if (c.controller.resetElement) {
-    // The general chain: its [R ∥ C_par] block.
-    Controller block = c.controller;
-    block.pre = tf({1.0}, {1.0});
-    block.linearPart = tf({1.0}, {1.0});
-    fillResetLead(block, r);
+  if (c.lead.reset) {
+    fillResetLead(*c.lead.reset, r);
+  } else if (c.lead.linear) {
+    for (std::size_t i = 0; i < r.leadOmega.size(); ++i) r.lead[i] = c.lead.linear->at(r.leadOmega[i]);
   }
   return r;
 }

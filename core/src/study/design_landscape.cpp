@@ -11,9 +11,8 @@
 #include "resetlab/design/design_io.hpp"
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
-#include "resetlab/structures/structure_tuning.hpp"
 #include "resetlab/simulation/time_domain.hpp"
-#include "resetlab/structures/tuning.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 
 namespace resetlab {
 
@@ -38,7 +37,7 @@ void validateGrid(const LandscapeGridSpec& g) {
 struct SweepContext {
   const StudyResult* study = nullptr;
   const ControllerSpec* spec = nullptr;
-  const Controller* reference = nullptr;      // for GainRule::MatchHighFrequencyGain
+  const Controller* reference = nullptr;      // the tuned controller the rule refers to, if any
   const TimeDomainInputs* tracking = nullptr;  // null: phase margin only
   double crossover = 0.0;
   MetricProbes probes;
@@ -52,19 +51,18 @@ struct PointResult {
 PointResult computePoint(const SweepContext& ctx, double gamma, double alpha) {
   PointResult out;
   const PlantResponse& plant = ctx.study->plant;
-  ResetPidParameters p;
+  ControllerSpec spec = *ctx.spec;
+  spec.parameters.set("gamma", gamma);
+  spec.parameters.set("alpha", alpha);
+  const TuningContext tuning{plant, ctx.probes.highFrequency, [&ctx](const std::string&) { return ctx.reference; }};
+  TunedController t;
   try {
-    const std::optional<TransferFunction>& shaping = ctx.spec->shapingFilter;
-    p = tuneResetPid(plant, ctx.crossover, ctx.spec->phaseMarginDeg, gamma, alpha, ctx.spec->ratios,
-                     ctx.spec->placement, shaping)
-            .parameters;
-    if (ctx.reference && shaping) p.kp *= highFrequencyGainFactor(makeResetPid(p, shaping), *ctx.reference, ctx.probes.highFrequency);
-    else if (ctx.reference) p = matchHighFrequencyGain(p, *ctx.reference, ctx.probes.highFrequency);
+    t = structureOf(spec).tune(spec, tuning);
   } catch (const std::exception&) {
     return out;
   }
-  if (!std::isfinite(p.kp) || p.kp <= 0.0) return out;
-  const Controller c = makeResetPid(p, ctx.spec->shapingFilter);
+  if (!std::isfinite(t.kp) || t.kp <= 0.0) return out;
+  const Controller& c = t.controller;
   const LoopMetrics m = loopMetrics([&](double w) { return controllerResponse(c, w) * plant.at(w); },
                                     [&](double w) { return controllerResponse(c, w); }, ctx.probes);
   if (m.phaseMarginDeg && std::isfinite(*m.phaseMarginDeg)) out.phaseMarginDeg = *m.phaseMarginDeg;
@@ -90,13 +88,19 @@ std::vector<double> landscapeAxis(double min, double max, int points) {
   return v;
 }
 
+bool hasLandscape(const ControllerSpec& spec) {
+  const Structure* s = findStructure(spec.kind);
+  return s && s->info().hasLandscape;
+}
+
 DesignLandscape computeDesignLandscape(const StudyResult& study, const std::string& controllerName,
                                        const LandscapeGridSpec& grid, const LandscapeOptions& options) {
   validateGrid(grid);
   const ControllerResult* target = study.find(controllerName);
   if (!target) throw InputError("landscape: the design has no controller named '" + controllerName + "'");
-  if (target->spec.kind != ControllerKind::ResetPid)
-    throw InputError("landscape: controller '" + controllerName + "' is not a Reset PID (it has no γ or α)");
+  if (!hasLandscape(target->spec))
+    throw InputError("landscape: controller '" + controllerName + "' is a " + structureOf(target->spec).info().name +
+                     ", which has no (γ, α) landscape (a Reset PID has one)");
   if (!target->ok()) throw DesignError(*target->error);
 
   SweepContext ctx;
@@ -104,11 +108,10 @@ DesignLandscape computeDesignLandscape(const StudyResult& study, const std::stri
   ctx.spec = &target->spec;
   ctx.crossover = target->crossover;
   ctx.probes = probesOf(study.design, study.plant);
-  if (target->spec.gainRule == GainRule::MatchHighFrequencyGain) {
-    const ControllerResult* ref = study.find(target->spec.reference);
+  if (const std::string reference = structureOf(target->spec).reference(target->spec); !reference.empty()) {
+    const ControllerResult* ref = study.find(reference);
     if (!ref || !ref->ok())
-      throw DesignError(controllerName + ": its reference controller '" + target->spec.reference +
-                        "' could not be computed");
+      throw DesignError(controllerName + ": its reference controller '" + reference + "' could not be computed");
     ctx.reference = &ref->controller;
   }
   if (options.tracking) {
@@ -123,8 +126,8 @@ DesignLandscape computeDesignLandscape(const StudyResult& study, const std::stri
   out.crossover = target->crossover;
   out.gamma = landscapeAxis(grid.gammaMin, grid.gammaMax, grid.gammaPoints);
   out.alpha = landscapeAxis(grid.alphaMin, grid.alphaMax, grid.alphaPoints);
-  out.designGamma = target->resetPid ? target->resetPid->gamma : 0.0;
-  out.designAlpha = target->resetPid ? target->resetPid->alpha : target->spec.alpha;
+  out.designGamma = target->gamma.value_or(0.0);
+  out.designAlpha = target->spec.parameters.number("alpha", 0.0);
   const std::size_t total = out.gamma.size() * out.alpha.size();
   out.phaseMarginDeg.assign(total, kNaN);
   if (ctx.tracking) out.trackingRms.assign(total, kNaN);
@@ -154,8 +157,7 @@ std::string landscapeCacheKey(const Design& design, const std::string& controlle
   relevant.tuning.reset();
   if (const ControllerSpec* target = design.find(controllerName)) {
     relevant.controllers.push_back(*target);
-    if (target->gainRule == GainRule::MatchHighFrequencyGain)
-      if (const ControllerSpec* ref = design.find(target->reference)) relevant.controllers.push_back(*ref);
+    if (const ControllerSpec* ref = design.find(structureOf(*target).reference(*target))) relevant.controllers.push_back(*ref);
   }
   if (!tracking) relevant.scenario = ScenarioSpec{};
   relevant.scenario.noise = NoiseSpec{};

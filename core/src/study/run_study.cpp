@@ -5,6 +5,7 @@
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
+#include "resetlab/study/design_landscape.hpp"
 #include "resetlab/study/study.hpp"
 #include "study_steps.hpp"
 
@@ -36,8 +37,8 @@ void validateRequest(const Design& design, const StudyRequest& request) {
   if (request.landscape && !request.landscape->controller.empty()) {
     const ControllerSpec* spec = design.find(request.landscape->controller);
     if (!spec) throw InputError("landscape: the design has no controller named '" + request.landscape->controller + "'");
-    if (spec->kind != ControllerKind::ResetPid)
-      throw InputError("landscape: controller '" + spec->name + "' is not a Reset PID (it has no γ or α)");
+    if (!hasLandscape(*spec))
+      throw InputError("landscape: controller '" + spec->name + "' has no (γ, α) landscape (a Reset PID has one)");
   }
 }
 

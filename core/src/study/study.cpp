@@ -15,8 +15,8 @@ const ControllerResult* StudyResult::find(const std::string& name) const {
 }
 
 bool ControllerResult::sameTuning(const ControllerResult& other) const {
-  return ok() && other.ok() && spec.kind == other.spec.kind && pid == other.pid && resetPid == other.resetPid &&
-         cglp == other.cglp && pciWeight == other.pciWeight && controller == other.controller;
+  return ok() && other.ok() && spec.kind == other.spec.kind && tunedValues == other.tunedValues &&
+         controller == other.controller;
 }
 
 MetricProbes probesOf(const Design& design, const PlantResponse& plant) {

@@ -14,7 +14,7 @@ namespace {
 std::string landscapeController(const StudyResult& study, const LandscapeRequest& request) {
   if (!request.controller.empty()) return request.controller;
   for (const ControllerResult& c : study.controllers)
-    if (c.ok() && c.spec.kind == ControllerKind::ResetPid) return c.spec.name;
+    if (c.ok() && hasLandscape(c.spec)) return c.spec.name;
   return {};
 }
 
@@ -26,7 +26,7 @@ void addLandscape(StudyResult& study, const StudyRequest& request) {
   if (name.empty()) {
     // A design of linear controllers only has no (γ, α) to sweep: nothing to say.
     for (const ControllerSpec& s : study.design.controllers)
-      if (s.kind == ControllerKind::ResetPid) {
+      if (hasLandscape(s)) {
         study.landscapeError = "no Reset PID of the design could be tuned, so there is no landscape to draw";
         break;
       }

@@ -1,14 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// @file study_tuning.cpp
-/// The first step of the pipeline: every controller tuned by its rule (DESIGN §3.5) and analysed
-/// in the frequency domain (metrics §3.6, stability §3.7).
+/// The first step of the pipeline: every controller tuned by its structure's rule (DESIGN §3.5,
+/// structure.hpp) and analysed in the frequency domain (metrics §3.6, stability §3.7).
 #include <algorithm>
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
 #include "resetlab/stability/stage_stability.hpp"
-#include "resetlab/structures/structure_tuning.hpp"
-#include "resetlab/structures/tuning.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "study_steps.hpp"
 
 namespace resetlab::steps {
@@ -27,72 +26,20 @@ ControllerResult tuneController(const Design& design, const ControllerSpec& spec
                       " Hz loop cannot realise it");
   }
   const PlantResponse& plant = study.plant;
-  const std::optional<TransferFunction>& shaping = spec.shapingFilter;
-  switch (spec.kind) {
-    case ControllerKind::Pid: {
-      const PidTuning t = tunePid(plant, r.crossover, spec.phaseMarginDeg, spec.ratios);
-      r.pid = t.parameters;
-      r.kp = t.parameters.kp;
-      r.controller = makePid(t.parameters);
-      break;
-    }
-    case ControllerKind::ResetPid: {
-      ResetPidParameters p = tuneResetPid(plant, r.crossover, spec.phaseMarginDeg, spec.gamma, spec.alpha, spec.ratios,
-                                          spec.placement, shaping)
-                                 .parameters;
-      if (spec.gainRule == GainRule::MatchHighFrequencyGain) {
-        const ControllerResult* ref = study.find(spec.reference);
-        if (!ref || !ref->ok())
-          throw DesignError(spec.name + ": its reference controller '" + spec.reference + "' could not be computed");
-        const double probe = hzToRadPerSec(design.probes.highHz);
-        if (shaping) p.kp *= highFrequencyGainFactor(makeResetPid(p, shaping), ref->controller, probe);
-        else p = matchHighFrequencyGain(p, ref->controller, probe);
-      }
-      r.resetPid = p;
-      r.kp = p.kp;
-      r.gamma = p.gamma;
-      r.controller = makeResetPid(p, shaping);
-      break;
-    }
-    case ControllerKind::Cglp: {
-      const CglpRule rule{spec.cglpPhaseDeg, spec.gamma, spec.alpha, spec.resetRatio, spec.tamingRatio};
-      const CglpPidParameters p = tuneCglpPid(plant, r.crossover, spec.phaseMarginDeg, spec.ratios, rule, shaping).parameters;
-      r.pid = p.pid;
-      r.cglp = p.cglp;
-      r.kp = p.pid.kp;
-      r.gamma = p.cglp.gamma;
-      r.controller = makeCglpPid(p);
-      break;
-    }
-    case ControllerKind::Clegg: {
-      const CleggPidParameters p = tuneCleggPid(plant, r.crossover, spec.phaseMarginDeg, spec.ratios, spec.gamma.value_or(0.0), shaping);
-      r.pid = p.pid;
-      r.kp = p.pid.kp;
-      r.gamma = p.gamma;
-      r.controller = makeCleggPid(p);
-      break;
-    }
-    case ControllerKind::Pci: {
-      const PciPidParameters p = tunePciPid(plant, r.crossover, spec.phaseMarginDeg, spec.ratios, spec.pciWeight, shaping);
-      r.pid = p.pid;
-      r.pciWeight = p.p;
-      r.kp = p.pid.kp;
-      r.controller = makePciPid(p);
-      break;
-    }
-    case ControllerKind::Reset: {
-      Controller blocks = controllerOf(*spec.structure, 1.0);
-      blocks.shapingFilter = shaping;
-      const bool gammaForAll = !spec.structure->aRho;
-      const ResetChainTuning t =
-          tuneResetChain(blocks, plant, r.crossover, spec.phaseMarginDeg, gammaForAll, spec.gamma, spec.kp);
-      r.kp = t.kp;
-      r.gamma = t.gamma;
-      r.controller = t.controller;
-      break;
-    }
-  }
-  if (shaping) r.controller.shapingFilter = shaping;
+  const Structure& structure = structureOf(spec);
+  const TuningContext context{plant, hzToRadPerSec(design.probes.highHz), [&study](const std::string& name) {
+                                const ControllerResult* other = study.find(name);
+                                return other && other->ok() ? &other->controller : nullptr;
+                              }};
+  TunedController t = structure.tune(spec, context);
+  r.controller = std::move(t.controller);
+  r.kp = t.kp;
+  r.gamma = t.gamma;
+  r.tunedValues = std::move(t.values);
+  r.chainLabels = std::move(t.labels);
+  r.lead = std::move(t.lead);
+  r.gainRule = std::move(t.gainRule);
+  r.solved = std::move(t.solved);
   const Controller& c = r.controller;
   r.metrics = loopMetrics([&](double w) { return controllerResponse(c, w) * plant.at(w); },
                           [&](double w) { return controllerResponse(c, w); }, probesOf(design, plant));
@@ -105,9 +52,8 @@ bool sameTuningSetup(const Design& a, const Design& b) {
   return a.plant == b.plant && a.samplingHz == b.samplingHz && a.probes == b.probes;
 }
 
-bool refersToAnother(const ControllerSpec& s) {
-  return s.kind == ControllerKind::ResetPid && s.gainRule == GainRule::MatchHighFrequencyGain;
-}
+// The controller `s`'s rule refers to (tuned first), or empty.
+std::string referenceOf(const ControllerSpec& s) { return structureOf(s).reference(s); }
 
 // The tuning and analysis of `old`, without the later steps' parts.
 ControllerResult tuningOf(const ControllerResult& old) {
@@ -118,10 +64,11 @@ ControllerResult tuningOf(const ControllerResult& old) {
   r.crossover = old.crossover;
   r.kp = old.kp;
   r.gamma = old.gamma;
-  r.pid = old.pid;
-  r.resetPid = old.resetPid;
-  r.cglp = old.cglp;
-  r.pciWeight = old.pciWeight;
+  r.tunedValues = old.tunedValues;
+  r.chainLabels = old.chainLabels;
+  r.lead = old.lead;
+  r.gainRule = old.gainRule;
+  r.solved = old.solved;
   r.metrics = old.metrics;
   r.stability = old.stability;
   return r;
@@ -133,12 +80,12 @@ void tuneControllers(StudyResult& study, const StudyRequest& request) {
   const Design& design = study.design;
   const StudyResult* previous = request.previous;
   if (previous && !sameTuningSetup(previous->design, design)) previous = nullptr;
-  // Controllers that refer to another (match the PID's HF gain) are tuned after the rest.
+  // Controllers whose rule refers to another (B matching the PID's HF gain) are tuned after the rest.
   std::vector<const ControllerSpec*> order;
   for (const ControllerSpec& s : design.controllers)
-    if (!refersToAnother(s)) order.push_back(&s);
+    if (referenceOf(s).empty()) order.push_back(&s);
   for (const ControllerSpec& s : design.controllers)
-    if (refersToAnother(s)) order.push_back(&s);
+    if (!referenceOf(s).empty()) order.push_back(&s);
   std::vector<std::string> reused;
   const auto wasReused = [&reused](const std::string& name) {
     return std::find(reused.begin(), reused.end(), name) != reused.end();
@@ -147,7 +94,7 @@ void tuneControllers(StudyResult& study, const StudyRequest& request) {
     // The same spec in the same setup tunes to the same result, and so does one that refers to
     // another controller if that one was reused too.
     const ControllerResult* old = previous ? previous->find(s->name) : nullptr;
-    if (old && old->spec == *s && (!refersToAnother(*s) || wasReused(s->reference))) {
+    if (old && old->spec == *s && (referenceOf(*s).empty() || wasReused(referenceOf(*s)))) {
       study.controllers.push_back(tuningOf(*old));
       reused.push_back(s->name);
       continue;

@@ -7,8 +7,9 @@
 #include <cmath>
 #include <set>
 
-#include "design/json_object_reader.hpp"
+#include "base/json_object_reader.hpp"
 #include "resetlab/design/design_io.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/base/format.hpp"
 #include "resetlab/base/text_file.hpp"
 
@@ -64,13 +65,14 @@ TourMeasure readMeasure(ObjectReader& r, const Design& d) {
   } else if (r.has("at_hz")) {
     r.error(r.key("at_hz"), std::string("absent: ") + toString(m.quantity) + " does not depend on a frequency", "a number");
   }
-  const bool reset = c.kind != ControllerKind::Pid;
+  const Structure& structure = structureOf(c);
+  const bool reset = structure.info().hasResetElement;
   if ((m.quantity == TourQuantity::Gamma || m.quantity == TourQuantity::ResetPhaseDeg ||
        m.quantity == TourQuantity::ResetsPerPeriodMax) && !reset)
     r.error(r.key("controller"), std::string("a controller with a reset element for ") + toString(m.quantity),
             "the linear \"" + m.controller + "\"");
-  if (m.quantity == TourQuantity::Alpha && c.kind != ControllerKind::ResetPid)
-    r.error(r.key("controller"), "a Reset PID for alpha", "\"" + m.controller + "\"");
+  if (m.quantity == TourQuantity::Alpha && !structure.parameter("alpha"))
+    r.error(r.key("controller"), "a controller whose structure has an α (a Reset PID) for alpha", "\"" + m.controller + "\"");
   return m;
 }
 

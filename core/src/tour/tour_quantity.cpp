@@ -88,7 +88,7 @@ double measureValue(const TourMeasure& m, const StudyResult& study) {
   const double omega = hzToRadPerSec(m.atHz);
   switch (m.quantity) {
     case TourQuantity::Gamma: return orNaN(c->gamma);
-    case TourQuantity::Alpha: return c->spec.alpha;
+    case TourQuantity::Alpha: return c->spec.parameters.number("alpha", kNaN);
     case TourQuantity::Kp: return c->kp;
     case TourQuantity::CrossoverHz: return lm.crossover ? radPerSecToHz(*lm.crossover) : kNaN;
     case TourQuantity::PhaseMarginDeg: return orNaN(lm.phaseMarginDeg);

@@ -17,11 +17,10 @@ json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json optionalNumber(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
 
-// "crossover_hz", "phase_margin_deg", "gamma".
-std::string columnName(TuningVariable v) {
-  if (v == TuningVariable::Crossover) return "crossover_hz";
-  if (v == TuningVariable::PhaseMargin) return "phase_margin_deg";
-  return toString(v);
+// The variable's design-file key: "crossover_hz", "phase_margin_deg", "gamma".
+std::string columnName(const TuningVariable& v) {
+  const ParameterDescriptor* d = tuningParameter(v);
+  return d ? d->key : v;
 }
 
 json valuesJson(const TuningProblem& p, const std::vector<double>& values) {
@@ -84,7 +83,7 @@ std::string autotuneJson(const AutotuneResult& r) {
   const TuningEvaluation& best = r.bestEvaluation();
   for (std::size_t i = 0; i < p.variables.size(); ++i) {
     const TuningVariableRange& v = p.variables[i];
-    variables.push_back({{"name", toString(v.variable)},
+    variables.push_back({{"name", v.variable},
                          {"unit", unitOf(v.variable)},
                          {"low", number(v.low)},
                          {"high", number(v.high)},

@@ -7,6 +7,7 @@
 
 #include "resetlab/harmonics/closed_loop_harmonics.hpp"
 #include "resetlab/base/errors.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/base/units.hpp"
 
 namespace resetlab {
@@ -76,8 +77,7 @@ CandidateEvaluator::CandidateEvaluator(const Design& design, const std::string& 
     : design_(design), name_(controller), pseudoSensitivity_(pseudoSensitivity) {
   const ControllerSpec* spec = design.find(controller);
   if (!spec) throw InputError("tuning: the design has no controller named '" + controller + "'");
-  const std::string reference =
-      spec->kind == ControllerKind::ResetPid && spec->gainRule == GainRule::MatchHighFrequencyGain ? spec->reference : "";
+  const std::string reference = structureOf(*spec).reference(*spec);
   reduced_ = design;
   reduced_.controllers.clear();
   reduced_.tuning.reset();

@@ -8,28 +8,23 @@
 #include <cmath>
 
 #include "resetlab/base/errors.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 
 namespace resetlab {
 
 namespace {
 
-bool isScale(TuningVariable v) {
-  return v == TuningVariable::Crossover || v == TuningVariable::IntegratorRatio ||
-         v == TuningVariable::DerivativeRatio || v == TuningVariable::LowPassRatio;
+const ParameterDescriptor& descriptorOf(const TuningVariable& v, const ControllerSpec& spec) {
+  const ParameterDescriptor* d = structureOf(spec).tuningVariable(v);
+  if (!d) throw InputError("controller '" + spec.name + "' has no tuning variable '" + v + "'");
+  return *d;
 }
 
-// The value of `v` in `spec` (γ from the tuning when the spec says "auto").
-double valueIn(TuningVariable v, const ControllerSpec& spec, std::optional<double> tunedGamma) {
-  switch (v) {
-    case TuningVariable::Gamma: return spec.gamma ? *spec.gamma : tunedGamma.value_or(0.0);
-    case TuningVariable::Alpha: return spec.alpha;
-    case TuningVariable::Crossover: return spec.crossoverHz;
-    case TuningVariable::IntegratorRatio: return spec.ratios.integrator;
-    case TuningVariable::DerivativeRatio: return spec.ratios.derivative;
-    case TuningVariable::LowPassRatio: return spec.ratios.lowPass;
-    case TuningVariable::PhaseMargin: return spec.phaseMarginDeg;
-  }
-  return 0.0;
+// The value of `v` in `spec` ("auto" takes the tuned value, `tuned`, or 0).
+double valueIn(const ParameterDescriptor& d, const ControllerSpec& spec, std::optional<double> tuned) {
+  const ParameterValue v = d.valueIn(spec);
+  if (const double* x = std::get_if<double>(&v)) return *x;
+  return tuned.value_or(0.0);
 }
 
 }  // namespace
@@ -51,20 +46,12 @@ ControllerSpec TuningProblem::specAt(std::span<const double> values) const {
     throw InputError("a tuning candidate needs " + std::to_string(variables.size()) + " values, got " +
                      std::to_string(values.size()));
   ControllerSpec s = start;
+  const Structure& structure = structureOf(s);
   for (std::size_t i = 0; i < variables.size(); ++i) {
-    const double x = values[i];
-    switch (variables[i].variable) {
-      case TuningVariable::Gamma: s.gamma = x; break;
-      case TuningVariable::Alpha: s.alpha = x; break;
-      case TuningVariable::Crossover: s.crossoverHz = x; break;
-      case TuningVariable::IntegratorRatio: s.ratios.integrator = x; break;
-      case TuningVariable::DerivativeRatio: s.ratios.derivative = x; break;
-      case TuningVariable::LowPassRatio: s.ratios.lowPass = x; break;
-      case TuningVariable::PhaseMargin:
-        s.phaseMarginDeg = x;
-        if (s.kind == ControllerKind::ResetPid) s.gamma.reset();
-        break;
-    }
+    descriptorOf(variables[i].variable, s).assign(s, values[i]);
+    if (variables[i].variable != "phase_margin") continue;
+    for (const ParameterDescriptor& d : structure.parameters())
+      if (d.solvedForPhaseMargin && d.autoAllowed) d.assign(s, Auto{});
   }
   return s;
 }
@@ -81,24 +68,11 @@ bool TuningProblem::needsPseudoSensitivity() const {
   });
 }
 
-VariableBounds defaultBounds(TuningVariable v, const ControllerSpec& spec, const Design& design) {
-  const double x = valueIn(v, spec, std::nullopt);
-  VariableBounds b;
-  switch (v) {
-    case TuningVariable::Gamma: b = {-0.9, 0.9}; break;
-    case TuningVariable::Alpha: b = {std::min(0.3, x), std::max(2.0, x)}; break;
-    case TuningVariable::Crossover: {
-      const double highest = design.samplingHz / 10.0;
-      b.high = std::min(2.0 * x, highest);
-      b.low = std::min(0.5 * x, 0.5 * b.high);
-      break;
-    }
-    case TuningVariable::IntegratorRatio:
-    case TuningVariable::DerivativeRatio:
-    case TuningVariable::LowPassRatio: b = {0.5 * x, 2.0 * x}; break;
-    case TuningVariable::PhaseMargin: b = {std::min(30.0, x), std::max(70.0, x)}; break;
-  }
-  return b;
+VariableBounds defaultBounds(const TuningVariable& v, const ControllerSpec& spec, const Design& design) {
+  const ParameterDescriptor& d = descriptorOf(v, spec);
+  const double x = valueIn(d, spec, std::nullopt);
+  const auto [low, high] = d.tuningBounds(x, design.samplingHz);
+  return {low, high};
 }
 
 TuningProblem resolveTuningProblem(const Design& design, const TuningSettings& settings,
@@ -108,15 +82,15 @@ TuningProblem resolveTuningProblem(const Design& design, const TuningSettings& s
   TuningProblem p;
   p.settings = settings;
   p.start = *design.find(settings.controller);
-  if (p.start.kind == ControllerKind::ResetPid && p.start.gainRule == GainRule::MatchHighFrequencyGain)
-    p.reference = p.start.reference;
+  p.reference = structureOf(p.start).reference(p.start);
   TuningSettings& s = p.settings;
-  if (s.vary.empty()) s.vary = defaultVariables(p.start.kind);
+  if (s.vary.empty()) s.vary = defaultVariables(p.start);
   if (s.constraints.empty()) s.constraints = defaultConstraints();
-  for (TuningVariable v : s.vary) {
+  for (const TuningVariable& v : s.vary) {
     if (!s.bounds.count(v)) s.bounds[v] = defaultBounds(v, p.start, design);
     const VariableBounds& b = s.bounds.at(v);
-    p.variables.push_back({v, b.low, b.high, valueIn(v, p.start, startGamma), isScale(v)});
+    const ParameterDescriptor& d = descriptorOf(v, p.start);
+    p.variables.push_back({v, b.low, b.high, valueIn(d, p.start, startGamma), d.logarithmic});
   }
   // The defaults must pass the same checks as given settings (e.g. γ with "auto" and no tuning).
   validateTuningSettings(s, design, "tuning");

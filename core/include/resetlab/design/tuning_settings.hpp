@@ -5,43 +5,33 @@
 /// parameters vary and within which bounds, the objective, the constraints, the seed and the
 /// budget. A design file may hold these as its `tuning` object; the command line overrides them.
 /// Units as in the design file: the crossover in Hz, the phase margin in degrees.
-#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
-#include "resetlab/reset/controller.hpp"
 #include "resetlab/design/tuning_constraint.hpp"
+#include "resetlab/structures/controller_spec.hpp"
+#include "resetlab/structures/parameters.hpp"
 
 namespace resetlab {
 
-/// A design parameter of one controller the tuner may vary (ControllerSpec, DESIGN §3.5).
-enum class TuningVariable {
-  Gamma,            ///< γ, a number in (−1, 1] (instead of "auto")
-  Alpha,            ///< α (Reset PID)
-  Crossover,        ///< f_c, Hz
-  IntegratorRatio,  ///< ω_c/ω_i
-  DerivativeRatio,  ///< ω_c/ω_d (Reset PID)
-  LowPassRatio,     ///< ω_l/ω_c
-  PhaseMargin,      ///< the target PM, degrees (a Reset PID's γ is then "auto": solved for it)
-};
+/// A design parameter of one controller the tuner may vary: the tuner name of a parameter of its
+/// structure (ParameterDescriptor::tuningName: "gamma", "alpha", "crossover", "integrator_ratio",
+/// "derivative_ratio", "lowpass_ratio", "phase_margin", …).
+using TuningVariable = std::string;
 
-inline constexpr std::array<TuningVariable, 7> kTuningVariables{
-    TuningVariable::Gamma,           TuningVariable::Alpha,        TuningVariable::Crossover,
-    TuningVariable::IntegratorRatio, TuningVariable::DerivativeRatio, TuningVariable::LowPassRatio,
-    TuningVariable::PhaseMargin};
-
-/// The name on the command line and in files: "gamma", "alpha", "crossover", "integrator_ratio",
-/// "derivative_ratio", "lowpass_ratio", "phase_margin".
-const char* toString(TuningVariable v);
-/// The unit of its value ("Hz", "°", or "" for a ratio or factor).
-const char* unitOf(TuningVariable v);
-/// Parses a name of toString; throws InputError listing the names.
+/// Checks a name against every structure's tuner names; throws InputError listing them.
 TuningVariable parseTuningVariable(const std::string& name);
 /// Parses a comma-separated list ("gamma,alpha"); throws InputError for an unknown or repeated
 /// name, or an empty list.
 std::vector<TuningVariable> parseTuningVariables(const std::string& list);
+/// The descriptor of `v` in the structure `kind`, or (empty kind) in the first structure that has
+/// it; null if none has it.
+const ParameterDescriptor* tuningParameter(const TuningVariable& v, const std::string& kind = {});
+/// Its unit ("Hz", "°", or "" for a ratio or factor) and symbol ("f_c"), from tuningParameter.
+std::string unitOf(const TuningVariable& v);
+std::string symbolOf(const TuningVariable& v);
 
 /// Bounds of one variable, low < high.
 struct VariableBounds {
@@ -82,8 +72,8 @@ struct TuningSettings {
   bool operator==(const TuningSettings&) const = default;
 };
 
-/// The variables varied when none are named: γ, α and f_c for a Reset PID; f_c and the phase
-/// margin for a PID.
-std::vector<TuningVariable> defaultVariables(ControllerKind kind);
+/// The variables varied when none are named, its structure's (StructureInfo): γ, α and f_c for a
+/// Reset PID; f_c and the phase margin for a PID.
+std::vector<TuningVariable> defaultVariables(const ControllerSpec& spec);
 
 }  // namespace resetlab

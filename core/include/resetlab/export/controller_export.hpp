@@ -48,7 +48,7 @@ struct ControllerExport {
   std::string name;          ///< the controller's name in the design
   std::string cName;         ///< NAME of resetlab_NAME_step: a C identifier
   std::string label;
-  std::string kind;          ///< "pid", "reset_pid", "cglp", "clegg", "pci", "reset"
+  std::string kind;          ///< its structure in the design file: "pid", "reset_pid", …
   std::string designName;
   std::string designSha256;  ///< of the design file's text
   std::string version = RESETLAB_VERSION;

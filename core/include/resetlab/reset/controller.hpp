@@ -7,7 +7,8 @@
 /// C_s, driven by v, crosses zero (v itself when there is no C_s); R integrates v, not C_s v.
 /// Without R the chain is linear, u = C_pos C_pre e. The paper's controllers are presets of it:
 /// the series PID (eq. pid1; no R, C_pos = the PID) and the Reset PID (eq. rpid1; C_pre = 1,
-/// R = Σ_r, C_par = 0, C_pos = Σ_nr). The structures of the field are in structures.hpp.
+/// R = Σ_r, C_par = 0, C_pos = Σ_nr). The structures of the field are in structures.hpp, and
+/// every structure a design file names is registered in structure_registry.hpp.
 /// All corner frequencies are rad/s.
 #include <optional>
 #include <string>
@@ -17,19 +18,6 @@
 #include "resetlab/lti/transfer_function.hpp"
 
 namespace resetlab {
-
-/// The controller kinds of the design file (DESIGN §6.3).
-enum class ControllerKind {
-  Pid,       ///< series PID, eq. pid1
-  ResetPid,  ///< the paper's Reset PID, eq. rpid1
-  Cglp,      ///< a CgLp added to the PID (structures.hpp)
-  Clegg,     ///< the PID with a Clegg integrator
-  Pci,       ///< the PID with a PCI
-  Reset,     ///< the general chain from its blocks
-};
-
-/// The design file's name of a kind: "pid" | "reset_pid" | "cglp" | "clegg" | "pci" | "reset".
-const char* toString(ControllerKind kind);
 
 /// Series PID, eq. pid1: Kp (1 + ω_i/s)(s/ω_d + 1)/(s/ω_t + 1) · 1/(s/ω_l + 1).
 struct PidParameters {
@@ -66,7 +54,6 @@ struct ResetPidParameters {
 /// A controller as the simulation and the frequency analysis see it: the chain of the file
 /// comment. The blocks are SISO and proper (validate).
 struct Controller {
-  ControllerKind kind = ControllerKind::Pid;
   std::optional<ResetElement> resetElement;  ///< R; empty for a linear controller
   TransferFunction linearPart;               ///< C_pos (Σ_nr of the Reset PID; the whole PID)
   TransferFunction pre;                      ///< C_pre (1 unless set)

@@ -62,6 +62,15 @@ CglpPidTuning tuneCglpPid(const PlantResponse& plant, double crossover, double p
                           const TuningRatios& ratios, const CglpRule& rule,
                           const std::optional<TransferFunction>& shaping = {});
 
+/// The series PID of eq. pid1 around a block B whose DF at ω_c is known (C = PID · B; B a chain of
+/// controller.hpp, e.g. a CgLp): ω_i = ω_c/ratio, ω_l = ratio·ω_c, a lead centred on ω_c for the
+/// rest of the phase margin,
+///   φ = −180° + PM − (∠P + ∠(1 + ω_i/s) + ∠LPF + ∠B_DF)  at ω_c,
+/// a = √((1 + sin φ)/(1 − sin φ)), and Kp for |PID · B_DF · P| = 1 at ω_c. Throws DesignError,
+/// naming `what`, if φ ∉ (0°, 90°) or the loop is 0 there.
+PidParameters tunePidAround(const PlantResponse& plant, double crossover, double phaseMarginDeg,
+                            const TuningRatios& ratios, const Controller& block, const std::string& what);
+
 /// PID with a Clegg integrator (kind clegg) or a PCI (kind pci): the PID rule of tunePid with the
 /// DF phase of (1 + ω_i·I_R) in place of the lag's, Kp for |L_DF(jω_c)| = 1. Throws DesignError
 /// if the lead needed is not in (0°, 90°).

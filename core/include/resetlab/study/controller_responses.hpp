@@ -4,11 +4,11 @@
 /// The frequency responses the design figures draw for one controller, on log-spaced grids over
 /// the figures' range, from the describing function (continuous time, as in the paper):
 ///  - the open loop L_DF(jω) = C_DF(jω)·P(jω), S_DF = 1/(1 + L_DF) and T_DF = L_DF/(1 + L_DF);
-///  - the controller's lead (paper Fig. 6): the Reset PID's reset lead Σ_r·(1 + s/ω_d) as a DF,
-///    the same network without reset (γ = 1) and its third harmonic |H₃(Σ_r)(ω)·(1 + 3jω/ω_d)|;
-///    the PID's linear lead (s/ω_d + 1)/(s/ω_t + 1); for cglp the CgLp (DF, γ = 1, H₃); for clegg
-///    and pci the PID's linear lead; for reset the [R ∥ C_par] block (DF, A_ρ = I, H₃). A shaping
-///    filter is in the reset trigger of each.
+///  - the controller's lead (paper Fig. 6), the block its structure names (ControllerResult::lead):
+///    a block with the reset element as a DF, the same block without reset (A_ρ = I) and its third
+///    harmonic — the Reset PID's Σ_r·(1 + s/ω_d), the CgLp of a cglp, the [R ∥ C_par] block of a
+///    general chain, each with its shaping filter in the trigger — or a linear lead, such as the
+///    PID's (s/ω_d + 1)/(s/ω_t + 1).
 /// runStudy computes them (StudyRequest::responses) and shares them between results while the
 /// controller's tuning, the stage and f_s stay the same.
 #include <vector>
@@ -31,7 +31,7 @@ struct ControllerResponses {
   std::vector<Complex> sensitivity;    ///< S_DF(jω)
   std::vector<Complex> complementary;  ///< T_DF(jω)
   std::vector<double> leadOmega;       ///< rad/s
-  std::vector<Complex> lead;           ///< the reset lead's DF, or the linear lead (pid, clegg, pci)
+  std::vector<Complex> lead;           ///< the reset lead's DF, or the linear lead
   std::vector<Complex> leadWithoutReset;   ///< reset leads only: the lead at γ = 1 (A_ρ = I)
   std::vector<Complex> leadThirdHarmonic;  ///< reset leads only: H₃ of the lead at ω
 };

@@ -46,6 +46,10 @@ struct DesignLandscape {
   }
 };
 
+/// Whether the (γ, α) landscape applies to a controller: its structure says so
+/// (StructureInfo::hasLandscape; a Reset PID).
+bool hasLandscape(const ControllerSpec& spec);
+
 /// Computes the landscape of the Reset PID `controllerName` of `study` (tuned by runStudy; with
 /// `options.tracking` the study must hold its time-domain inputs). Throws InputError if the
 /// controller does not exist, is not a Reset PID, or the grid is invalid; DesignError if the

@@ -17,6 +17,7 @@
 /// its large parts (runs, sweeps, responses) are shared with the previous result when an edit
 /// left them unchanged. Nothing here draws or prints.
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,6 +31,7 @@
 #include "resetlab/base/parallel.hpp"
 #include "resetlab/plant/plant_response.hpp"
 #include "resetlab/stability/stability.hpp"
+#include "resetlab/structures/structure.hpp"
 #include "resetlab/structures/structures.hpp"
 #include "resetlab/simulation/time_domain.hpp"
 
@@ -50,10 +52,12 @@ struct ControllerResult {
   double crossover = 0.0;            ///< design crossover ω_c (rad/s)
   double kp = 0.0;                   ///< Kp (for kind reset: the factor on C_pos)
   std::optional<double> gamma;       ///< γ where the structure has one (not pid, pci, or reset with A_ρ)
-  std::optional<PidParameters> pid;  ///< the PID: kind pid, and the PID part of cglp, clegg, pci
-  std::optional<ResetPidParameters> resetPid;  ///< kind reset_pid
-  std::optional<CglpParameters> cglp;          ///< kind cglp: its CgLp
-  std::optional<double> pciWeight;             ///< kind pci: p
+  /// What the structure's rule found (its corners in Hz, α, p …): `analyze --json`'s `parameters`.
+  std::vector<TunedValue> tunedValues;
+  ChainLabels chainLabels;           ///< what the blocks of `controller` are in its structure
+  ControllerLead lead;               ///< the block that supplies its phase lead (Fig. 6)
+  std::string gainRule;              ///< how its gain was set ("|L_DF(jω_c)| = 1", "fixed", …)
+  std::map<std::string, double> solved;  ///< what the rule solved for "auto" parameters, by key
   LoopMetrics metrics;
   StabilityReport stability;
 
@@ -77,7 +81,7 @@ struct ControllerResult {
   std::optional<std::string> identificationError;
 
   bool ok() const { return !error.has_value(); }
-  /// True if both were tuned to the same controller (same kind, parameters and chain).
+  /// True if both were tuned to the same controller (same kind, tuned values and chain).
   bool sameTuning(const ControllerResult& other) const;
 };
 

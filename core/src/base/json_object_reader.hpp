@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Reading one JSON object of a design file with messages that name the file, the key path and
-// what was expected, and with every unknown key an error. Internal to the core (design_io.cpp and
-// the readers of its parts).
+// what was expected, and with every unknown key an error. Internal to the core (the design file's
+// reader, the structures' entries, the tour file).
 #include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "resetlab/base/errors.hpp"
 
@@ -88,9 +89,13 @@ public:
   }
 
   std::string choice(const std::string& k, const std::string& fallback, std::initializer_list<const char*> options) {
+    return choice(k, fallback, std::vector<std::string>(options.begin(), options.end()));
+  }
+
+  std::string choice(const std::string& k, const std::string& fallback, const std::vector<std::string>& options) {
     const std::string v = string(k, fallback);
     std::string list;
-    for (const char* o : options) {
+    for (const std::string& o : options) {
       if (v == o) return v;
       list += (list.empty() ? "" : ", ") + std::string("\"") + o + "\"";
     }
