@@ -100,6 +100,8 @@ private Q_SLOTS:
   void badOutputIsAnInputError();
   void controllerThatCannotBeComputedIsReported();
   void measuredStageHasItsStagePageAndTheFittedModelOnTheTimeDomain();
+  void aStudyComputedBeforeIsTakenAsItIs();
+  void aCancelledComputationIsMarkedAndDrawsNothing();
 
 private:
   QTemporaryDir dir_;
@@ -308,6 +310,60 @@ void ReportTest::measuredStageHasItsStagePageAndTheFittedModelOnTheTimeDomain() 
   QVERIFY(stageFigure);
   QVERIFY(stageText);
   QVERIFY(trackingOnFit);
+}
+
+// The window hands the report the study on screen: every part of it is taken as it is (the same
+// objects, nothing computed again), and the report says what a report computed from scratch says.
+void ReportTest::aStudyComputedBeforeIsTakenAsItIs() {
+  StudyRequest request;
+  request.responses = true;
+  request.harmonics = true;
+  request.timeDomain = true;
+  request.identification = true;
+  const std::shared_ptr<const StudyResult> before = runStudy(source_.design, request);
+  ReportOptions options;
+  options.landscape = false;
+  ReportInputs inputs;
+  inputs.study = before;
+  const std::unique_ptr<ReportData> taken = computeReportData(source_, options, inputs);
+  const std::unique_ptr<ReportData> fresh = computeReportData(source_, options);
+  QVERIFY(!taken->cancelled);
+  QCOMPARE(taken->study->controllers.size(), before->controllers.size());
+  for (const ControllerResult& c : before->controllers) {
+    const ControllerResult* t = taken->study->find(c.spec.name);
+    QVERIFY(t && c.ok() && t->ok());
+    QVERIFY(t->responses == c.responses);
+    QVERIFY(t->harmonics == c.harmonics);
+    QVERIFY(t->trackingRun == c.trackingRun);
+    QVERIFY(t->noiseRun == c.noiseRun);
+    QVERIFY(t->identification == c.identification);
+    const ControllerResult* f = fresh->study->find(c.spec.name);
+    QVERIFY(f->trackingRun != c.trackingRun);  // computed again
+    QCOMPARE(t->kp, f->kp);
+    QCOMPARE(t->tracking->rms, f->tracking->rms);
+    QCOMPARE(t->identification->resetsPerPeriod, f->identification->resetsPerPeriod);
+  }
+  QCOMPARE(reportBlocks(*taken, nullptr).size(), reportBlocks(*fresh, nullptr).size());
+}
+
+// Cancelled in the middle of the identification sweep, the computation comes back marked, and
+// the renderer refuses it: nothing is written.
+void ReportTest::aCancelledComputationIsMarkedAndDrawsNothing() {
+  CancelFlag cancel{false};
+  ReportInputs inputs;
+  inputs.cancel = &cancel;
+  std::size_t identified = 0;
+  inputs.progress = [&](const ReportProgress& p) {
+    if (p.part == ReportProgress::Part::Identification && ++identified == 5) cancel.store(true);
+  };
+  const std::unique_ptr<ReportData> data = computeReportData(source_, ReportOptions{}, inputs);
+  QVERIFY(data->cancelled);
+  QVERIFY(data->study->cancelled);
+  QVERIFY(identified >= 5);
+  QVERIFY(data->landscapeImages.empty() && data->figures.curves.empty());  // nothing after the part it stopped in
+  const QString path = dir_.filePath(QStringLiteral("cancelled.pdf"));
+  QVERIFY_THROWS_EXCEPTION(std::logic_error, renderReport(*data, fsPath(path)));
+  QVERIFY(!QFile::exists(path));
 }
 
 QTEST_MAIN(ReportTest)

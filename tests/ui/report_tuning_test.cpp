@@ -63,6 +63,7 @@ private Q_SLOTS:
   void paretoFigureHoldsOnlyNonDominatedPoints();
   void designWithoutTuningObjectDoesNotTune();
   void folderReportHasTheParetoFigure();
+  void theTunerReportsItsProgressAndStopsWhenCancelled();
 };
 
 void ReportTuningTest::designWithTuningObjectHasTheSection() {
@@ -140,6 +141,31 @@ void ReportTuningTest::folderReportHasTheParetoFigure() {
   const ReportResult r = writeReport(withTuning(40), std::filesystem::path(dir.path().toStdString()), quick());
   QVERIFY(QFileInfo::exists(dir.filePath(QStringLiteral("tuning_pareto_front.png"))));
   QVERIFY(r.pages > 0);
+}
+
+// The window's export runs the tuner as a job: it reports the evaluations as they finish, and the
+// cancel flag stops the search well before its budget; the data come back cancelled.
+void ReportTuningTest::theTunerReportsItsProgressAndStopsWhenCancelled() {
+  CancelFlag cancel{false};
+  std::size_t lastDone = 0;
+  std::size_t budget = 0;
+  bool increasing = true;
+  ReportInputs inputs;
+  inputs.cancel = &cancel;
+  inputs.progress = [&](const ReportProgress& p) {
+    if (p.part != ReportProgress::Part::Tuning) return;
+    increasing = increasing && p.done >= lastDone;
+    lastDone = p.done;
+    budget = p.total;
+    if (p.done >= 50) cancel.store(true);
+  };
+  const std::unique_ptr<ReportData> data = computeReportData(withTuning(100000), quick(), inputs);
+  QVERIFY(data->cancelled);
+  QVERIFY(data->tuning && data->tuning->result && data->tuning->result->cancelled);
+  QCOMPARE(budget, std::size_t{100000});
+  QVERIFY(increasing);
+  QVERIFY(lastDone >= 50);
+  QVERIFY2(data->tuning->result->evaluations.size() < 1000, qPrintable(QString::number(data->tuning->result->evaluations.size())));
 }
 
 QTEST_MAIN(ReportTuningTest)

@@ -78,6 +78,11 @@ ReportFormat reportFormatFor(const fs::path& out) {
 ReportResult writeReport(const DesignSource& source, const fs::path& out, const ReportOptions& options) {
   if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
     throw std::logic_error("writeReport needs a QApplication (QCustomPlot is a widget)");
+  const ReportOptions opts = checkReportOutput(out, options);
+  return renderReport(*computeReportData(source, opts), out);
+}
+
+ReportOptions checkReportOutput(const fs::path& out, const ReportOptions& options) {
   if (out.empty()) throw InputError("the report output path is empty");
   const ReportFormat format = reportFormatFor(out);
   std::error_code ec;
@@ -93,13 +98,22 @@ ReportResult writeReport(const DesignSource& source, const fs::path& out, const 
 
   ReportOptions opts = options;
   if (format == ReportFormat::Png) opts.landscape = false;  // the summary page does not show it
-  std::unique_ptr<ReportData> data = computeReportData(source, opts);
+  return opts;
+}
+
+ReportResult renderReport(const ReportData& data, const fs::path& out) {
+  if (!qobject_cast<QApplication*>(QCoreApplication::instance()))
+    throw std::logic_error("renderReport needs a QApplication (QCustomPlot is a widget)");
+  if (data.cancelled) throw std::logic_error("renderReport was given the data of a cancelled computation");
+  const ReportFormat format = reportFormatFor(out);
+  const ReportOptions& opts = data.options;
+  std::error_code ec;
   std::vector<PaperFigure> paper;
-  if (opts.paper && format != ReportFormat::Png) paper = paperFigures(data->figures);
-  const std::vector<ReportBlock> blocks = reportBlocks(*data, paper.empty() ? nullptr : &paper);
+  if (opts.paper && format != ReportFormat::Png) paper = paperFigures(data.figures);
+  const std::vector<ReportBlock> blocks = reportBlocks(data, paper.empty() ? nullptr : &paper);
 
   ReportResult result;
-  for (const ControllerResult& c : data->study->controllers) {
+  for (const ControllerResult& c : data.study->controllers) {
     if (!c.ok()) {
       result.allControllersComputed = false;
       result.warnings.push_back(c.spec.name + ": " + *c.error);
@@ -107,8 +121,8 @@ ReportResult writeReport(const DesignSource& source, const fs::path& out, const 
       result.warnings.push_back(*c.timeDomainError);
     }
   }
-  if (data->study->landscapeError) result.warnings.push_back("design landscape: " + *data->study->landscapeError);
-  for (const LandscapeImage& img : data->landscapeImages)
+  if (data.study->landscapeError) result.warnings.push_back("design landscape: " + *data.study->landscapeError);
+  for (const LandscapeImage& img : data.landscapeImages)
     if (img.image.isNull()) result.warnings.push_back(img.title.toStdString() + ": " + img.error.toStdString());
   for (const ReportBlock& b : blocks)
     if (b.kind == ReportBlock::Kind::Figure || b.kind == ReportBlock::Kind::Image) ++result.figures;
@@ -118,11 +132,11 @@ ReportResult writeReport(const DesignSource& source, const fs::path& out, const 
   plot.resize(800, 600);
   switch (format) {
     case ReportFormat::Pdf:
-      result.pages = writeBlocksPdf(blocks, reportTitle(*data), footerText(*data), out, plot, {});
+      result.pages = writeBlocksPdf(blocks, reportTitle(data), footerText(data), out, plot, {});
       result.files.push_back(out);
       break;
     case ReportFormat::Png:
-      saveImage(renderFirstPage(blocks, *data, plot, opts.pngScale), out);
+      saveImage(renderFirstPage(blocks, data, plot, opts.pngScale), out);
       result.files.push_back(out);
       break;
     case ReportFormat::Directory: {
@@ -137,7 +151,7 @@ ReportResult writeReport(const DesignSource& source, const fs::path& out, const 
                               : b.image,
                             file);
       };
-      result.pages = writeBlocksPdf(blocks, reportTitle(*data), footerText(*data), out / "report.pdf", plot, painted);
+      result.pages = writeBlocksPdf(blocks, reportTitle(data), footerText(data), out / "report.pdf", plot, painted);
       saveImagesInParallel(images);
       for (const auto& image : images) result.files.push_back(image.second);
       result.files.push_back(out / "report.pdf");

@@ -32,7 +32,8 @@ std::size_t divergedIdentificationPoints(const ControllerResult& controller) {
   return static_cast<std::size_t>(std::count(d.begin(), d.end(), std::uint8_t{1}));
 }
 
-std::unique_ptr<ReportData> computeReportData(const DesignSource& source, const ReportOptions& options) {
+std::unique_ptr<ReportData> computeReportData(const DesignSource& source, const ReportOptions& options,
+                                              const ReportInputs& inputs) {
   auto data = std::make_unique<ReportData>();
   data->source = source;
   data->options = options;
@@ -45,7 +46,31 @@ std::unique_ptr<ReportData> computeReportData(const DesignSource& source, const 
   request.timeDomain = true;
   request.identification = true;
   if (options.landscape) request.landscape = LandscapeRequest{{}, reportLandscapeGrid(), true};
+  request.previous = inputs.study.get();
+  request.landscapeCache = inputs.landscapeCache;
+  request.cancel = inputs.cancel;
+  std::size_t identified = 0;
+  std::size_t points = 0;  // of the controllers that could be tuned
+  if (inputs.progress) {
+    request.partDone = [&](StudyPart part, const std::shared_ptr<const StudyResult>& partial) {
+      if (part == StudyPart::TimeDomain)
+        for (const ControllerResult& c : partial->controllers)
+          if (c.ok()) points += static_cast<std::size_t>(source.design.scenario.identification.points);
+      inputs.progress({ReportProgress::Part::Study, static_cast<std::size_t>(part) + 1,
+                       static_cast<std::size_t>(StudyPart::Landscape) + 1});
+    };
+    request.identificationPoint = [&](const std::string&, const IdentificationPoint&) {
+      inputs.progress({ReportProgress::Part::Identification, ++identified, points});
+    };
+    request.landscapeProgress = [&](std::size_t done, std::size_t total) {
+      inputs.progress({ReportProgress::Part::Landscape, done, total});
+    };
+  }
   data->study = runStudy(source.design, request);
+  if (data->study->cancelled) {
+    data->cancelled = true;
+    return data;
+  }
 
   const StudyResult& study = *data->study;
   data->figures.study = &study;
@@ -57,7 +82,8 @@ std::unique_ptr<ReportData> computeReportData(const DesignSource& source, const 
   for (std::size_t i = 0; i < curves.size(); ++i)
     if (curves[i]) data->figures.curves[study.controllers[i].spec.name] = curves[i];
   if (options.landscape) data->landscapeImages = renderLandscapeImages(*data->study);
-  data->tuning = computeReportTuning(source.design, options);
+  data->tuning = computeReportTuning(source.design, options, inputs);
+  data->cancelled = data->tuning && data->tuning->result && data->tuning->result->cancelled;
   return data;
 }
 

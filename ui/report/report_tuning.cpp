@@ -21,12 +21,19 @@ namespace resetlab::ui {
 
 using html::esc;
 
-std::optional<ReportTuning> computeReportTuning(const Design& design, const ReportOptions& options) {
+std::optional<ReportTuning> computeReportTuning(const Design& design, const ReportOptions& options,
+                                                const ReportInputs& inputs) {
   const std::optional<TuningSettings>& settings = options.tuning ? options.tuning : design.tuning;
   if (!settings) return std::nullopt;
   ReportTuning out;
+  AutotuneOptions run;
+  run.cancel = inputs.cancel;
+  if (inputs.progress)
+    run.progress = [&inputs](const AutotuneProgress& p) {
+      inputs.progress({ReportProgress::Part::Tuning, p.evaluations, p.budget});
+    };
   try {
-    out.result = std::make_shared<const AutotuneResult>(autotune(design, *settings));
+    out.result = std::make_shared<const AutotuneResult>(autotune(design, *settings, run));
   } catch (const std::exception& e) {
     out.error = e.what();
   }
