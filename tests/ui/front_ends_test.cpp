@@ -17,6 +17,8 @@
 #include "report/report_data.hpp"
 #include "window/autosave.hpp"
 #include "window/main_window.hpp"
+#include "window/session.hpp"
+#include "window/metrics_panel.hpp"
 #include "window/metrics_model.hpp"
 #include "window/recompute_engine.hpp"
 
@@ -96,15 +98,15 @@ void FrontEndsTest::sameNumbers() {
   QVERIFY(!table.empty());
 
   MainWindow window;
-  window.autosave()->setEnabled(false);
-  window.setIdentificationEnabled(false);
+  window.session()->autosave()->setEnabled(false);
+  window.session()->setIdentificationEnabled(false);
   window.show();
   QVERIFY(window.openFile(design));
   QElapsedTimer t;
   t.start();
-  while (!window.isUpToDate() && t.elapsed() < 120000) QTest::qWait(5);
-  QVERIFY(window.isUpToDate());
-  const MetricsModel& m = *window.metricsModel();
+  while (!window.session()->isUpToDate() && t.elapsed() < 120000) QTest::qWait(5);
+  QVERIFY(window.session()->isUpToDate());
+  const MetricsModel& m = *window.metricsPanel()->model();
 
   // Each metric: the JSON number, the model row, the report row and its decimals.
   struct Metric {

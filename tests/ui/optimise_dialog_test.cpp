@@ -22,7 +22,9 @@
 #include "resetlab/design/design_io.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
+#include "window/job_runner.hpp"
 #include "window/main_window.hpp"
+#include "window/session.hpp"
 #include "window/optimise_dialog.hpp"
 #include "window/plot_pane.hpp"
 #include "window/plot_view.hpp"
@@ -82,7 +84,8 @@ void OptimiseDialogTest::initTestCase() {
 
 void OptimiseDialogTest::formShowsTheSettingsItIsGiven() {
   Document doc;
-  OptimiseDialog d(&doc);
+  JobRunner jobs;
+  OptimiseDialog d(&doc, &jobs);
   const TuningSettings s = smallProblem();
   d.form()->setSettings(s);
   QCOMPARE(d.form()->settings(), s);
@@ -97,8 +100,9 @@ void OptimiseDialogTest::formShowsTheSettingsItIsGiven() {
 
 void OptimiseDialogTest::applyIsOneUndoStepOfTheCoreTunersDesign() {
   Document doc;
+  JobRunner jobs;
   const std::string before = serializeDesign(doc.design());
-  OptimiseDialog d(&doc);
+  OptimiseDialog d(&doc, &jobs);
   d.form()->setSettings(smallProblem());
   d.run();
   QVERIFY(d.isRunning());
@@ -139,7 +143,8 @@ void OptimiseDialogTest::tunedDesignIsTheOneTheCommandLineWrites() {
   QCOMPARE(p.exitCode(), 0);
 
   Document doc;
-  OptimiseDialog d(&doc);
+  JobRunner jobs;
+  OptimiseDialog d(&doc, &jobs);
   d.form()->setSettings(smallProblem());
   d.run();
   QVERIFY(waitFinished(d));
@@ -150,8 +155,9 @@ void OptimiseDialogTest::tunedDesignIsTheOneTheCommandLineWrites() {
 
 void OptimiseDialogTest::cancelStopsWithin100msAndChangesNothing() {
   Document doc;
+  JobRunner jobs;
   const std::string before = serializeDesign(doc.design());
-  OptimiseDialog d(&doc);
+  OptimiseDialog d(&doc, &jobs);
   d.form()->setSettings(smallProblem(100000));
   QSignalSpy finished(&d, &OptimiseDialog::runFinished);
   d.run();
@@ -176,7 +182,8 @@ void OptimiseDialogTest::cancelStopsWithin100msAndChangesNothing() {
 
 void OptimiseDialogTest::badInputIsExplained() {
   Document doc;
-  OptimiseDialog d(&doc);
+  JobRunner jobs;
+  OptimiseDialog d(&doc, &jobs);
   TuningSettings s = smallProblem();
   d.form()->setSettings(s);
   d.form()->highBox(TuningVariable::Gamma)->setValue(-0.5);  // empty bounds: low = high
@@ -200,8 +207,9 @@ void OptimiseDialogTest::badInputIsExplained() {
 
 void OptimiseDialogTest::infeasibleConstraintsAreExplained() {
   Document doc;
+  JobRunner jobs;
   const std::string before = serializeDesign(doc.design());
-  OptimiseDialog d(&doc);
+  OptimiseDialog d(&doc, &jobs);
   TuningSettings s = smallProblem(20);
   s.constraints = {parseConstraint("pm>=89"), parseConstraint("peak_s_db<=0.5")};
   d.form()->setSettings(s);
@@ -215,20 +223,20 @@ void OptimiseDialogTest::infeasibleConstraintsAreExplained() {
 
 void OptimiseDialogTest::bestCandidateIsDrawnDashedOnThePlots() {
   MainWindow w;
-  w.setIdentificationEnabled(false);
+  w.session()->setIdentificationEnabled(false);
   w.show();
   QElapsedTimer t;
   t.start();
-  while (!w.isUpToDate() && t.elapsed() < kTimeoutMs) QTest::qWait(5);
-  QVERIFY(w.isUpToDate());
-  OptimiseDialog* d = openOptimiseDialog(w);
+  while (!w.session()->isUpToDate() && t.elapsed() < kTimeoutMs) QTest::qWait(5);
+  QVERIFY(w.session()->isUpToDate());
+  OptimiseDialog* d = openOptimiseDialog(*w.session(), &w);
   d->form()->setSettings(smallProblem());
   d->run();
   QVERIFY(waitFinished(*d));
   QVERIFY2(d->result() && d->result()->found, qPrintable(d->message()));
   // The candidate travels in the figure data, and every plot that shows it draws it dashed.
-  QVERIFY(w.figureData().candidate);
-  QCOMPARE(w.figureData().candidate->controller, std::string("reset_b"));
+  QVERIFY(w.session()->figureData().candidate);
+  QCOMPARE(w.session()->figureData().candidate->controller, std::string("reset_b"));
   for (FigureKind kind : {FigureKind::OpenLoopBode, FigureKind::Sensitivity, FigureKind::Tracking}) {
     const QCustomPlot& plot = *w.plotPane()->view(kind)->plot();
     int dashed = 0;
@@ -239,7 +247,7 @@ void OptimiseDialogTest::bestCandidateIsDrawnDashedOnThePlots() {
     QVERIFY2(dashed >= 1, qPrintable(figureTitle(kind)));
   }
   d->reject();  // closing the dialog takes the candidate off the plots
-  QVERIFY(!w.figureData().candidate);
+  QVERIFY(!w.session()->figureData().candidate);
 }
 
 QTEST_MAIN(OptimiseDialogTest)

@@ -15,6 +15,8 @@
 #include "resetlab/design/design_io.hpp"
 #include "window/document.hpp"
 #include "window/main_window.hpp"
+#include "window/session.hpp"
+#include "window/metrics_panel.hpp"
 #include "window/metrics_model.hpp"
 #include "window/recompute_engine.hpp"
 
@@ -99,20 +101,20 @@ void RemedyTest::theWindowOpensTheExampleAndShowsTheResetsPerPeriod() {
   w.setErrorReporter([&errors](const QString& title, const QString& text) { errors << title + QStringLiteral(": ") + text; });
   w.show();
   QVERIFY(w.openExample(QStringLiteral("remedy_design.json")));
-  QCOMPARE(QString::fromStdString(serializeDesign(w.document()->design())),
+  QCOMPARE(QString::fromStdString(serializeDesign(w.session()->document()->design())),
            QString::fromStdString(serializeDesign(parseDesign(builtinResource(QStringLiteral("remedy_design.json")).toStdString()))));
-  QVERIFY(!w.document()->isModified());
-  QVERIFY(w.document()->filePath().isEmpty());
+  QVERIFY(!w.session()->document()->isModified());
+  QVERIFY(w.session()->document()->filePath().isEmpty());
   // After the sweep, the row shows each reset controller's most resets; the PID has none.
   QElapsedTimer t;
   t.start();
-  const auto value = [&w](const char* name) { return w.metricsModel()->value(MetricsModel::ResetsPerPeriod, name); };
+  const auto value = [&w](const char* name) { return w.metricsPanel()->model()->value(MetricsModel::ResetsPerPeriod, name); };
   while ((!value("reset_a") || !value("reset_a_shaped")) && t.elapsed() < kTimeoutMs) QTest::qWait(20);
   QVERIFY(value("reset_a").has_value());
   QVERIFY(*value("reset_a") > 2.0);
   QVERIFY(*value("reset_a_shaped") < *value("reset_a"));
   QVERIFY(!value("pid").has_value());
-  QCOMPARE(w.metricsModel()->text(MetricsModel::ResetsPerPeriod, "pid"), QStringLiteral("—"));
+  QCOMPARE(w.metricsPanel()->model()->text(MetricsModel::ResetsPerPeriod, "pid"), QStringLiteral("—"));
   QVERIFY(errors.isEmpty());
   QVERIFY(!w.openExample(QStringLiteral("no_such_example.json")));
   QCOMPARE(errors.size(), 1);

@@ -19,6 +19,9 @@
 #include "window/autosave.hpp"
 #include "window/document.hpp"
 #include "window/main_window.hpp"
+#include "window/session.hpp"
+#include "window/metrics_panel.hpp"
+#include "window/stage_pane.hpp"
 #include "window/metrics_model.hpp"
 #include "window/plot_view.hpp"
 #include "window/recompute_engine.hpp"
@@ -33,8 +36,8 @@ constexpr int kTimeoutMs = 60000;
 bool waitUpToDate(MainWindow& w) {
   QElapsedTimer t;
   t.start();
-  while (!w.isUpToDate() && t.elapsed() < kTimeoutMs) QTest::qWait(5);
-  return w.isUpToDate();
+  while (!w.session()->isUpToDate() && t.elapsed() < kTimeoutMs) QTest::qWait(5);
+  return w.session()->isUpToDate();
 }
 
 // The default stage 1/(ms² + cs + k) at 2000 points from 1 Hz to 10 kHz, as a measurement file.
@@ -62,9 +65,9 @@ std::size_t pointsOfGraphStartingWith(QCustomPlot& plot, const QString& prefix) 
 // A window with message boxes replaced by records and no identification sweep.
 struct Window {
   Window() {
-    window.autosave()->setEnabled(false);
+    window.session()->autosave()->setEnabled(false);
     window.setErrorReporter([this](const QString& title, const QString& text) { errors << title + QStringLiteral(": ") + text; });
-    window.setIdentificationEnabled(false);
+    window.session()->setIdentificationEnabled(false);
     window.show();
   }
   MainWindow window;
@@ -87,31 +90,31 @@ void StageWindowTest::importSwitchAndUndo() {
   MainWindow& w = f.window;
   QStringList& errors = f.errors;
   QVERIFY(waitUpToDate(w));
-  const std::string original = serializeDesign(w.document()->design());
+  const std::string original = serializeDesign(w.session()->document()->design());
   const QString csv = writeDefaultStage(dir.filePath(QStringLiteral("stage.csv")));
   QVERIFY(!csv.isEmpty());
 
   QVERIFY(w.importFrfFile(csv));
   QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
-  QCOMPARE(w.document()->design().plant.kind, PlantKind::MeasuredFrf);
-  QCOMPARE(w.document()->undoStack()->count(), 1);
+  QCOMPARE(w.session()->document()->design().plant.kind, PlantKind::MeasuredFrf);
+  QCOMPARE(w.session()->document()->undoStack()->count(), 1);
   QVERIFY(waitUpToDate(w));
   // The data are the model: the paper's Kp for Controller A, PM 45°.
-  const auto kp = w.metricsModel()->value(MetricsModel::Kp, "reset_a");
+  const auto kp = w.metricsPanel()->model()->value(MetricsModel::Kp, "reset_a");
   QVERIFY(kp && std::abs(*kp / 9.24e5 - 1.0) < 0.01);
-  QVERIFY(std::abs(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a") - 45.0) < 0.05);
+  QVERIFY(std::abs(*w.metricsPanel()->model()->value(MetricsModel::PhaseMargin, "reset_a") - 45.0) < 0.05);
 
   // The Stage tab: the 2000 measured points and the fitted model.
-  w.tabs()->setCurrentWidget(w.stageView());
+  w.tabs()->setCurrentWidget(w.stagePane());
   QTest::qWait(50);
-  QCustomPlot& stage = *w.stageView()->plot();
+  QCustomPlot& stage = *w.stagePane()->plot();
   QCOMPARE(pointsOfGraphStartingWith(stage, QStringLiteral("measured FRF")), std::size_t{2000});
   QVERIFY(pointsOfGraphStartingWith(stage, QStringLiteral("fitted model")) > 100);
 
   // To the model: the fit of noise-free data is the stage itself (0.1 %).
   QVERIFY(w.useMeasuredStage(false));
-  QCOMPARE(w.document()->undoStack()->count(), 2);
-  const PlantSpec& model = w.document()->design().plant;
+  QCOMPARE(w.session()->document()->undoStack()->count(), 2);
+  const PlantSpec& model = w.session()->document()->design().plant;
   QCOMPARE(model.kind, PlantKind::MassSpringDamper);
   QVERIFY(std::abs(model.model.mass / 1.759 - 1.0) < 1e-3);
   QVERIFY(std::abs(model.model.damping / 24.52 - 1.0) < 1e-3);
@@ -120,11 +123,11 @@ void StageWindowTest::importSwitchAndUndo() {
 
   // Back to the data, then undo everything: the design is the one we started from.
   QVERIFY(w.useMeasuredStage(true));
-  QCOMPARE(w.document()->design().plant.kind, PlantKind::MeasuredFrf);
-  while (w.document()->undoStack()->canUndo()) w.document()->undoStack()->undo();
-  QCOMPARE(serializeDesign(w.document()->design()), original);
+  QCOMPARE(w.session()->document()->design().plant.kind, PlantKind::MeasuredFrf);
+  while (w.session()->document()->undoStack()->canUndo()) w.session()->document()->undoStack()->undo();
+  QCOMPARE(serializeDesign(w.session()->document()->design()), original);
   QVERIFY(waitUpToDate(w));
-  QVERIFY(std::abs(*w.metricsModel()->value(MetricsModel::Kp, "reset_a") / 9.24e5 - 1.0) < 0.01);
+  QVERIFY(std::abs(*w.metricsPanel()->model()->value(MetricsModel::Kp, "reset_a") / 9.24e5 - 1.0) < 0.01);
 }
 
 void StageWindowTest::malformedFileChangesNothing() {
@@ -139,17 +142,17 @@ void StageWindowTest::malformedFileChangesNothing() {
   MainWindow& w = f.window;
   QStringList& errors = f.errors;
   QVERIFY(waitUpToDate(w));
-  const std::string before = serializeDesign(w.document()->design());
+  const std::string before = serializeDesign(w.session()->document()->design());
   QVERIFY(!w.importFrfFile(path));
   QCOMPARE(errors.size(), 1);
   QVERIFY2(errors.front().contains(QStringLiteral("bad.csv:3")), qPrintable(errors.front()));
-  QCOMPARE(serializeDesign(w.document()->design()), before);
-  QCOMPARE(w.document()->undoStack()->count(), 0);
+  QCOMPARE(serializeDesign(w.session()->document()->design()), before);
+  QCOMPARE(w.session()->document()->undoStack()->count(), 0);
   // And to the data without data: a message, nothing changes.
   errors.clear();
   QVERIFY(!w.useMeasuredStage(true));
   QCOMPARE(errors.size(), 1);
-  QCOMPARE(serializeDesign(w.document()->design()), before);
+  QCOMPARE(serializeDesign(w.session()->document()->design()), before);
 }
 
 QTEST_MAIN(StageWindowTest)

@@ -32,6 +32,7 @@
 #include "window/controller_edit.hpp"
 #include "window/document.hpp"
 #include "window/main_window.hpp"
+#include "window/session.hpp"
 #include "window/parameter_panel.hpp"
 #include "window/recompute_engine.hpp"
 #include "window/slider_spin.hpp"
@@ -53,20 +54,20 @@ QString sourceDir() {
 bool waitUpToDate(MainWindow& w) {
   QElapsedTimer t;
   t.start();
-  while ((!w.isUpToDate() || w.engine()->busy()) && t.elapsed() < kTimeoutMs) QTest::qWait(10);
-  return w.isUpToDate();
+  while ((!w.session()->isUpToDate() || w.session()->engine()->busy()) && t.elapsed() < kTimeoutMs) QTest::qWait(10);
+  return w.session()->isUpToDate();
 }
 
 struct Fixture {
   Fixture() {
-    window.autosave()->setEnabled(false);
+    window.session()->autosave()->setEnabled(false);
     window.setErrorReporter([this](const QString& title, const QString& text) { errors << title + QStringLiteral(": ") + text; });
     window.setSavePrompt([] { return QMessageBox::Discard; });
-    window.setIdentificationEnabled(false);
+    window.session()->setIdentificationEnabled(false);
     window.show();
   }
   const ControllerResult& result(const std::string& name) const {
-    const ControllerResult* c = window.currentResult()->study->find(name);
+    const ControllerResult* c = window.session()->currentResult()->study->find(name);
     if (!c) qFatal("no controller %s in the study", name.c_str());
     return *c;
   }
@@ -130,12 +131,12 @@ void StructuresTest::cleggWithUnitGammaInTheWindowIsThePid() {
   ParameterPanel& panel = *w.parameterPanel();
   panel.selectController("reset_a");
   chooseStructure(*panel.structurePanel(), ControllerKind::Clegg);
-  QCOMPARE(w.document()->design().find("reset_a")->kind, ControllerKind::Clegg);
+  QCOMPARE(w.session()->document()->design().find("reset_a")->kind, ControllerKind::Clegg);
   QVERIFY(panel.gammaControl()->isEnabled());
   QVERIFY(!panel.gammaAutoBox()->isEnabled());  // a Clegg integrator needs a number
   QVERIFY(!panel.alphaControl()->isEnabled());
   panel.gammaControl()->spinBox()->setValue(1.0);
-  QCOMPARE(*w.document()->design().find("reset_a")->gamma, 1.0);
+  QCOMPARE(*w.session()->document()->design().find("reset_a")->gamma, 1.0);
   QVERIFY(waitUpToDate(w));
   const ControllerResult& clegg = f.result("reset_a");
   const ControllerResult& pid = f.result("pid");
@@ -152,7 +153,7 @@ void StructuresTest::cleggWithUnitGammaInTheWindowIsThePid() {
   // Tustin, so the Clegg integrator that never resets differs from the PID's Tustin integrator
   // by the methods' difference, of order (ω_c h)² at the crossover.
   QVERIFY(clegg.tracking && pid.tracking);
-  const double wh = clegg.crossover / w.document()->design().samplingHz;
+  const double wh = clegg.crossover / w.session()->document()->design().samplingHz;
   QVERIFY2(near(clegg.tracking->rms, pid.tracking->rms, wh * wh),
            qPrintable(QStringLiteral("%1 vs %2").arg(clegg.tracking->rms).arg(pid.tracking->rms)));
   // The window draws the tuned chain: R (the Clegg integrator), C_par = 1, C_pos.
@@ -166,7 +167,7 @@ void StructuresTest::cleggWithUnitGammaInTheWindowIsThePid() {
 void StructuresTest::structureSwitchIsOneUndoStep() {
   Fixture f;
   MainWindow& w = f.window;
-  Document& doc = *w.document();
+  Document& doc = *w.session()->document();
   const std::string before = serializeDesign(doc.design());
   const int steps = doc.undoStack()->count();
   w.parameterPanel()->selectController("pid");
@@ -197,7 +198,7 @@ void StructuresTest::structureSwitchIsOneUndoStep() {
 void StructuresTest::structureParametersReachTheDesign() {
   Fixture f;
   MainWindow& w = f.window;
-  Document& doc = *w.document();
+  Document& doc = *w.session()->document();
   ParameterPanel& panel = *w.parameterPanel();
   StructurePanel& structure = *panel.structurePanel();
   panel.selectController("reset_b");
@@ -248,7 +249,7 @@ void StructuresTest::structureParametersReachTheDesign() {
 void StructuresTest::addAndRemoveAreUndoneExactly() {
   Fixture f;
   MainWindow& w = f.window;
-  Document& doc = *w.document();
+  Document& doc = *w.session()->document();
   const std::string original = serializeDesign(doc.design());
   const int steps = doc.undoStack()->count();
   for (ControllerKind kind : choosableStructures()) {
@@ -288,7 +289,7 @@ void StructuresTest::addAndRemoveAreUndoneExactly() {
 
 void StructuresTest::refusedEditsSayWhyAndChangeNothing() {
   Fixture f;
-  Document& doc = *f.window.document();
+  Document& doc = *f.window.session()->document();
   const std::string original = serializeDesign(doc.design());
   QVERIFY(!f.actions().addController(newController(ControllerKind::Cglp, "Bad Name", "bad")));
   QVERIFY(!f.actions().addController(newController(ControllerKind::Cglp, "reset_a", "again")));

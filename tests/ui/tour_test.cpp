@@ -17,6 +17,7 @@
 #include "resetlab/tour/tour.hpp"
 #include "window/document.hpp"
 #include "window/main_window.hpp"
+#include "window/session.hpp"
 #include "window/parameter_panel.hpp"
 #include "window/plot_pane.hpp"
 #include "window/plot_view.hpp"
@@ -52,30 +53,30 @@ void TourTest::initTestCase() {
 
 void TourTest::stepsThroughTheWholeTourAndRestoresTheUsersDesign() {
   MainWindow w;
-  w.setIdentificationEnabled(false);
+  w.session()->setIdentificationEnabled(false);
   w.setSavePrompt([] { return QMessageBox::Discard; });
   QStringList errors;
   w.setErrorReporter([&errors](const QString& title, const QString& t) { errors << title + QStringLiteral(": ") + t; });
   w.show();
   // The user's own design: the PID at 170 Hz, Reset PID B hidden.
-  Design user = w.document()->design();
+  Design user = w.session()->document()->design();
   user.controllers[0].crossoverHz = 170.0;
-  w.document()->replace(user, QStringLiteral("user edit"));
+  w.session()->document()->replace(user, QStringLiteral("user edit"));
   std::vector<std::string> shown = {"pid", "reset_a"};
-  w.parameterPanel()->setShownControllers(shown);
-  const int userIndex = w.document()->undoStack()->index();
+  w.session()->setShownControllers(shown);
+  const int userIndex = w.session()->document()->undoStack()->index();
 
   QVERIFY(w.startTour());
   TourPanel& tour = *w.tourPanel();
   QVERIFY(tour.isRunning());
-  QVERIFY(w.identificationEnabled());  // the S plot's reset counts need the sweep
+  QVERIFY(w.session()->identificationEnabled());  // the S plot's reset counts need the sweep
   const Tour expected = builtinTour();
   QCOMPARE(tour.stepCount(), expected.steps.size());
   for (std::size_t i = 0; i < expected.steps.size(); ++i) {
     const TourStep& step = expected.steps[i];
     QCOMPARE(tour.stepIndex(), i);
-    QCOMPARE(text(w.document()->design()), text(step.design));
-    if (!step.shown.empty()) QCOMPARE(w.parameterPanel()->shownControllers(), step.shown);
+    QCOMPARE(text(w.session()->document()->design()), text(step.design));
+    if (!step.shown.empty()) QCOMPARE(w.session()->shownControllers(), step.shown);
     // The window's figures the step names are framed; the others are drawn in the panel.
     std::size_t inPanel = 0;
     for (const std::string& stem : step.figures) {
@@ -88,13 +89,13 @@ void TourTest::stepsThroughTheWholeTourAndRestoresTheUsersDesign() {
       if (!inGrid) ++inPanel;
     }
     QCOMPARE(tour.plots().size(), inPanel);
-    QCOMPARE(w.figureData().highlights.size(), step.highlights.size());
+    QCOMPARE(w.session()->figureData().highlights.size(), step.highlights.size());
 
     // Answer as a student: make the question's edit, then check each choice until one is right.
     const TourQuestion& q = *step.question;
     if (q.tried) {
       tour.showMe();
-      QCOMPARE(text(w.document()->design()), text(*q.tried));
+      QCOMPARE(text(w.session()->document()->design()), text(*q.tried));
     }
     bool right = false;
     for (std::size_t c = 0; c < q.choices.size() && !right; ++c) {
@@ -110,44 +111,44 @@ void TourTest::stepsThroughTheWholeTourAndRestoresTheUsersDesign() {
     tour.next();
   }
   QVERIFY(!tour.isRunning());
-  QCOMPARE(text(w.document()->design()), text(user));
-  QCOMPARE(w.document()->undoStack()->index(), userIndex);
-  QCOMPARE(w.parameterPanel()->shownControllers(), shown);
-  QVERIFY(!w.identificationEnabled());
-  QVERIFY(w.figureData().highlights.empty());
+  QCOMPARE(text(w.session()->document()->design()), text(user));
+  QCOMPARE(w.session()->document()->undoStack()->index(), userIndex);
+  QCOMPARE(w.session()->shownControllers(), shown);
+  QVERIFY(!w.session()->identificationEnabled());
+  QVERIFY(w.session()->figureData().highlights.empty());
   for (PlotView* v : w.plotPane()->views()) QVERIFY(!v->isHighlighted());
   QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
 }
 
 void TourTest::eachStepIsOneUndoableEdit() {
   MainWindow w;
-  w.setIdentificationEnabled(false);
+  w.session()->setIdentificationEnabled(false);
   w.setSavePrompt([] { return QMessageBox::Discard; });
-  const std::string before = text(w.document()->design());
+  const std::string before = text(w.session()->document()->design());
   QVERIFY(w.startTour());
   TourPanel& tour = *w.tourPanel();
   const Tour& t = tour.tour();
-  QUndoStack& undo = *w.document()->undoStack();
+  QUndoStack& undo = *w.session()->document()->undoStack();
   const int first = undo.index();
   tour.next();
   tour.next();  // step 3 (gfore_phase)
   QCOMPARE(undo.index(), first + 2);
-  QCOMPARE(text(w.document()->design()), text(t.steps[2].design));
+  QCOMPARE(text(w.session()->document()->design()), text(t.steps[2].design));
   undo.undo();
-  QCOMPARE(text(w.document()->design()), text(t.steps[1].design));
+  QCOMPARE(text(w.session()->document()->design()), text(t.steps[1].design));
   undo.redo();
   tour.back();  // going back is a new edit to the earlier step's design
-  QCOMPARE(text(w.document()->design()), text(t.steps[1].design));
+  QCOMPARE(text(w.session()->document()->design()), text(t.steps[1].design));
   tour.end();
-  QCOMPARE(text(w.document()->design()), before);
+  QCOMPARE(text(w.session()->document()->design()), before);
 }
 
 void TourTest::aBrokenTourFileIsRefused() {
   MainWindow w;
-  w.setIdentificationEnabled(false);
+  w.session()->setIdentificationEnabled(false);
   QStringList errors;
   w.setErrorReporter([&errors](const QString& title, const QString& t) { errors << title + QStringLiteral(": ") + t; });
-  const std::string before = text(w.document()->design());
+  const std::string before = text(w.session()->document()->design());
   QTemporaryDir dir;
   const QString path = dir.filePath(QStringLiteral("broken_tour.json"));
   QFile f(path);
@@ -160,7 +161,7 @@ void TourTest::aBrokenTourFileIsRefused() {
   QCOMPARE(errors.size(), 1);
   QVERIFY2(errors.front().contains(QStringLiteral("steps[0].show[0]")) && errors.front().contains(QStringLiteral("reset_z")),
            qPrintable(errors.front()));
-  QCOMPARE(text(w.document()->design()), before);
+  QCOMPARE(text(w.session()->document()->design()), before);
 }
 
 void TourTest::theHandoutHasOneSectionPerStepDrawnFromTheModel() {

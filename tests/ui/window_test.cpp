@@ -34,11 +34,14 @@
 #include "window/document.hpp"
 #include "window/live_result.hpp"
 #include "window/main_window.hpp"
+#include "window/session.hpp"
+#include "window/metrics_panel.hpp"
 #include "window/metrics_model.hpp"
 #include "window/parameter_panel.hpp"
 #include "window/plot_pane.hpp"
 #include "window/plot_view.hpp"
 #include "window/recompute_engine.hpp"
+#include "window/report_export.hpp"
 #include "window/slider_spin.hpp"
 
 using namespace resetlab;
@@ -74,25 +77,25 @@ QCustomPlot& plotOf(const MainWindow& w, FigureKind kind) { return *w.plotPane()
 bool waitUpToDate(MainWindow& w) {
   QElapsedTimer t;
   t.start();
-  while (!w.isUpToDate() && t.elapsed() < kTimeoutMs) QTest::qWait(5);
-  return w.isUpToDate();
+  while (!w.session()->isUpToDate() && t.elapsed() < kTimeoutMs) QTest::qWait(5);
+  return w.session()->isUpToDate();
 }
 
 bool waitIdle(MainWindow& w) {
   QElapsedTimer t;
   t.start();
-  while ((!w.isUpToDate() || w.engine()->busy()) && t.elapsed() < kTimeoutMs) QTest::qWait(10);
+  while ((!w.session()->isUpToDate() || w.session()->engine()->busy()) && t.elapsed() < kTimeoutMs) QTest::qWait(10);
   QTest::qWait(PlotPane::kStreamIntervalMs * 3);  // the last streamed S/T refresh
-  return w.isUpToDate() && !w.engine()->busy();
+  return w.session()->isUpToDate() && !w.session()->engine()->busy();
 }
 
 // A window with message boxes replaced by records, and optionally no streamed parts.
 struct Fixture {
   explicit Fixture(bool streaming) {
-    window.autosave()->setEnabled(false);
+    window.session()->autosave()->setEnabled(false);
     window.setErrorReporter([this](const QString& title, const QString& text) { errors.push_back(title + QStringLiteral(": ") + text); });
     window.setSavePrompt([] { return QMessageBox::Discard; });
-    if (!streaming) window.setIdentificationEnabled(false);
+    if (!streaming) window.session()->setIdentificationEnabled(false);
     window.show();
   }
   MainWindow window;
@@ -138,7 +141,7 @@ void WindowTest::metricsAgreeWithTheCore() {
   StudyRequest request;
   request.timeDomain = true;
   const auto study = runStudy(paperDesign(), request);
-  const MetricsModel& m = *w.metricsModel();
+  const MetricsModel& m = *w.metricsPanel()->model();
   for (const ControllerResult& c : study->controllers) {
     const std::string& n = c.spec.name;
     QVERIFY(c.ok() && c.tracking && c.noise);
@@ -200,14 +203,14 @@ void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {
   MainWindow& w = f.window;
   QVERIFY(waitUpToDate(w));
   // The paper's numbers for Controller A with the default stage (DESIGN §4, paper §V.A).
-  QVERIFY(w.metricsModel()->value(MetricsModel::Kp, "reset_a").has_value());
-  QVERIFY(std::abs(*w.metricsModel()->value(MetricsModel::Kp, "reset_a") / 9.24e5 - 1.0) < 0.01);
-  QVERIFY(std::abs(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a") - 45.0) < 0.1);
+  QVERIFY(w.metricsPanel()->model()->value(MetricsModel::Kp, "reset_a").has_value());
+  QVERIFY(std::abs(*w.metricsPanel()->model()->value(MetricsModel::Kp, "reset_a") / 9.24e5 - 1.0) < 0.01);
+  QVERIFY(std::abs(*w.metricsPanel()->model()->value(MetricsModel::PhaseMargin, "reset_a") - 45.0) < 0.1);
 
   ParameterPanel* panel = w.parameterPanel();
   panel->selectController("reset_a");
   panel->gammaAutoBox()->setChecked(false);
-  QVERIFY(w.document()->design().find("reset_a")->gamma.has_value());
+  QVERIFY(w.session()->document()->design().find("reset_a")->gamma.has_value());
   QVERIFY(waitUpToDate(w));
 
   const QString a = QStringLiteral("Reset PID A");
@@ -219,33 +222,33 @@ void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {
   QVERIFY(pointCount(bodeA) > 100);
   QVERIFY(pointCount(bodePid) > 100);
   QVERIFY(pointCount(trackA) > 100);
-  const auto pm = w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a");
-  const auto rms = w.metricsModel()->value(MetricsModel::TrackingRms, "reset_a");
-  const auto gammaBefore = w.document()->design().find("reset_a")->gamma;
+  const auto pm = w.metricsPanel()->model()->value(MetricsModel::PhaseMargin, "reset_a");
+  const auto rms = w.metricsPanel()->model()->value(MetricsModel::TrackingRms, "reset_a");
+  const auto gammaBefore = w.session()->document()->design().find("reset_a")->gamma;
   QVERIFY(pm && rms && gammaBefore);
 
   QSlider* slider = panel->gammaControl()->slider();
   slider->setValue(slider->value() - 100);  // γ − 0.199: more reset
-  const double gammaAfter = *w.document()->design().find("reset_a")->gamma;
+  const double gammaAfter = *w.session()->document()->design().find("reset_a")->gamma;
   QVERIFY(std::abs(gammaAfter - (*gammaBefore - 0.199)) < 2e-3);
   QVERIFY(waitUpToDate(w));
-  QCOMPARE(*w.metricsModel()->value(MetricsModel::Gamma, "reset_a"), gammaAfter);
+  QCOMPARE(*w.metricsPanel()->model()->value(MetricsModel::Gamma, "reset_a"), gammaAfter);
   QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode), a) != bodeA);
   QVERIFY(curvesOf(plotOf(w, FigureKind::Sensitivity), a) != sensA);
   QVERIFY(curvesOf(plotOf(w, FigureKind::Tracking), a) != trackA);
-  QVERIFY(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a") != *pm);
-  QVERIFY(*w.metricsModel()->value(MetricsModel::TrackingRms, "reset_a") != *rms);
+  QVERIFY(*w.metricsPanel()->model()->value(MetricsModel::PhaseMargin, "reset_a") != *pm);
+  QVERIFY(*w.metricsPanel()->model()->value(MetricsModel::TrackingRms, "reset_a") != *rms);
   // γ of A does not touch the PID.
   QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode), pid) == bodePid);
 
-  w.document()->undoStack()->undo();
+  w.session()->document()->undoStack()->undo();
   QVERIFY(waitUpToDate(w));
-  QCOMPARE(*w.document()->design().find("reset_a")->gamma, *gammaBefore);
+  QCOMPARE(*w.session()->document()->design().find("reset_a")->gamma, *gammaBefore);
   QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode), a) == bodeA);
   QVERIFY(curvesOf(plotOf(w, FigureKind::Sensitivity), a) == sensA);
   QVERIFY(curvesOf(plotOf(w, FigureKind::Tracking), a) == trackA);
-  QCOMPARE(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a"), *pm);
-  QCOMPARE(*w.metricsModel()->value(MetricsModel::TrackingRms, "reset_a"), *rms);
+  QCOMPARE(*w.metricsPanel()->model()->value(MetricsModel::PhaseMargin, "reset_a"), *pm);
+  QCOMPARE(*w.metricsPanel()->model()->value(MetricsModel::TrackingRms, "reset_a"), *rms);
   QVERIFY(std::abs(panel->gammaControl()->value() - *gammaBefore) < 1e-3);
 }
 
@@ -254,21 +257,21 @@ void WindowTest::sliderDragIsOneUndoStep() {
   MainWindow& w = f.window;
   QVERIFY(waitUpToDate(w));
   w.parameterPanel()->selectController("reset_b");
-  const double alpha0 = w.document()->design().find("reset_b")->alpha;
+  const double alpha0 = w.session()->document()->design().find("reset_b")->alpha;
   QSlider* slider = w.parameterPanel()->alphaControl()->slider();
-  const int count0 = w.document()->undoStack()->count();
+  const int count0 = w.session()->document()->undoStack()->count();
   slider->setSliderDown(true);
   for (int k = 1; k <= 5; ++k) slider->setValue(slider->value() + 10);
   slider->setSliderDown(false);
-  QCOMPARE(w.document()->undoStack()->count(), count0 + 1);
-  QVERIFY(w.document()->design().find("reset_b")->alpha > alpha0 + 0.05);
+  QCOMPARE(w.session()->document()->undoStack()->count(), count0 + 1);
+  QVERIFY(w.session()->document()->design().find("reset_b")->alpha > alpha0 + 0.05);
   // A second, separate move is a second step.
   slider->setValue(slider->value() + 10);
-  QCOMPARE(w.document()->undoStack()->count(), count0 + 2);
-  w.document()->undoStack()->undo();
-  w.document()->undoStack()->undo();
-  QCOMPARE(w.document()->design().find("reset_b")->alpha, alpha0);
-  QVERIFY(!w.document()->isModified());
+  QCOMPARE(w.session()->document()->undoStack()->count(), count0 + 2);
+  w.session()->document()->undoStack()->undo();
+  w.session()->document()->undoStack()->undo();
+  QCOMPARE(w.session()->document()->design().find("reset_b")->alpha, alpha0);
+  QVERIFY(!w.session()->document()->isModified());
 }
 
 void WindowTest::saveOpenRoundTrip() {
@@ -281,15 +284,15 @@ void WindowTest::saveOpenRoundTrip() {
   w.parameterPanel()->selectController("reset_a");
   w.parameterPanel()->alphaControl()->spinBox()->setValue(0.85);
   w.parameterPanel()->designControl(Parameter::Mass)->spinBox()->setValue(2.5);
-  QVERIFY(w.document()->isModified());
+  QVERIFY(w.session()->document()->isModified());
   QVERIFY(w.isWindowModified());
-  const std::string saved = serializeDesign(w.document()->design());
+  const std::string saved = serializeDesign(w.session()->document()->design());
 
   QVERIFY(w.saveFile(path));
   QVERIFY(f.errors.isEmpty());
-  QVERIFY(!w.document()->isModified());
+  QVERIFY(!w.session()->document()->isModified());
   QVERIFY(!w.isWindowModified());
-  QCOMPARE(w.document()->filePath(), path);
+  QCOMPARE(w.session()->document()->filePath(), path);
   QVERIFY(w.windowTitle().startsWith(QStringLiteral("round_trip.json")));
   QFile file(path);
   QVERIFY(file.open(QIODevice::ReadOnly));
@@ -298,18 +301,18 @@ void WindowTest::saveOpenRoundTrip() {
   QCOMPARE(json.value(QStringLiteral("plant")).toObject().value(QStringLiteral("mass_kg")).toDouble(), 2.5);
 
   w.newDesign();
-  QCOMPARE(w.document()->design().find("reset_a")->alpha, 0.7);
-  QVERIFY(w.document()->filePath().isEmpty());
+  QCOMPARE(w.session()->document()->design().find("reset_a")->alpha, 0.7);
+  QVERIFY(w.session()->document()->filePath().isEmpty());
 
   QVERIFY(w.openFile(path));
-  QCOMPARE(serializeDesign(w.document()->design()), saved);
-  QCOMPARE(w.document()->design().find("reset_a")->alpha, 0.85);
-  QCOMPARE(w.document()->design().plant.model.mass, 2.5);
-  QVERIFY(!w.document()->isModified());
-  QCOMPARE(w.document()->undoStack()->count(), 0);
+  QCOMPARE(serializeDesign(w.session()->document()->design()), saved);
+  QCOMPARE(w.session()->document()->design().find("reset_a")->alpha, 0.85);
+  QCOMPARE(w.session()->document()->design().plant.model.mass, 2.5);
+  QVERIFY(!w.session()->document()->isModified());
+  QCOMPARE(w.session()->document()->undoStack()->count(), 0);
   QVERIFY(waitUpToDate(w));
   QCOMPARE(w.parameterPanel()->alphaControl()->value(), 0.85);
-  QCOMPARE(w.currentResult()->study->design.plant.model.mass, 2.5);
+  QCOMPARE(w.session()->currentResult()->study->design.plant.model.mass, 2.5);
 }
 
 void WindowTest::malformedFileIsReportedAndChangesNothing() {
@@ -320,8 +323,8 @@ void WindowTest::malformedFileIsReportedAndChangesNothing() {
   w.parameterPanel()->selectController("reset_a");
   w.parameterPanel()->alphaControl()->spinBox()->setValue(0.9);
   QVERIFY(waitUpToDate(w));
-  const std::string before = serializeDesign(w.document()->design());
-  const int steps = w.document()->undoStack()->count();
+  const std::string before = serializeDesign(w.session()->document()->design());
+  const int steps = w.session()->document()->undoStack()->count();
   const Curves bode = curvesOf(plotOf(w, FigureKind::OpenLoopBode));
 
   const std::vector<QByteArray> bad = {
@@ -348,13 +351,13 @@ void WindowTest::malformedFileIsReportedAndChangesNothing() {
     QCOMPARE(f.errors.size(), 1);
     QVERIFY2(f.errors.front().contains(expected), qPrintable(f.errors.front()));
     QVERIFY(w.statusText().contains(expected));
-    QCOMPARE(serializeDesign(w.document()->design()), before);
-    QCOMPARE(w.document()->undoStack()->count(), steps);
-    QVERIFY(w.document()->isModified());
-    QVERIFY(w.document()->filePath().isEmpty());
+    QCOMPARE(serializeDesign(w.session()->document()->design()), before);
+    QCOMPARE(w.session()->document()->undoStack()->count(), steps);
+    QVERIFY(w.session()->document()->isModified());
+    QVERIFY(w.session()->document()->filePath().isEmpty());
   }
   QTest::qWait(50);
-  QVERIFY(w.isUpToDate());
+  QVERIFY(w.session()->isUpToDate());
   QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode)) == bode);
 }
 
@@ -366,11 +369,11 @@ void WindowTest::unreachablePhaseMarginShowsAMessage() {
   // With γ solved in (−1, 1) the reset lead cannot reach an 85° phase margin at 150 Hz.
   w.parameterPanel()->phaseMarginControl()->spinBox()->setValue(85.0);
   QVERIFY(waitUpToDate(w));
-  const ControllerResult* a = w.currentResult()->study->find("reset_a");
+  const ControllerResult* a = w.session()->currentResult()->study->find("reset_a");
   QVERIFY(a && !a->ok());
-  QCOMPARE(w.metricsModel()->text(MetricsModel::Kp, "reset_a"), QStringLiteral("cannot compute"));
-  QVERIFY(!w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a").has_value());
-  QVERIFY(w.problemsText().contains(QString::fromStdString(*a->error)));
+  QCOMPARE(w.metricsPanel()->model()->text(MetricsModel::Kp, "reset_a"), QStringLiteral("cannot compute"));
+  QVERIFY(!w.metricsPanel()->model()->value(MetricsModel::PhaseMargin, "reset_a").has_value());
+  QVERIFY(w.metricsPanel()->problemsText().contains(QString::fromStdString(*a->error)));
   // No curve of A anywhere, and no NaN in any curve.
   for (FigureKind kind : kPlotGridFigures) {
     const Curves curves = curvesOf(plotOf(w, kind));
@@ -465,9 +468,9 @@ void WindowTest::burstOfEditsEndsWithTheLastEdit() {
     else if (k % 5 == 0) QTest::qWait(3);
   }
   QVERIFY(waitIdle(w));
-  const Design last = w.document()->design();
-  QCOMPARE(serializeDesign(w.currentResult()->study->design), serializeDesign(last));
-  QCOMPARE(*w.metricsModel()->value(MetricsModel::Gamma, "reset_a"), *last.find("reset_a")->gamma);
+  const Design last = w.session()->document()->design();
+  QCOMPARE(serializeDesign(w.session()->currentResult()->study->design), serializeDesign(last));
+  QCOMPARE(*w.metricsPanel()->model()->value(MetricsModel::Gamma, "reset_a"), *last.find("reset_a")->gamma);
 
   // Once results stop, every figure is redrawn in full quality.
   for (PlotView* v : w.plotPane()->views()) QTRY_VERIFY_WITH_TIMEOUT(!v->isDraft(), 5000);
@@ -518,7 +521,10 @@ void WindowTest::exportWritesEachFormatAndReportsFailure() {
 
   // The report of the design on screen, through the report renderer.
   const QString report = dir.filePath(QStringLiteral("report.pdf"));
+  QSignalSpy exported(w.reportExport(), &ReportExport::finished);
   QVERIFY(w.exportReportTo(report));
+  QVERIFY(exported.wait(kTimeoutMs));
+  QCOMPARE(exported.front().front().value<ReportExport::Outcome>(), ReportExport::Outcome::Written);
   QFile pdf(report);
   QVERIFY(pdf.open(QIODevice::ReadOnly));
   QVERIFY(pdf.read(4) == "%PDF");
@@ -536,8 +542,8 @@ void WindowTest::autosaveIsOfferedUntilACleanExit() {
     MainWindow& w = f.window;
     w.parameterPanel()->selectController("reset_b");
     w.parameterPanel()->alphaControl()->spinBox()->setValue(1.1);
-    edited = serializeDesign(w.document()->design());
-    QVERIFY(w.autosave()->saveNow());
+    edited = serializeDesign(w.session()->document()->design());
+    QVERIFY(w.session()->autosave()->saveNow());
     QVERIFY(QFile::exists(Autosave::path()));
     QCOMPARE(Autosave::pendingRecovery(), QFileInfo(Autosave::path()).absoluteFilePath());
     // The window is destroyed without a clean exit, as in a crash.
@@ -547,8 +553,8 @@ void WindowTest::autosaveIsOfferedUntilACleanExit() {
     Fixture f(false);
     MainWindow& w = f.window;
     QVERIFY(w.restoreAutosave(Autosave::pendingRecovery(), Autosave::recoverySource()));
-    QCOMPARE(serializeDesign(w.document()->design()), edited);
-    QVERIFY(w.document()->isModified());
+    QCOMPARE(serializeDesign(w.session()->document()->design()), edited);
+    QVERIFY(w.session()->document()->isModified());
     w.close();  // Discard at the prompt: a clean exit
   }
   QVERIFY(!QFile::exists(Autosave::path()));
@@ -564,14 +570,14 @@ void WindowTest::theNotesFollowTheShownControllers() {
   QVERIFY(waitUpToDate(w));
   const QString unstableA = QStringLiteral("Reset PID A: the base linear loop (γ = 1) is unstable");
   const QString unstableB = QStringLiteral("Reset PID B: the base linear loop (γ = 1) is unstable");
-  QVERIFY2(w.problemsText().contains(unstableA) && w.problemsText().contains(unstableB), qPrintable(w.problemsText()));
-  w.parameterPanel()->setShownControllers({"pid", "reset_a"});
-  QVERIFY(w.problemsText().contains(unstableA));
-  QVERIFY2(!w.problemsText().contains(unstableB), qPrintable(w.problemsText()));
-  w.parameterPanel()->setShownControllers({"pid"});
-  QVERIFY2(w.problemsText().isEmpty(), qPrintable(w.problemsText()));
-  w.parameterPanel()->setShownControllers({"pid", "reset_a", "reset_b"});
-  QVERIFY(w.problemsText().contains(unstableB));
+  QVERIFY2(w.metricsPanel()->problemsText().contains(unstableA) && w.metricsPanel()->problemsText().contains(unstableB), qPrintable(w.metricsPanel()->problemsText()));
+  w.session()->setShownControllers({"pid", "reset_a"});
+  QVERIFY(w.metricsPanel()->problemsText().contains(unstableA));
+  QVERIFY2(!w.metricsPanel()->problemsText().contains(unstableB), qPrintable(w.metricsPanel()->problemsText()));
+  w.session()->setShownControllers({"pid"});
+  QVERIFY2(w.metricsPanel()->problemsText().isEmpty(), qPrintable(w.metricsPanel()->problemsText()));
+  w.session()->setShownControllers({"pid", "reset_a", "reset_b"});
+  QVERIFY(w.metricsPanel()->problemsText().contains(unstableB));
 }
 
 // Four controllers (the remedy example) need a metrics table wider than its share of the screen
@@ -584,7 +590,7 @@ void WindowTest::aWideMetricsTableScrollsInsteadOfWideningTheWindow() {
   QVERIFY(waitUpToDate(w));
   QTableView* table = nullptr;
   for (QTableView* t : w.findChildren<QTableView*>())
-    if (t->model() == w.metricsModel()) table = t;
+    if (t->model() == w.metricsPanel()->model()) table = t;
   QVERIFY(table);
   const int cap = static_cast<int>(0.4 * table->screen()->availableGeometry().width());
   const int content = table->horizontalHeader()->length() + 2 * table->frameWidth();

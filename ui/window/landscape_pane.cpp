@@ -8,11 +8,14 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "figures/figure_helpers.hpp"
 #include "landscape/landscape_widget.hpp"
+#include "window/document.hpp"
+#include "window/session.hpp"
 
 namespace resetlab::ui {
 
@@ -20,8 +23,9 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
-LandscapePane::LandscapePane(QWidget* parent)
+LandscapePane::LandscapePane(Session* session, QWidget* parent)
     : QWidget(parent),
+      session_(session),
       controllerCombo_(new QComboBox(this)),
       meritCombo_(new QComboBox(this)),
       status_(new QLabel(this)),
@@ -52,26 +56,36 @@ LandscapePane::LandscapePane(QWidget* parent)
                              "simulation there."));
   connect(meritCombo_, &QComboBox::currentIndexChanged, this, [this] { rebuild(); });
   connect(controllerCombo_, &QComboBox::currentIndexChanged, this, [this] {
-    if (!updating_) Q_EMIT controllerChanged();
+    if (!updating_) session_->setLandscapeController(controller());
   });
+  connect(session_, &Session::designChanged, this, [this] { setDesign(session_->document()->design()); });
+  connect(session_, &Session::landscapeComputing, this, &LandscapePane::setComputing);
+  connect(session_, &Session::landscapeShown, this,
+          [this](const std::shared_ptr<const DesignLandscape>& landscape, const QString& error) {
+            const LiveResult* result = session_->currentResult();
+            const ControllerResult* current =
+                result ? result->study->find(landscape ? landscape->controller : controller()) : nullptr;
+            setLandscape(landscape, current, error);
+          });
+  setDesign(session_->document()->design());
 }
 
 void LandscapePane::setDesign(const Design& design) {
   QStringList names;
   for (const ControllerSpec& c : design.controllers)
     if (c.kind == ControllerKind::ResetPid) names << controllerLabel(c);
-  if (names == listed_ && !names.isEmpty()) return;  // nothing to relist (every edit calls this)
-  listed_ = names;
-  const QString previous = controllerCombo_->currentData().toString();
   updating_ = true;
-  controllerCombo_->clear();
-  for (const ControllerSpec& c : design.controllers)
-    if (c.kind == ControllerKind::ResetPid)
-      controllerCombo_->addItem(controllerLabel(c), QString::fromStdString(c.name));
-  const int keep = controllerCombo_->findData(previous);
-  controllerCombo_->setCurrentIndex(keep >= 0 ? keep : 0);
+  if (names != listed_ || names.isEmpty()) {  // relisted only when the Reset PIDs change (every edit calls this)
+    listed_ = names;
+    controllerCombo_->clear();
+    for (const ControllerSpec& c : design.controllers)
+      if (c.kind == ControllerKind::ResetPid)
+        controllerCombo_->addItem(controllerLabel(c), QString::fromStdString(c.name));
+    if (controllerCombo_->count() == 0) status_->setText(tr("The design has no Reset PID."));
+  }
+  controllerCombo_->setCurrentIndex(
+      std::max(0, controllerCombo_->findData(QString::fromStdString(session_->landscapeController()))));
   updating_ = false;
-  if (controllerCombo_->count() == 0) status_->setText(tr("The design has no Reset PID."));
 }
 
 std::string LandscapePane::controller() const { return controllerCombo_->currentData().toString().toStdString(); }
@@ -100,6 +114,12 @@ void LandscapePane::setLandscape(const std::shared_ptr<const DesignLandscape>& l
 void LandscapePane::showEvent(QShowEvent* event) {
   QWidget::showEvent(event);
   ensureSurface();
+  session_->setLandscapeVisible(true);
+}
+
+void LandscapePane::hideEvent(QHideEvent* event) {
+  QWidget::hideEvent(event);
+  session_->setLandscapeVisible(false);
 }
 
 // A QOpenGLWidget turns its window into an OpenGL-composited one, which platforms without OpenGL

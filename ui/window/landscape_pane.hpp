@@ -2,8 +2,9 @@
 #pragma once
 /// @file landscape_pane.hpp
 /// The "Design landscape" tab: the 3-D surface of a Reset PID's phase margin or RMS tracking
-/// error over (γ, α) at its crossover, with the current design as a marker. The sweep streams in
-/// after the fast results; this pane only shows it.
+/// error over (γ, α) at its crossover, with the current design as a marker. The session computes
+/// it while the pane is on screen (for the Reset PID chosen here) and streams it in after the fast
+/// results; this pane only shows it.
 #include <QStringList>
 #include <QWidget>
 #include <memory>
@@ -20,6 +21,7 @@ class QProgressBar;
 namespace resetlab::ui {
 
 class LandscapeWidget;
+class Session;
 
 class LandscapePane : public QWidget {
   Q_OBJECT
@@ -27,9 +29,9 @@ class LandscapePane : public QWidget {
 public:
   enum class Merit { PhaseMargin, TrackingRms };
 
-  explicit LandscapePane(QWidget* parent = nullptr);
+  explicit LandscapePane(Session* session, QWidget* parent = nullptr);
 
-  /// Lists the design's Reset PIDs (keeps the choice when it still exists).
+  /// Lists the design's Reset PIDs and selects the session's landscape controller.
   void setDesign(const Design& design);
   /// The Reset PID whose landscape is shown (empty if the design has none).
   std::string controller() const;
@@ -45,16 +47,14 @@ public:
 
 protected:
   void showEvent(QShowEvent* event) override;
-
-Q_SIGNALS:
-  /// Another controller was chosen: its landscape is needed.
-  void controllerChanged();
+  void hideEvent(QHideEvent* event) override;
 
 private:
   void rebuild();
   void showGrid(const LandscapeGrid& grid);
   void ensureSurface();
 
+  Session* session_;
   QComboBox* controllerCombo_;
   QComboBox* meritCombo_;
   QLabel* status_;

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // MainWindow: menus and file handling (New, Open, Save, Save As, recent files, autosave recovery,
-// the unsaved-changes prompt on close).
+// import of a measured FRF, export of the report, the unsaved-changes prompt on close).
 #include <QAction>
-#include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -15,21 +14,21 @@
 #include <exception>
 
 #include "builtin_resources.hpp"
-#include "report/report.hpp"
 #include "resetlab/design/design_io.hpp"
 #include "resetlab/plant/measured_frf.hpp"
+#include "resetlab/tour/tour.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
 #include "window/export_dialog.hpp"
-#include "window/optimise_dialog.hpp"
-#include "window/parameter_panel.hpp"
-#include "window/plot_view.hpp"
 #include "window/main_window.hpp"
+#include "window/optimise_dialog.hpp"
 #include "window/plot_pane.hpp"
 #include "window/recent_files.hpp"
+#include "window/report_export.hpp"
+#include "window/session.hpp"
+#include "window/stage_pane.hpp"
 #include "window/status_text.hpp"
 #include "window/tour_panel.hpp"
-#include "resetlab/tour/tour.hpp"
 
 namespace resetlab::ui {
 
@@ -65,31 +64,32 @@ void MainWindow::buildMenus() {
       ->setStatusTip(tr("Write the report of the current design (every figure, the metrics, stability and the "
                         "design landscape) as a PDF, or its summary page as a PNG."));
   file->addAction(tr("Export &controller…"), this,
-                  [this] { exportControllerWithDialog(this, document_->design(), document_->filePath()); })
+                  [this] { exportControllerWithDialog(this, session_->document()->design(), session_->document()->filePath()); })
       ->setStatusTip(tr("Write a controller as C99 or JSON for the rig, exactly as the simulation runs it."));
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-  QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+  QUndoStack* history = session_->document()->undoStack();
+  QAction* undo = history->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
-  QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+  QAction* redo = history->createRedoAction(this, tr("&Redo"));
   redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(QKeySequence::Redo)});
   edit->addAction(undo);
   edit->addAction(redo);
 
   QMenu* design = menuBar()->addMenu(tr("&Design"));
-  design->addAction(tr("&Optimise…"), this, [this] { openOptimiseDialog(*this); })
+  design->addAction(tr("&Optimise…"), this, [this] { openOptimiseDialog(*session_, this); })
       ->setStatusTip(tr("Search a controller's parameters for the lowest tracking or precision error on the sampled loop"));
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("Reset all plot views"), plots_, &PlotPane::resetViews);
   QAction* identify = view->addAction(tr("Identify S and T after each edit"));
   identify->setCheckable(true);
-  identify->setChecked(identificationEnabled_);
+  identify->setChecked(session_->identificationEnabled());
   identify->setStatusTip(tr("Simulate the closed-loop identification (sine injected at the sensor) after each "
                             "edit and show its points in the S/T plot."));
-  connect(identify, &QAction::toggled, this, &MainWindow::setIdentificationEnabled);
+  connect(identify, &QAction::toggled, session_, &Session::setIdentificationEnabled);
   view->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>())
     if (dock->objectName() != QLatin1String("tourDock")) view->addAction(dock->toggleViewAction());
@@ -115,28 +115,28 @@ bool MainWindow::startTour(const QString& path) {
 }
 
 void MainWindow::updateTitle() {
-  const QString path = document_->filePath();
+  const QString path = document()->filePath();
   const QString name = path.isEmpty() ? tr("Untitled") : QFileInfo(path).fileName();
   setWindowTitle(tr("%1[*] — ResetLab").arg(name));
-  setWindowModified(document_->isModified());
+  setWindowModified(document()->isModified());
 }
 
 void MainWindow::newDesign() {
   if (!maybeSave()) return;
-  document_->reset(paperDesign(), QString());
+  document()->reset(paperDesign(), QString());
   updateTitle();
 }
 
 void MainWindow::open() {
   if (!maybeSave()) return;
-  const QString start = document_->filePath().isEmpty() ? QString() : QFileInfo(document_->filePath()).absolutePath();
+  const QString start = document()->filePath().isEmpty() ? QString() : QFileInfo(document()->filePath()).absolutePath();
   const QString path = QFileDialog::getOpenFileName(this, tr("Open design"), start, kFileFilter);
   if (!path.isEmpty()) openFile(path);
 }
 
 bool MainWindow::openFile(const QString& path) {
   QString error;
-  if (!document_->open(path, &error)) {
+  if (!document()->open(path, &error)) {
     reportError(tr("Cannot open design"), tr("%1 was not opened; the current design is unchanged.\n\n%2")
                                               .arg(QFileInfo(path).fileName(), error));
     return false;
@@ -149,7 +149,7 @@ bool MainWindow::openFile(const QString& path) {
 bool MainWindow::openExample(const QString& name) {
   try {
     const QByteArray text = builtinResource(name);
-    document_->reset(parseDesign(text.toStdString(), "built-in example " + name.toStdString()), QString());
+    document()->reset(parseDesign(text.toStdString(), "built-in example " + name.toStdString()), QString());
   } catch (const std::exception& e) {
     reportError(tr("Cannot open example"), tr("The current design is unchanged.\n\n%1").arg(QString::fromStdString(e.what())));
     return false;
@@ -159,7 +159,7 @@ bool MainWindow::openExample(const QString& name) {
 }
 
 void MainWindow::importFrf() {
-  const QString start = document_->filePath().isEmpty() ? QString() : QFileInfo(document_->filePath()).absolutePath();
+  const QString start = document()->filePath().isEmpty() ? QString() : QFileInfo(document()->filePath()).absolutePath();
   const QString path = QFileDialog::getOpenFileName(this, tr("Import measured FRF"), start,
                                                     tr("Frequency responses (*.csv *.txt);;All files (*)"));
   if (!path.isEmpty()) importFrfFile(path);
@@ -175,22 +175,23 @@ bool MainWindow::importFrfFile(const QString& path) {
                                              .arg(QFileInfo(path).fileName(), QString::fromStdString(e.what())));
     return false;
   }
-  document_->replace(withMeasuredStage(document_->design(), std::move(frf), file),
+  document()->replace(withMeasuredStage(document()->design(), std::move(frf), file),
                      tr("Import measured FRF %1").arg(QFileInfo(path).fileName()));
-  tabs_->setCurrentWidget(stageView_);
+  tabs_->setCurrentWidget(stage_);
   return true;
 }
 
 bool MainWindow::useMeasuredStage(bool measured) {
-  const Design& design = document_->design();
+  const Design& design = document()->design();
   if ((design.plant.kind == PlantKind::MeasuredFrf) == measured) return true;
-  const MassSpringDamperFit* fit = current_ && current_->study && current_->study->design.plant.frf == design.plant.frf &&
-                                           current_->study->fit
-                                       ? &*current_->study->fit
-                                       : nullptr;
+  const LiveResult* shown = session_->currentResult();
+  const MassSpringDamperFit* fit =
+      shown && shown->study && shown->study->design.plant.frf == design.plant.frf && shown->study->fit
+          ? &*shown->study->fit
+          : nullptr;
   try {
     const Design after = withStageOn(design, measured, fit);
-    document_->replace(after, measured ? tr("Analyse on the measured FRF") : tr("Analyse on the fitted model"));
+    document()->replace(after, measured ? tr("Analyse on the measured FRF") : tr("Analyse on the fitted model"));
   } catch (const std::exception& e) {
     reportError(tr("Cannot switch the stage"), QString::fromStdString(e.what()));
     return false;
@@ -199,13 +200,13 @@ bool MainWindow::useMeasuredStage(bool measured) {
 }
 
 bool MainWindow::save() {
-  if (document_->filePath().isEmpty()) return saveAs();
-  return saveFile(document_->filePath());
+  if (document()->filePath().isEmpty()) return saveAs();
+  return saveFile(document()->filePath());
 }
 
 bool MainWindow::saveAs() {
   QString path = QFileDialog::getSaveFileName(this, tr("Save design"),
-                                              document_->filePath().isEmpty() ? tr("design.json") : document_->filePath(),
+                                              document()->filePath().isEmpty() ? tr("design.json") : document()->filePath(),
                                               kFileFilter);
   if (path.isEmpty()) return false;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
@@ -214,19 +215,19 @@ bool MainWindow::saveAs() {
 
 bool MainWindow::saveFile(const QString& path) {
   QString error;
-  if (!document_->save(path, &error)) {
+  if (!document()->save(path, &error)) {
     reportError(tr("Cannot save design"), tr("The design was not saved; the previous file is untouched.\n\n%1").arg(error));
     return false;
   }
   recent_->add(path);
-  autosave_->saveNow();  // nothing unsaved: removes the autosave
+  session_->autosave()->saveNow();  // nothing unsaved: removes the autosave
   updateTitle();
   return true;
 }
 
 void MainWindow::exportReport() {
-  const QString base = document_->filePath().isEmpty() ? tr("resetlab-report")
-                                                       : QFileInfo(document_->filePath()).completeBaseName() + tr("-report");
+  const QString base = document()->filePath().isEmpty() ? tr("resetlab-report")
+                                                       : QFileInfo(document()->filePath()).completeBaseName() + tr("-report");
   QString path = QFileDialog::getSaveFileName(this, tr("Export report"), base + QStringLiteral(".pdf"),
                                               tr("PDF report (*.pdf);;PNG summary page (*.png)"));
   if (path.isEmpty()) return;
@@ -235,34 +236,18 @@ void MainWindow::exportReport() {
 }
 
 bool MainWindow::exportReportTo(const QString& path) {
-  DesignSource source;
-  source.design = document_->design();
-  source.text = serializeDesign(source.design);
-  source.origin = document_->filePath().isEmpty() ? std::string("unsaved design")
-                                                  : QFileInfo(document_->filePath()).fileName().toStdString();
-  status_->setText(tr("Writing the report…"));
-  QApplication::setOverrideCursor(Qt::WaitCursor);
-  ReportResult result;
   QString error;
-  try {
-    result = writeReport(source, path.toStdString());
-  } catch (const std::exception& e) {
-    error = QString::fromStdString(e.what());
-  }
-  QApplication::restoreOverrideCursor();
-  if (!error.isEmpty()) {
+  if (!export_->start(path, &error)) {
     reportError(tr("Report not written"), tr("The report could not be written to %1:\n\n%2").arg(path, error));
     return false;
   }
-  QString text = tr("Report written to %1 (%n page(s))", nullptr, result.pages).arg(path);
-  for (const std::string& w : result.warnings) text += QStringLiteral("; ") + QString::fromStdString(w);
-  status_->setText(text);
+  status_->setText(tr("Writing the report…"));
   return true;
 }
 
 bool MainWindow::restoreAutosave(const QString& autosavePath, const QString& sourcePath) {
   try {
-    document_->reset(loadDesign(autosavePath.toStdString()), sourcePath, true);
+    document()->reset(loadDesign(autosavePath.toStdString()), sourcePath, true);
   } catch (const std::exception& e) {
     reportError(tr("Cannot restore the autosave"), QString::fromStdString(e.what()));
     return false;
@@ -279,7 +264,7 @@ void MainWindow::restoreLayout() {
 }
 
 bool MainWindow::maybeSave() {
-  if (!document_->isModified()) return true;
+  if (!document()->isModified()) return true;
   switch (savePrompt_ ? savePrompt_() : QMessageBox::Discard) {
     case QMessageBox::Save: return save();
     case QMessageBox::Discard: return true;
@@ -293,7 +278,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     return;
   }
-  autosave_->markCleanExit();
+  session_->autosave()->markCleanExit();
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());

@@ -13,7 +13,7 @@
 #include "figures/display_format.hpp"
 #include "figures/tuning_text.hpp"
 #include "window/document.hpp"
-#include "window/main_window.hpp"
+#include "window/session.hpp"
 #include "window/tuning_run.hpp"
 #include "window/tuning_settings_form.hpp"
 
@@ -42,9 +42,10 @@ QString controllerName(const Design& design, const std::string& name) {
 
 }  // namespace
 
-OptimiseDialog::OptimiseDialog(Document* document, QWidget* parent)
+OptimiseDialog::OptimiseDialog(Document* document, JobRunner* jobs, QWidget* parent)
     : QDialog(parent),
       document_(document),
+      jobs_(jobs),
       form_(new TuningSettingsForm),
       progress_(new QProgressBar),
       message_(new QLabel),
@@ -90,9 +91,9 @@ OptimiseDialog::OptimiseDialog(Document* document, QWidget* parent)
   updateButtons();
 }
 
-OptimiseDialog::~OptimiseDialog() = default;
+OptimiseDialog::~OptimiseDialog() { tuning_.discard(); }
 
-bool OptimiseDialog::isRunning() const { return tuning_ && tuning_->isRunning(); }
+bool OptimiseDialog::isRunning() const { return tuning_.isRunning(); }
 
 QString OptimiseDialog::message() const { return message_->text(); }
 
@@ -119,33 +120,26 @@ void OptimiseDialog::run() {
     showError(tr("Cannot start: %1").arg(QString::fromStdString(e.what())));
     return;
   }
-  tuning_.reset();  // a finished run; its late signals are ignored (runId)
   result_.reset();
   lastOverlay_.reset();
   showOverlay(nullptr);
   runSettings_ = s;
   runSerial_ = document_->editSerial();
-  const quint64 id = ++runId_;
-  tuning_ = std::make_unique<TuningRun>(design, s, (controllerName(design, s.controller) + tr(": best so far")).toStdString());
-  connect(tuning_.get(), &TuningRun::progress, this, [this, id](const TuningProgress& p) {
-    if (id == runId_) onProgress(p);
-  });
-  connect(tuning_.get(), &TuningRun::finished, this,
-          [this, id](const std::shared_ptr<const AutotuneResult>& r, const QString& error) {
-            if (id == runId_) onFinished(r, error);
-          });
   progress_->setFormat(tr("%v / %m evaluations"));
   progress_->setRange(0, s.budget);
   progress_->setValue(0);
   message_->setStyleSheet(QString());
   message_->setText(tr("Evaluating the starting design…"));
-  tuning_->start();
+  // A run started before (finished) is superseded: whatever it still posts is dropped.
+  tuning_ = startTuningRun(
+      *jobs_, this, design, s, (controllerName(design, s.controller) + tr(": best so far")).toStdString(),
+      [this](const TuningProgress& p) { onProgress(p); }, [this](const TuningOutcome& o) { onFinished(o); });
   updateButtons();
 }
 
 void OptimiseDialog::cancel() {
   if (!isRunning()) return;
-  tuning_->cancel();
+  tuning_.cancel();
   message_->setText(tr("Cancelling…"));
   cancel_->setEnabled(false);
 }
@@ -155,17 +149,19 @@ void OptimiseDialog::onProgress(const TuningProgress& p) {
   progress_->setValue(static_cast<int>(std::min(p.evaluations, p.budget)));
   if (p.best && p.best->feasible && p.best->objective)
     progress_->setFormat(tr("%v / %m evaluations, best J = %1").arg(displayFixed(*p.best->objective, 4)));
-  if (p.best && !tuning_->isCancelling())
+  if (p.best && !tuning_.isCancelled())
     message_->setText(tr("Best so far (%1 evaluations): %2 at %3\n%4")
                           .arg(QString::number(p.evaluations), objectiveText(*p.best),
                                variableValues(runSettings_.vary, p.best->values), metricsText(p.best->metrics)));
-  if (p.overlay && !tuning_->isCancelling()) {
+  if (p.overlay && !tuning_.isCancelled()) {
     lastOverlay_ = p.overlay;
     showOverlay(p.overlay);
   }
 }
 
-void OptimiseDialog::onFinished(const std::shared_ptr<const AutotuneResult>& r, const QString& error) {
+void OptimiseDialog::onFinished(const TuningOutcome& outcome) {
+  const std::shared_ptr<const AutotuneResult>& r = outcome.result;
+  const QString& error = outcome.error;
   // The tuned design stays drawn until it is applied or the dialog is closed.
   showOverlay(r && r->found ? lastOverlay_ : nullptr);
   lastOverlay_.reset();
@@ -206,7 +202,7 @@ void OptimiseDialog::apply() {
 }
 
 void OptimiseDialog::reject() {
-  tuning_.reset();  // cancels and waits for the run
+  tuning_.discard();  // stops the run; nothing of it arrives any more
   showOverlay(nullptr);
   QDialog::reject();
 }
@@ -219,11 +215,11 @@ void OptimiseDialog::updateButtons() {
   form_->setEnabled(!running);
 }
 
-OptimiseDialog* openOptimiseDialog(MainWindow& window) {
-  auto* dialog = new OptimiseDialog(window.document(), &window);
+OptimiseDialog* openOptimiseDialog(Session& session, QWidget* window) {
+  auto* dialog = new OptimiseDialog(session.document(), session.jobs(), window);
   dialog->setAttribute(Qt::WA_DeleteOnClose);
   dialog->setWindowModality(Qt::WindowModal);
-  dialog->setOverlaySink([&window](std::shared_ptr<const CandidateOverlay> o) { window.showCandidate(std::move(o)); });
+  dialog->setOverlaySink([&session](std::shared_ptr<const CandidateOverlay> o) { session.showCandidate(std::move(o)); });
   dialog->show();
   return dialog;
 }

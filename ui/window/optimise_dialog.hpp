@@ -2,10 +2,10 @@
 #pragma once
 /// @file optimise_dialog.hpp
 /// Design → Optimise…: the automatic tuner (DESIGN §3.15) on the document's design. The user
-/// states the problem (TuningSettingsForm) and runs it; a TuningRun searches off the UI thread
-/// with the same core tuner as `resetlab tune`, the progress bar shows the evaluations and the
-/// best objective so far, and the best candidate so far is drawn dashed over the window's
-/// figures. Cancel stops the search and leaves the design as it was; Apply replaces the design
+/// states the problem (TuningSettingsForm) and runs it; the tuner's job (tuning_run.hpp) searches
+/// off the UI thread, on the window's job runner, with the same core tuner as `resetlab tune`; the
+/// progress bar shows the evaluations and the best objective so far, and the best candidate so
+/// far is drawn dashed over the window's figures. Cancel stops the search and leaves the design as it was; Apply replaces the design
 /// by the tuned one as one undoable edit. Bad input and a search that finds no feasible candidate
 /// are explained in the dialog.
 #include <QDialog>
@@ -14,6 +14,7 @@
 
 #include "figures/candidate_overlay.hpp"
 #include "resetlab/tuning/autotune.hpp"
+#include "window/job_runner.hpp"
 
 class QLabel;
 class QProgressBar;
@@ -22,16 +23,17 @@ class QPushButton;
 namespace resetlab::ui {
 
 class Document;
-class MainWindow;
-class TuningRun;
+class Session;
 class TuningSettingsForm;
+struct TuningOutcome;
 struct TuningProgress;
 
 class OptimiseDialog : public QDialog {
   Q_OBJECT
 
 public:
-  explicit OptimiseDialog(Document* document, QWidget* parent = nullptr);
+  /// Edits `document`; runs the tuner on `jobs`.
+  OptimiseDialog(Document* document, JobRunner* jobs, QWidget* parent = nullptr);
   ~OptimiseDialog() override;
 
   TuningSettingsForm* form() const { return form_; }
@@ -63,29 +65,29 @@ Q_SIGNALS:
 
 private:
   void onProgress(const TuningProgress& progress);
-  void onFinished(const std::shared_ptr<const AutotuneResult>& result, const QString& error);
+  void onFinished(const TuningOutcome& outcome);
   void showError(const QString& text);
   void showOverlay(std::shared_ptr<const CandidateOverlay> overlay);
   void updateButtons();
 
   Document* document_;
+  JobRunner* jobs_;
   TuningSettingsForm* form_;
   QProgressBar* progress_;
   QLabel* message_;
   QPushButton* run_;
   QPushButton* cancel_;
   QPushButton* apply_;
-  std::unique_ptr<TuningRun> tuning_;
+  JobHandle tuning_;
   std::shared_ptr<const AutotuneResult> result_;
   TuningSettings runSettings_;
   std::shared_ptr<const CandidateOverlay> lastOverlay_;
   quint64 runSerial_ = 0;  // the document's edit step the run started from
-  quint64 runId_ = 0;      // signals of an earlier run are ignored
   OverlaySink overlaySink_;
 };
 
-/// Opens the dialog on `window`'s design, window-modal, with the best candidate drawn on its
-/// figures; it deletes itself when closed.
-OptimiseDialog* openOptimiseDialog(MainWindow& window);
+/// Opens the dialog on `session`'s design, modal to `window`, with the best candidate drawn on the
+/// session's figures; it deletes itself when closed.
+OptimiseDialog* openOptimiseDialog(Session& session, QWidget* window);
 
 }  // namespace resetlab::ui

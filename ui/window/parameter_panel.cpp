@@ -19,6 +19,8 @@
 #include "figures/plot_style.hpp"
 #include "resetlab/base/format.hpp"
 #include "resetlab/study/stage_description.hpp"
+#include "window/document.hpp"
+#include "window/session.hpp"
 #include "window/slider_spin.hpp"
 #include "window/structure_panel.hpp"
 
@@ -29,7 +31,7 @@ namespace {
 
 }  // namespace
 
-ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
+ParameterPanel::ParameterPanel(Session* session, QWidget* parent) : QWidget(parent), session_(session) {
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(buildControllerGroup());
 
@@ -45,6 +47,39 @@ ParameterPanel::ParameterPanel(QWidget* parent) : QWidget(parent) {
   shownLayout_ = new QVBoxLayout(shownGroup);
   layout->addWidget(shownGroup);
   layout->addStretch(1);
+  if (session_) connectSession();
+}
+
+void ParameterPanel::connectSession() {
+  Document* document = session_->document();
+  connect(this, &ParameterPanel::edited, document, [this, document](const ParameterKey& key, double value) {
+    document->edit(key, value, solvedGamma(key.controller));
+  });
+  connect(this, &ParameterPanel::editFinished, document, &Document::endEditGroup);
+  connect(session_, &Session::designChanged, this, [this] { setDesign(session_->document()->design()); });
+  connect(session_, &Session::resultShown, this, &ParameterPanel::showResult);
+  connect(session_, &Session::shownChanged, this, &ParameterPanel::showShown);
+  setDesign(document->design());
+  if (session_->currentResult()) showResult();
+}
+
+void ParameterPanel::showResult() {
+  const LiveResult& result = *session_->currentResult();
+  setStudy(result.study, result.error ? QString::fromStdString(*result.error) : QString());
+  if (result.error) return;
+  setStageResult(*result.study);
+  std::map<std::string, double> gammas;
+  for (const ControllerResult& c : result.study->controllers)
+    if (c.gamma) gammas[c.spec.name] = *c.gamma;
+  setSolvedGammas(gammas);
+}
+
+void ParameterPanel::showShown() {
+  const std::vector<std::string>& names = session_->shownControllers();
+  for (auto& [name, box] : shown_) {
+    const QSignalBlocker quiet(box);
+    box->setChecked(std::find(names.begin(), names.end(), name) != names.end());
+  }
 }
 
 SliderSpin* ParameterPanel::addControl(QVBoxLayout* layout, const QString& label, double lo, double hi, bool log,
@@ -232,7 +267,13 @@ void ParameterPanel::rebuildControllerRows(const Design& design) {
     auto* box = new QCheckBox(controllerLabel(c), this);
     box->setChecked(true);
     box->setToolTip(tr("Show %1's curves and metrics (the design is unchanged).").arg(controllerLabel(c)));
-    connect(box, &QCheckBox::toggled, this, &ParameterPanel::shownChanged);
+    connect(box, &QCheckBox::toggled, this, [this] {
+      if (!session_) return;
+      std::vector<std::string> names;
+      for (const std::string& n : names_)
+        if (shown_.at(n)->isChecked()) names.push_back(n);
+      session_->setShownControllers(names);
+    });
     shownLayout_->addWidget(box);
     shown_[name] = box;
   }
@@ -249,7 +290,10 @@ void ParameterPanel::setDesign(const Design& design) {
   std::vector<std::string> names;
   for (const ControllerSpec& c : design.controllers) names.push_back(c.name);
   design_ = design;
-  if (names != names_) rebuildControllerRows(design);
+  if (names != names_) {
+    rebuildControllerRows(design);
+    if (session_) showShown();
+  }
   for (const ControllerSpec& c : design.controllers) {
     crossovers_[c.name]->setValue(c.crossoverHz);
     const int i = controllerCombo_->findData(QString::fromStdString(c.name));
@@ -376,21 +420,6 @@ void ParameterPanel::setSolvedGammas(const std::map<std::string, double>& gammas
 double ParameterPanel::solvedGamma(const std::string& controller) const {
   const auto it = solvedGammas_.find(controller);
   return it == solvedGammas_.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
-}
-
-std::vector<std::string> ParameterPanel::shownControllers() const {
-  std::vector<std::string> names;
-  for (const std::string& name : names_)
-    if (shown_.at(name)->isChecked()) names.push_back(name);
-  return names;
-}
-
-void ParameterPanel::setShownControllers(const std::vector<std::string>& names) {
-  for (auto& [name, box] : shown_) {
-    const QSignalBlocker quiet(box);
-    box->setChecked(std::find(names.begin(), names.end(), name) != names.end());
-  }
-  Q_EMIT shownChanged();
 }
 
 void ParameterPanel::selectController(const std::string& name) {

@@ -6,7 +6,8 @@
 /// margin, frequency ratios, Kp rule; buttons to add and remove controllers), the crossover of every controller, the stage (collapsible:
 /// the model's m, c, k or a measured FRF with its fitted model, the delay, and which of the two the
 /// analysis uses), the scenario's rest after the last move, and which controllers the plots show.
-/// It emits edits; the document applies them.
+/// It emits edits. Given a session, it shows the session's design and result on screen, and makes
+/// its edits on the session's document and its choice of shown controllers the session's.
 #include <QStringList>
 #include <QWidget>
 #include <map>
@@ -27,6 +28,7 @@ class QVBoxLayout;
 
 namespace resetlab::ui {
 
+class Session;
 class SliderSpin;
 class StructurePanel;
 
@@ -34,7 +36,8 @@ class ParameterPanel : public QWidget {
   Q_OBJECT
 
 public:
-  explicit ParameterPanel(QWidget* parent = nullptr);
+  /// Without a session the panel only shows what it is given and emits the edits.
+  explicit ParameterPanel(Session* session = nullptr, QWidget* parent = nullptr);
 
   /// Shows the design's values (rebuilds the per-controller rows when the controllers changed).
   /// Emits nothing.
@@ -53,11 +56,6 @@ public:
   /// The "analyse on" choice: 0 the model, 1 the measured FRF.
   QComboBox* stageBasisBox() const { return stageBasis_; }
 
-  /// Controllers whose curves are shown (names); all by default.
-  std::vector<std::string> shownControllers() const;
-  /// Shows exactly the named controllers (the others' boxes unticked); one shownChanged.
-  void setShownControllers(const std::vector<std::string>& names);
-
   /// Chooses the controller whose γ, α, phase margin and ratios the panel edits.
   void selectController(const std::string& name);
   std::string selectedController() const;
@@ -75,7 +73,6 @@ public:
 Q_SIGNALS:
   void edited(const resetlab::ui::ParameterKey& key, double value);
   void editFinished();
-  void shownChanged();
   /// The user chose to analyse on the measured FRF (true) or on the model (false).
   void stageBasisChosen(bool measured);
   /// The user asked to import a measured FRF.
@@ -85,6 +82,11 @@ Q_SIGNALS:
   void removeControllerRequested(const std::string& controller);
 
 private:
+  void connectSession();
+  /// Shows the session's result on screen.
+  void showResult();
+  /// Ticks the boxes of the session's shown controllers.
+  void showShown();
   QWidget* buildControllerGroup();
   QWidget* buildStageGroup();
   QWidget* buildScenarioGroup();
@@ -93,6 +95,7 @@ private:
   SliderSpin* addControl(QVBoxLayout* layout, const QString& label, double lo, double hi, bool log, int decimals,
                          const QString& suffix, Parameter p, const QString& help);
 
+  Session* session_;
   Design design_;
   std::vector<std::string> names_;
   std::map<std::string, double> solvedGammas_;

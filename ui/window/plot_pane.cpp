@@ -5,10 +5,12 @@
 #include <algorithm>
 
 #include "window/plot_view.hpp"
+#include "window/recompute_engine.hpp"
+#include "window/session.hpp"
 
 namespace resetlab::ui {
 
-PlotPane::PlotPane(QWidget* parent) : QWidget(parent) {
+PlotPane::PlotPane(Session* session, QWidget* parent) : QWidget(parent), session_(session) {
   auto* grid = new QGridLayout(this);
   grid->setContentsMargins(0, 0, 0, 0);
   grid->setSpacing(4);
@@ -44,6 +46,33 @@ PlotPane::PlotPane(QWidget* parent) : QWidget(parent) {
   connect(&refineTimer_, &QTimer::timeout, this, [this] {
     for (PlotView* v : views_) v->refine();
   });
+
+  connect(session_, &Session::resultShown, this, &PlotPane::showResult);
+  connect(session_, &Session::shownChanged, this, &PlotPane::redraw);
+  connect(session_, &Session::overlaysChanged, this, [this] {
+    const std::vector<std::string>& framed = session_->highlightedFigures();
+    for (PlotView* v : views_) {
+      const std::string stem = figureFileStem(v->kind()).toStdString();
+      v->setHighlighted(std::find(framed.begin(), framed.end(), stem) != framed.end());
+    }
+    redraw();
+  });
+  connect(session_, &Session::identifiedPointAdded, this, &PlotPane::identifiedPointsAdded);
+  connect(this, &PlotPane::allPainted, this, [this] {
+    if (const LiveResult* result = session_->currentResult()) session_->engine()->markPainted(result->generation);
+  });
+  if (session_->currentResult()) showResult();
+}
+
+void PlotPane::showResult() {
+  const LiveResult& result = *session_->currentResult();
+  if (result.error) showMessage(tr("This design cannot be computed:\n%1").arg(QString::fromStdString(*result.error)));
+  else showData(&session_->figureData());
+}
+
+void PlotPane::redraw() {
+  const LiveResult* result = session_->currentResult();
+  if (result && !result->error) showData(&session_->figureData());
 }
 
 void PlotPane::setSideWidget(QWidget* widget) {

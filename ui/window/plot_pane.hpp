@@ -2,10 +2,12 @@
 #pragma once
 /// @file plot_pane.hpp
 /// The window's figures in a 3 × 2 grid (the sixth cell holds the metrics): open-loop DF Bode, S and T with identified points,
-/// tracking error, error under noise and the reset element's DF (paper Fig. 6). One rebuild and
-/// one queued replot per plot per result; identified points arriving during the sweep refresh
-/// only the S/T plot, at most every kStreamIntervalMs. Updates are drawn in draft quality and
-/// refined when they stop (PlotView::setDraft).
+/// tracking error, error under noise and the reset element's DF (paper Fig. 6), of the session's
+/// result on screen with its shown controllers and overlays. One rebuild and one queued replot
+/// per plot per result; identified points arriving during the sweep refresh only the S/T plot, at
+/// most every kStreamIntervalMs. Updates are drawn in draft quality and refined when they stop
+/// (PlotView::setDraft). Once every plot has painted a result, the session's recompute is told,
+/// so that the streamed parts may take the cores.
 #include <QTimer>
 #include <QWidget>
 #include <array>
@@ -16,6 +18,7 @@
 namespace resetlab::ui {
 
 class PlotView;
+class Session;
 
 class PlotPane : public QWidget {
   Q_OBJECT
@@ -26,7 +29,7 @@ public:
   /// none came for this long, ms.
   static constexpr int kRefineAfterMs = 300;
 
-  explicit PlotPane(QWidget* parent = nullptr);
+  explicit PlotPane(Session* session, QWidget* parent = nullptr);
 
   /// Puts `widget` (the metrics table) next to the figures, top right.
   void setSideWidget(QWidget* widget);
@@ -51,6 +54,12 @@ Q_SIGNALS:
   void allPainted();
 
 private:
+  /// Draws the session's result on screen, or why it cannot be.
+  void showResult();
+  /// Draws the session's figure data again (shown controllers or overlays changed).
+  void redraw();
+
+  Session* session_;
   std::array<PlotView*, 5> views_{};
   const FigureData* data_ = nullptr;
   QTimer streamTimer_;

@@ -1,63 +1,51 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "window/recompute_engine.hpp"
 
-#include <QThread>
 #include <utility>
 
-#include "window/study_worker.hpp"
+#include "window/study_job.hpp"
 
 namespace resetlab::ui {
 
-RecomputeEngine::RecomputeEngine(QObject* parent)
+RecomputeEngine::RecomputeEngine(JobRunner* runner, QObject* parent)
     : QObject(parent),
-      thread_(new QThread(this)),
-      worker_(new StudyWorker),
-      cancel_(std::make_shared<CancelFlag>(false)),
+      runner_(runner),
+      memory_(std::make_shared<StudyMemory>()),
       landscapeCancel_(std::make_shared<CancelFlag>(false)) {
   timer_.setSingleShot(true);
   timer_.setInterval(0);
   connect(&timer_, &QTimer::timeout, this, &RecomputeEngine::start);
-  thread_->setObjectName(QStringLiteral("resetlab-recompute"));
-  worker_->moveToThread(thread_);
-  // The worker's signals come from its thread; Qt queues them here. Only the latest generation
-  // (or job) gets through.
-  connect(worker_, &StudyWorker::fastReady, this, [this](const std::shared_ptr<const LiveResult>& result) {
+  // What the jobs post arrives here, on the UI thread; the runner has already dropped the posts
+  // of superseded requests. Only the latest landscape request gets through.
+  auto sink = std::make_shared<StudyJobSink>();
+  sink->fastReady = [this](const std::shared_ptr<const LiveResult>& result) {
     if (result->generation == generation_) Q_EMIT fastReady(result);
-  });
-  connect(worker_, &StudyWorker::identificationPoint, this,
-          [this](quint64 g, const QString& controller, const IdentificationPoint& p) {
-            if (g == generation_) Q_EMIT identificationPoint(g, controller, p);
-          });
-  connect(worker_, &StudyWorker::identificationProgress, this, [this](quint64 g, int done, int total) {
+  };
+  sink->identificationPoint = [this](quint64 g, const QString& controller, const IdentificationPoint& p) {
+    if (g == generation_) Q_EMIT identificationPoint(g, controller, p);
+  };
+  sink->identificationProgress = [this](quint64 g, int done, int total) {
     if (g == generation_) Q_EMIT identificationProgress(g, done, total);
-  });
-  connect(worker_, &StudyWorker::identificationFailed, this, [this](quint64 g, const QString& message) {
+  };
+  sink->identificationFailed = [this](quint64 g, const QString& message) {
     if (g == generation_) Q_EMIT identificationFailed(g, message);
-  });
-  connect(worker_, &StudyWorker::landscapeProgress, this, [this](quint64 job, quint64 g, int done, int total) {
-    if (job == jobId_) Q_EMIT landscapeProgress(g, done, total);
-  });
-  connect(worker_, &StudyWorker::landscapeReady, this,
-          [this](quint64 job, quint64 g, const std::shared_ptr<const DesignLandscape>& l, const QString& error) {
-            if (job == jobId_) Q_EMIT landscapeReady(g, l, error);
-          });
-  connect(worker_, &StudyWorker::jobFinished, this, [this](quint64 job, quint64 g) {
-    if (job != jobId_) return;
-    finishedGeneration_ = g;
-    landscapeBusy_ = false;
-    Q_EMIT finished(g);
-  });
-  thread_->start();
+  };
+  sink->landscapeProgress = [this](quint64 serial, int done, int total) {
+    if (serial == landscapeSerial_) Q_EMIT landscapeProgress(generation_, done, total);
+  };
+  sink->landscapeReady = [this](quint64 serial, quint64 g, const std::shared_ptr<const DesignLandscape>& l,
+                                const QString& error) {
+    if (serial == landscapeSerial_) Q_EMIT landscapeReady(g, l, error);
+  };
+  sink_ = std::move(sink);
 }
 
 RecomputeEngine::~RecomputeEngine() {
-  cancel_->store(true);
   landscapeCancel_->store(true);
-  worker_->wake();
-  thread_->quit();
-  thread_->wait();
-  delete worker_;
+  runner_->discard(JobLane::Study);
 }
+
+const std::shared_ptr<LandscapeCache>& RecomputeEngine::landscapes() const { return memory_->landscapes; }
 
 void RecomputeEngine::setStreaming(bool identification, bool landscape) {
   identification_ = identification;
@@ -69,18 +57,19 @@ std::shared_ptr<StudyJob> RecomputeEngine::makeJob() {
   landscapeCancel_ = std::make_shared<CancelFlag>(false);
   auto job = std::make_shared<StudyJob>();
   job->generation = generation_;
+  job->landscapeSerial = ++landscapeSerial_;
   job->landscapeController = landscapeController_;
-  job->cancel = cancel_;
   job->landscapeCancel = landscapeCancel_;
   return job;
 }
 
-void RecomputeEngine::markPainted(quint64 generation) { worker_->markPainted(generation); }
+void RecomputeEngine::markPainted(quint64 generation) {
+  memory_->painted.store(generation);
+  runner_->wake();
+}
 
 quint64 RecomputeEngine::schedule(const Design& design, quint64 editSerial) {
-  cancel_->store(true);
-  worker_->wake();
-  cancel_ = std::make_shared<CancelFlag>(false);
+  runner_->discard(JobLane::Study);  // the request in progress stops now, not when the timer fires
   ++generation_;
   std::shared_ptr<StudyJob> job = makeJob();
   job->editSerial = editSerial;
@@ -102,7 +91,8 @@ void RecomputeEngine::scheduleLandscape(const std::shared_ptr<const LiveResult>&
   job->design = base->study->design;
   job->base = base;
   landscapeBusy_ = true;
-  send(job);
+  landscapeJob_.discard();
+  landscapeJob_ = send(job, JobRunner::Start::Queue);  // after the request it belongs to
 }
 
 void RecomputeEngine::flush() {
@@ -116,14 +106,26 @@ void RecomputeEngine::start() {
   std::shared_ptr<StudyJob> job = std::move(pending_);
   pending_.reset();
   landscapeBusy_ = job->landscape && !job->landscapeController.empty();
-  send(job);
+  landscapeJob_ = {};
+  send(job, JobRunner::Start::Supersede);
 }
 
-void RecomputeEngine::send(const std::shared_ptr<StudyJob>& job) {
-  job->id = ++jobId_;
+JobHandle RecomputeEngine::send(const std::shared_ptr<StudyJob>& job, JobRunner::Start how) {
+  const quint64 serial = ++jobSerial_;
   std::shared_ptr<const StudyJob> sent = job;
-  StudyWorker* worker = worker_;
-  QMetaObject::invokeMethod(worker_, [worker, sent] { worker->run(sent); }, Qt::QueuedConnection);
+  std::shared_ptr<StudyMemory> memory = memory_;
+  std::shared_ptr<const StudyJobSink> sink = sink_;
+  return runner_->start(
+      JobLane::Study, this,
+      [sent, memory, sink](JobContext& context) { return runStudyJob(*sent, *memory, sink, context); },
+      [this, serial, g = job->generation](const std::shared_ptr<const StudyOutcome>& outcome) {
+        if (outcome && outcome->study && g == generation_) Q_EMIT studyComplete(g, outcome->study);
+        if (serial != jobSerial_) return;
+        finishedGeneration_ = g;
+        landscapeBusy_ = false;
+        Q_EMIT finished(g);
+      },
+      {}, how);
 }
 
 }  // namespace resetlab::ui

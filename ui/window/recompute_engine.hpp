@@ -2,35 +2,43 @@
 #pragma once
 /// @file recompute_engine.hpp
 /// Live recompute off the UI thread. schedule() takes a snapshot (copy) of the design; a
-/// single-shot timer coalesces a burst of edits into one request; a StudyWorker on its own
-/// QThread runs the study pipeline for it: the fast part first (tuning, DF, metrics, tracking and
-/// noise runs), then the identification sweep streamed point by point, then the design landscape
-/// of one Reset PID. Every request has a generation number; a newer request cancels the older one
-/// (flags checked by the core) and results of a superseded generation are dropped, so the latest
-/// request wins and the UI thread never waits. The engine itself lives on the UI thread: its
-/// signals arrive there.
+/// single-shot timer coalesces a burst of edits into one request; the request runs as a study job
+/// (study_job.hpp) on the Study lane of the window's job runner: the fast part first (tuning, DF,
+/// metrics, tracking and noise runs), then the identification sweep streamed point by point, then
+/// the design landscape of one Reset PID. Every request has a generation number; a newer request
+/// supersedes the older one at once (the runner sets its token, which the core checks, and drops
+/// what it still posts), so the latest request wins and the UI thread never waits. A landscape
+/// asked for on its own (another controller chosen) queues behind the request it belongs to and
+/// replaces the landscape asked for before. The engine lives on the UI thread: its signals
+/// arrive there.
 #include <QObject>
 #include <QString>
 #include <QTimer>
 #include <memory>
 #include <string>
 
-#include "resetlab/study/design_landscape.hpp"
 #include "resetlab/simulation/identification.hpp"
+#include "resetlab/study/design_landscape.hpp"
+#include "window/job_runner.hpp"
 #include "window/live_result.hpp"
 
-class QThread;
+namespace resetlab {
+class LandscapeCache;
+}
 
 namespace resetlab::ui {
 
-class StudyWorker;
 struct StudyJob;
+struct StudyJobSink;
+struct StudyMemory;
 
 class RecomputeEngine : public QObject {
   Q_OBJECT
 
 public:
-  explicit RecomputeEngine(QObject* parent = nullptr);
+  /// Runs its jobs on `runner` (which must outlive the engine's jobs: the session owns both).
+  explicit RecomputeEngine(JobRunner* runner, QObject* parent = nullptr);
+  /// Discards the jobs in progress (without waiting for them).
   ~RecomputeEngine() override;
 
   /// Debounce interval of the coalescing timer, ms (0: coalesce the edits of one event-loop pass).
@@ -41,6 +49,8 @@ public:
   /// The Reset PID whose landscape is computed (empty: none).
   void setLandscapeController(const std::string& name) { landscapeController_ = name; }
   const std::string& landscapeController() const { return landscapeController_; }
+  /// The landscapes computed so far (thread-safe): the report export takes them from here.
+  const std::shared_ptr<LandscapeCache>& landscapes() const;
 
   /// Schedules a recompute of a copy of `design` and returns its generation. Cancels the request
   /// in progress at once; the new one starts when the timer fires.
@@ -61,12 +71,13 @@ Q_SIGNALS:
   /// The fast part of the latest request is ready.
   void fastReady(const std::shared_ptr<const resetlab::ui::LiveResult>& result);
   /// One identified point of `controller` (latest generation only).
-  void identificationPoint(quint64 generation, const QString& controller,
-                           const resetlab::IdentificationPoint& point);
+  void identificationPoint(quint64 generation, const QString& controller, const resetlab::IdentificationPoint& point);
   /// finished / total points of the whole sweep (all controllers).
   void identificationProgress(quint64 generation, int finished, int total);
   /// The sweep of a controller could not run (its message).
   void identificationFailed(quint64 generation, const QString& message);
+  /// The latest request's study with every part its job computed, the identification included.
+  void studyComplete(quint64 generation, const std::shared_ptr<const resetlab::StudyResult>& study);
   void landscapeProgress(quint64 generation, int finished, int total);
   void landscapeReady(quint64 generation, const std::shared_ptr<const resetlab::DesignLandscape>& landscape,
                       const QString& error);
@@ -74,21 +85,23 @@ Q_SIGNALS:
   void finished(quint64 generation);
 
 private:
-  /// A job for the current generation, cancelling the landscape in progress: it gets a new
-  /// landscape flag and the current cancel flag.
+  /// A job for the current generation that asks for a new landscape (the one in progress is
+  /// cancelled).
   std::shared_ptr<StudyJob> makeJob();
   void start();
-  void send(const std::shared_ptr<StudyJob>& job);
+  JobHandle send(const std::shared_ptr<StudyJob>& job, JobRunner::Start how);
 
+  JobRunner* runner_;
+  std::shared_ptr<StudyMemory> memory_;
+  std::shared_ptr<const StudyJobSink> sink_;
   QTimer timer_;
-  QThread* thread_;
-  StudyWorker* worker_;  // lives in thread_; runs the jobs in order
   std::shared_ptr<StudyJob> pending_;
-  std::shared_ptr<CancelFlag> cancel_;
   std::shared_ptr<CancelFlag> landscapeCancel_;
+  JobHandle landscapeJob_;  // the landscape asked for on its own, if any
   quint64 generation_ = 0;
   quint64 finishedGeneration_ = 0;
-  quint64 jobId_ = 0;
+  quint64 jobSerial_ = 0;        // every job sent: `finished` comes from the latest
+  quint64 landscapeSerial_ = 0;  // every landscape asked for: only the latest is shown
   bool landscapeBusy_ = false;
   bool identification_ = true;
   bool landscape_ = true;

@@ -10,6 +10,7 @@
 #include "window/autosave.hpp"
 #include "window/main_window.hpp"
 #include "window/plot_pane.hpp"
+#include "window/session.hpp"
 
 namespace resetlab::ui {
 
@@ -41,7 +42,7 @@ int runGui(int& argc, char** argv, const std::string& designPath) {
   // `resetlab bench` times a cold start: to the first result painted in every plot.
   if (qEnvironmentVariableIsSet("RESETLAB_EXIT_AFTER_FIRST_PAINT"))
     QObject::connect(window.plotPane(), &PlotPane::allPainted, &app, [&window] {
-      if (window.isUpToDate()) QMetaObject::invokeMethod(qApp, &QCoreApplication::quit, Qt::QueuedConnection);
+      if (window.session()->isUpToDate()) QMetaObject::invokeMethod(qApp, &QCoreApplication::quit, Qt::QueuedConnection);
     });
   window.show();
   return app.exec();

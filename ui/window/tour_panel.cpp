@@ -14,14 +14,13 @@
 #include "figures/tour_figures.hpp"
 #include "report/tour_text.hpp"
 #include "window/document.hpp"
-#include "window/main_window.hpp"
-#include "window/parameter_panel.hpp"
+#include "window/session.hpp"
 
 namespace resetlab::ui {
 
-TourPanel::TourPanel(MainWindow* window, QWidget* parent)
+TourPanel::TourPanel(Session* session, QWidget* parent)
     : QWidget(parent),
-      window_(window),
+      session_(session),
       progress_(new QLabel(this)),
       title_(new QLabel(this)),
       text_(new QTextBrowser(this)),
@@ -80,42 +79,37 @@ TourPanel::TourPanel(MainWindow* window, QWidget* parent)
   connect(showMe_, &QPushButton::clicked, this, &TourPanel::showMe);
   connect(check_, &QPushButton::clicked, this, &TourPanel::check);
   connect(choices_, &QButtonGroup::idClicked, this, [this](int id) { chosen_ = static_cast<std::size_t>(id); });
-  connect(window_, &MainWindow::resultShown, this, [this] {
+  connect(session_, &Session::resultShown, this, [this] {
     if (running_) redrawFigures();
   });
 }
 
-TourPanel::~TourPanel() { joinWorker(); }
+TourPanel::~TourPanel() { question_.discard(); }
 
 bool TourPanel::eventFilter(QObject* watched, QEvent* event) {
   if (event->type() == QEvent::Close && running_) end();
   return QWidget::eventFilter(watched, event);
 }
 
-void TourPanel::joinWorker() {
-  if (cancel_) cancel_->store(true);
-  if (worker_.joinable()) worker_.join();
-}
-
 void TourPanel::start(Tour tour) {
   if (tour.steps.empty()) return;
   if (running_) end();
   tour_ = std::move(tour);
-  undoIndex_ = window_->document()->undoStack()->index();
-  userShown_ = window_->parameterPanel()->shownControllers();
-  userIdentification_ = window_->identificationEnabled();
+  undoIndex_ = session_->document()->undoStack()->index();
+  userShown_ = session_->shownControllers();
+  userIdentification_ = session_->identificationEnabled();
   running_ = true;
   showStep(0);
 }
 
 void TourPanel::end() {
   if (!running_) return;
-  joinWorker();
+  question_.discard();
   running_ = false;
-  window_->setTourHighlights({});
-  window_->document()->undoStack()->setIndex(undoIndex_);
-  window_->parameterPanel()->setShownControllers(userShown_);
-  if (window_->identificationEnabled() != userIdentification_) window_->setIdentificationEnabled(userIdentification_);
+  session_->setTourHighlights({});
+  session_->document()->undoStack()->setIndex(undoIndex_);
+  session_->setShownControllers(userShown_);
+  if (session_->identificationEnabled() != userIdentification_) session_->setIdentificationEnabled(userIdentification_);
   for (QCustomPlot* p : plots_) p->deleteLater();
   plots_.clear();
   Q_EMIT ended();
@@ -123,18 +117,17 @@ void TourPanel::end() {
 
 void TourPanel::showStep(std::size_t index) {
   if (!running_ || index >= tour_.steps.size()) return;
-  joinWorker();
+  question_.discard();  // the earlier step's question study
   index_ = index;
-  ++stepSerial_;
   const TourStep& step = tour_.steps[index];
-  window_->document()->replace(step.design, tr("Tour step %1: %2").arg(index + 1).arg(QString::fromStdString(step.title)));
+  session_->document()->replace(step.design, tr("Tour step %1: %2").arg(index + 1).arg(QString::fromStdString(step.title)));
   // The sweep feeds the S plot's resets per period: on while the tour runs.
-  if (!window_->identificationEnabled()) window_->setIdentificationEnabled(true);
+  if (!session_->identificationEnabled()) session_->setIdentificationEnabled(true);
   std::vector<std::string> shown = step.shown;
   if (shown.empty())
     for (const ControllerSpec& c : step.design.controllers) shown.push_back(c.name);
-  window_->parameterPanel()->setShownControllers(shown);
-  window_->setTourHighlights(step.highlights, step.figures);
+  session_->setShownControllers(shown);
+  session_->setTourHighlights(step.highlights, step.figures);
 
   progress_->setText(tr("Step %1 of %2 · %3").arg(index + 1).arg(tour_.steps.size()).arg(QString::fromStdString(tour_.title)));
   title_->setText(QString::fromStdString(step.title));
@@ -190,7 +183,7 @@ void TourPanel::showMe() {
   if (!running_) return;
   const TourStep& step = tour_.steps[index_];
   if (!step.question || !step.question->tried) return;
-  window_->document()->replace(*step.question->tried,
+  session_->document()->replace(*step.question->tried,
                                tr("Tour: %1").arg(QString::fromStdString(step.question->triedDescription)));
   feedback_->setText(tr("Done: %1. Now choose an answer and check it.").arg(QString::fromStdString(step.question->triedDescription)));
 }
@@ -214,52 +207,64 @@ void TourPanel::check() {
     return;
   }
   feedback_->setText(tr("Checking on the live model…"));
-  runQuestionStudy(window_->document()->design(), false);
+  runQuestionStudy(session_->document()->design(), false);
 }
 
+namespace {
+
+// A question study as the job delivers it: the study, or why there is none.
+struct QuestionStudy {
+  std::shared_ptr<const StudyResult> study;
+  QString error;
+};
+
+}  // namespace
+
 void TourPanel::runQuestionStudy(const Design& design, bool isStart) {
-  joinWorker();
-  const TourQuestion& q = *tour_.steps[index_].question;
-  cancel_ = std::make_shared<CancelFlag>(false);
-  checking_ = true;
-  StudyRequest request = tourQuestionRequest(q);
-  const quint64 serial = stepSerial_;
-  worker_ = std::thread([this, design, request, serial, isStart, cancel = cancel_]() mutable {
-    request.cancel = cancel.get();
-    std::shared_ptr<const StudyResult> study;
-    QString error;
-    try {
-      study = runStudy(design, request);
-    } catch (const std::exception& e) {
-      error = QString::fromStdString(e.what());
-    }
-    QMetaObject::invokeMethod(this, [this, study, error, serial, isStart] {
-      checking_ = false;
-      if (serial != stepSerial_ || !running_) return;
-      if (!study || study->cancelled) {
-        feedback_->setText(tr("The live model cannot be computed: %1").arg(error));
-        return;
-      }
-      if (isStart) {
-        start_ = study;
-        if (checkWhenStarted_) {
-          checkWhenStarted_ = false;
-          check();
+  StudyRequest request = tourQuestionRequest(*tour_.steps[index_].question);
+  // Superseding the lane's earlier job: a question study of an earlier step, or an earlier check,
+  // never arrives.
+  question_ = session_->jobs()->start(
+      JobLane::TourQuestion, this,
+      [design, request](JobContext& job) mutable {
+        auto out = std::make_shared<QuestionStudy>();
+        request.cancel = job.cancelFlag();
+        try {
+          out->study = runStudy(design, request);
+        } catch (const std::exception& e) {
+          out->error = QString::fromStdString(e.what());
         }
-        return;
-      }
-      const TourQuestion& question = *tour_.steps[index_].question;
-      answer_ = checkAnswer(question, *chosen_, *study, *start_);
-      const QString text = QString::fromStdString(answer_->explanation);
-      feedback_->setText(answer_->correct ? QStringLiteral("✔ ") + text : QStringLiteral("✘ ") + text);
-      Q_EMIT checked();
-    }, Qt::QueuedConnection);
-  });
+        return std::shared_ptr<const QuestionStudy>(std::move(out));
+      },
+      [this, isStart](const std::shared_ptr<const QuestionStudy>& r) {
+        if (r) onQuestionStudy(r->study, r->error, isStart);
+      });
+}
+
+void TourPanel::onQuestionStudy(const std::shared_ptr<const StudyResult>& study, const QString& error, bool isStart) {
+  if (!running_) return;
+  if (!study || study->cancelled) {
+    feedback_->setText(tr("The live model cannot be computed: %1").arg(error));
+    return;
+  }
+  if (isStart) {
+    start_ = study;
+    if (checkWhenStarted_) {
+      checkWhenStarted_ = false;
+      check();
+    }
+    return;
+  }
+  const TourQuestion& question = *tour_.steps[index_].question;
+  answer_ = checkAnswer(question, *chosen_, *study, *start_);
+  const QString text = QString::fromStdString(answer_->explanation);
+  feedback_->setText(answer_->correct ? QStringLiteral("✔ ") + text : QStringLiteral("✘ ") + text);
+  Q_EMIT checked();
 }
 
 void TourPanel::redrawFigures() {
   if (!running_) return;
-  FigureData figures = window_->figureData();
+  FigureData figures = session_->figureData();
   figures.compact = true;
   figures.highlights = tour_.steps[index_].highlights;
   for (QCustomPlot* p : plots_) {

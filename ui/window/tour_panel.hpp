@@ -3,20 +3,20 @@
 /// @file tour_panel.hpp
 /// The window's guided tour (Help → Tour of reset control): a dock that walks through the steps
 /// of a tour file (resetlab/tour.hpp). Each step sets its design as one undoable edit, shows its
-/// controllers, highlights the regions of the window's figures it talks about (the other figures
+/// controllers, highlights the regions of the session's figures it talks about (the other figures
 /// it names are drawn in the panel), explains with its one equation and asks its question. Check
-/// reads the answer from the live design through the study pipeline, off the UI thread; "Show me"
-/// makes the question's edit. Ending the tour undoes every step and restores the user's design,
-/// shown controllers and identification setting.
+/// reads the answer from the live design through the study pipeline, as a job of the session's
+/// runner (the TourQuestion lane: a newer question study supersedes the one in progress); "Show
+/// me" makes the question's edit. Ending the tour undoes every step and restores the user's
+/// design, shown controllers and identification setting.
 #include <QWidget>
-#include <atomic>
 #include <memory>
 #include <optional>
-#include <thread>
 #include <vector>
 
 #include "figures/qcustomplot_include.hpp"
 #include "resetlab/tour/tour.hpp"
+#include "window/job_runner.hpp"
 
 class QButtonGroup;
 class QLabel;
@@ -26,13 +26,13 @@ class QVBoxLayout;
 
 namespace resetlab::ui {
 
-class MainWindow;
+class Session;
 
 class TourPanel : public QWidget {
   Q_OBJECT
 
 public:
-  explicit TourPanel(MainWindow* window, QWidget* parent = nullptr);
+  explicit TourPanel(Session* session, QWidget* parent = nullptr);
   ~TourPanel() override;
 
   /// Starts `tour` at its first step, remembering the user's state.
@@ -56,7 +56,7 @@ public:
   void check();
   /// The last verdict (none before the first check of the step, or while checking).
   const std::optional<TourAnswer>& answer() const { return answer_; }
-  bool isChecking() const { return checking_.load(); }
+  bool isChecking() const { return question_.isRunning(); }
   /// The figures the panel draws (those of the step that are not in the window's plot grid).
   const std::vector<QCustomPlot*>& plots() const { return plots_; }
 
@@ -72,11 +72,11 @@ protected:
 
 private:
   void redrawFigures();
-  /// Runs the question's study of `design` off the UI thread; `done` gets it on the UI thread.
+  /// Runs the question's study of `design` off the UI thread (superseding the one in progress).
   void runQuestionStudy(const Design& design, bool isStart);
-  void joinWorker();
+  void onQuestionStudy(const std::shared_ptr<const StudyResult>& study, const QString& error, bool isStart);
 
-  MainWindow* window_;
+  Session* session_;
   Tour tour_;
   std::size_t index_ = 0;
   bool running_ = false;
@@ -91,10 +91,7 @@ private:
   std::optional<std::size_t> chosen_;
   std::optional<TourAnswer> answer_;
   bool checkWhenStarted_ = false;  // a check asked for before the start study arrived
-  std::thread worker_;
-  std::atomic<bool> checking_{false};
-  std::shared_ptr<CancelFlag> cancel_;
-  quint64 stepSerial_ = 0;  // results of an earlier step are dropped
+  JobHandle question_;              // the question study in progress
 
   QLabel* progress_;
   QLabel* title_;

@@ -21,6 +21,7 @@
 #include "window/plot_pane.hpp"
 #include "window/plot_view.hpp"
 #include "window/recompute_engine.hpp"
+#include "window/session.hpp"
 #include "window/slider_spin.hpp"
 
 namespace resetlab::ui {
@@ -62,13 +63,14 @@ std::unique_ptr<QApplication> ensureApplication() {
 
 // A window on the paper design with A selected and its γ fixed (its slider live), up to date.
 void prepareWindow(MainWindow& window) {
-  window.autosave()->setEnabled(false);
+  Session& session = *window.session();
+  session.autosave()->setEnabled(false);
   window.setSavePrompt([] { return QMessageBox::Discard; });
   window.show();
-  waitFor([&] { return window.isUpToDate(); }, 30000);
+  waitFor([&] { return session.isUpToDate(); }, 30000);
   window.parameterPanel()->selectController("reset_a");
   window.parameterPanel()->gammaAutoBox()->setChecked(false);
-  waitFor([&] { return window.isUpToDate(); }, 30000);
+  waitFor([&] { return session.isUpToDate(); }, 30000);
 }
 
 }  // namespace
@@ -79,7 +81,8 @@ UiLatency measureUiUpdateLatency(int moves) {
   {
     MainWindow window;
     prepareWindow(window);
-    if (!window.isUpToDate()) return out;
+    Session& session = *window.session();
+    if (!session.isUpToDate()) return out;
     ParameterPanel* panel = window.parameterPanel();
     const std::vector<QSlider*> sliders = {panel->gammaControl()->slider(), panel->alphaControl()->slider(),
                                            panel->crossoverControl("reset_a")->slider()};
@@ -95,7 +98,7 @@ UiLatency measureUiUpdateLatency(int moves) {
     quint64 awaited = 0;
     double shownAtMs = 0.0;
     QElapsedTimer clock;
-    QObject::connect(&window, &MainWindow::resultShown, &window, [&](quint64 generation) {
+    QObject::connect(&session, &Session::resultShown, &window, [&](quint64 generation) {
       if (generation != awaited) return;
       shownAtMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
       std::fill(painted.begin(), painted.end(), 0);
@@ -121,13 +124,13 @@ UiLatency measureUiUpdateLatency(int moves) {
       armed = false;
       clock.start();
       slider->setValue(target);
-      awaited = window.engine()->latestGeneration();
+      awaited = session.engine()->latestGeneration();
       const bool ok = waitFor(
           [&] { return armed && std::all_of(painted.begin(), painted.end(), [](char c) { return c != 0; }); }, 10000);
       if (ok) samples.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
       if (ok && qEnvironmentVariableIsSet("RESETLAB_BENCH_TRACE")) {
         std::fprintf(stderr, "move %d: %.2f ms (compute %.2f ms, result on screen after %.2f ms, %d resizes so far; replots", i,
-                     samples.back(), window.currentResult()->computeMs, shownAtMs, resizes.count);
+                     samples.back(), session.currentResult()->computeMs, shownAtMs, resizes.count);
         for (PlotView* v : views) std::fprintf(stderr, " %.2f", v->plot()->replotTime());
         std::fprintf(stderr, " ms)\n");
       }
@@ -146,8 +149,8 @@ StreamLatency measureStreamLatency(int moves) {
   StreamLatency out{0.0, 0.0, 0};
   MainWindow window;
   prepareWindow(window);
-  if (!window.isUpToDate()) return out;
-  RecomputeEngine* engine = window.engine();
+  if (!window.session()->isUpToDate()) return out;
+  RecomputeEngine* engine = window.session()->engine();
   if (!waitFor([&] { return !engine->busy(); }, 30000)) return out;
   QSlider* slider = nullptr;
   quint64 awaited = 0;
@@ -171,9 +174,7 @@ StreamLatency measureStreamLatency(int moves) {
   // moves are of A's crossover, which changes it.
   slider = window.parameterPanel()->gammaControl()->slider();
   const std::vector<double> sweep = timeMoves();
-  auto* tabs = window.findChild<QTabWidget*>();
-  if (!tabs) return out;
-  tabs->setCurrentWidget(window.landscapePane());
+  window.tabs()->setCurrentWidget(window.landscapePane());
   waitFor([&] { return !engine->busy(); }, 30000);
   slider = window.parameterPanel()->crossoverControl("reset_a")->slider();
   const std::vector<double> landscape = timeMoves();
