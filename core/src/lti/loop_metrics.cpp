@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "resetlab/base/errors.hpp"
+#include "resetlab/base/scalar_search.hpp"
 
 namespace resetlab {
 
@@ -33,49 +34,6 @@ std::vector<double> unwrappedPhase(std::span<const Complex> response) {
 }
 
 namespace {
-
-// Bisection on log ω for a sign change of f between a and b (f(a) and f(b) of opposite sign).
-template <typename F>
-double bisectLog(F f, double a, double b) {
-  double fa = f(a);
-  for (int i = 0; i < 80; ++i) {
-    const double m = std::sqrt(a * b);
-    const double fm = f(m);
-    if ((fm > 0.0) == (fa > 0.0)) {
-      a = m;
-      fa = fm;
-    } else {
-      b = m;
-    }
-    if (b / a - 1.0 < 1e-13) break;
-  }
-  return std::sqrt(a * b);
-}
-
-// Golden-section search for the maximum of f on [a, b] in log ω.
-template <typename F>
-double maximiseLog(F f, double a, double b) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double la = std::log(a), lb = std::log(b);
-  double l1 = lb - g * (lb - la), l2 = la + g * (lb - la);
-  double f1 = f(std::exp(l1)), f2 = f(std::exp(l2));
-  for (int i = 0; i < 100 && lb - la > 1e-12; ++i) {
-    if (f1 < f2) {
-      la = l1;
-      l1 = l2;
-      f1 = f2;
-      l2 = la + g * (lb - la);
-      f2 = f(std::exp(l2));
-    } else {
-      lb = l2;
-      l2 = l1;
-      f2 = f1;
-      l1 = lb - g * (lb - la);
-      f1 = f(std::exp(l1));
-    }
-  }
-  return std::exp(0.5 * (la + lb));
-}
 
 double wrapDeg(double deg) {
   double w = std::fmod(deg + 180.0, 360.0);

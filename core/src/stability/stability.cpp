@@ -7,6 +7,7 @@
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
+#include "resetlab/base/scalar_search.hpp"
 #include "resetlab/lti/loop_metrics.hpp"
 
 namespace resetlab {
@@ -147,13 +148,7 @@ StabilityReport hBetaTest(const HBetaSystem& sys) {
       if (lower ? f1 <= 0.0 : f1 >= 0.0) return -std::numeric_limits<double>::infinity();
       return lower ? -f0 / f1 : f0 / f1;  // maximise lo, or maximise −hi
     };
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    double la = std::log(a), lb = std::log(b);
-    for (int i = 0; i < 100 && lb - la > 1e-12; ++i) {
-      const double l1 = lb - g * (lb - la), l2 = la + g * (lb - la);
-      if (bound(std::exp(l1)) < bound(std::exp(l2))) la = l1; else lb = l2;
-    }
-    const double best = std::exp(0.5 * (la + lb));
+    const double best = maximiseLog(bound, a, b);
     const double v = bound(best);
     if (lower && v > lo) { lo = v; loAt = best; }
     if (!lower && -v < hi) { hi = -v; hiAt = best; }
