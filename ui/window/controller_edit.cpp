@@ -8,18 +8,9 @@
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
 #include "resetlab/base/units.hpp"
+#include "resetlab/design/controller_name.hpp"
 
 namespace resetlab::ui {
-
-namespace {
-
-bool isIdentifier(const std::string& s) {
-  if (s.empty() || s.size() > 64) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-'; });
-}
-
-
-}  // namespace
 
 const std::vector<ControllerKind>& choosableStructures() {
   static const std::vector<ControllerKind> kinds{ControllerKind::Pid, ControllerKind::ResetPid, ControllerKind::Cglp,
@@ -58,7 +49,7 @@ ControllerSpec newController(ControllerKind kind, const std::string& name, const
 }
 
 Design withController(const Design& design, const ControllerSpec& spec) {
-  if (!isIdentifier(spec.name))
+  if (!isControllerName(spec.name))
     throw InputError("a controller's name must be 1–64 lower-case letters, digits, '_' or '-', got '" + spec.name + "'");
   if (design.find(spec.name)) throw InputError("the design already has a controller named '" + spec.name + "'");
   if (!isChoosable(spec.kind))

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "resetlab/design/controller_name.hpp"
 #include "resetlab/design/design.hpp"
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
@@ -32,13 +33,6 @@ void positive(const std::string& key, double v) {
 
 void nonNegative(const std::string& key, double v) {
   if (!std::isfinite(v) || v < 0.0) fail(key, ">= 0", v);
-}
-
-bool isIdentifier(const std::string& s) {
-  if (s.empty() || s.size() > 64) return false;
-  for (char c : s)
-    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-')) return false;
-  return true;
 }
 
 constexpr int kMaxBlockOrder = 20;
@@ -110,7 +104,7 @@ void validateStructure(const ControllerSpec& c, const std::string& key) {
 }
 
 void validateController(const Design& d, const ControllerSpec& c, const std::string& key) {
-  if (!isIdentifier(c.name)) fail(key + ".name", "lower-case letters, digits, '_' or '-' (1–64)", "'" + c.name + "'");
+  if (!isControllerName(c.name)) fail(key + ".name", "lower-case letters, digits, '_' or '-' (1–64)", "'" + c.name + "'");
   positive(key + ".crossover_hz", c.crossoverHz);
   if (!std::isfinite(c.phaseMarginDeg) || c.phaseMarginDeg <= 0.0 || c.phaseMarginDeg >= 180.0)
     fail(key + ".phase_margin_deg", "in (0, 180) degrees", c.phaseMarginDeg);
@@ -189,6 +183,12 @@ std::string field(const std::string& key, const std::string& name, const std::st
 }
 
 }  // namespace
+
+bool isControllerName(const std::string& name) {
+  if (name.empty() || name.size() > 64) return false;
+  return std::all_of(name.begin(), name.end(),
+                     [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-'; });
+}
 
 void validate(const Design& d) {
   validate(d.plant);
