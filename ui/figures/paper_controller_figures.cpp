@@ -13,9 +13,7 @@
 #include "figures/plot_layout.hpp"
 #include "figures/plot_style.hpp"
 #include "resetlab/study/controller_responses.hpp"
-#include "resetlab/lti/loop_metrics.hpp"
 #include "resetlab/study/stage_description.hpp"
-#include "resetlab/structures/tuning.hpp"
 
 namespace resetlab::ui::paper {
 
@@ -108,7 +106,7 @@ PaperFigure fig7a(const FigureData& data) {
   return f;
 }
 
-PaperFigure fig7b(const FigureData& data) {
+PaperFigure fig7b(const FigureData& data, const PaperClaims& claims) {
   PaperFigure f;
   f.id = QStringLiteral("Fig. 7b");
   f.fileStem = QStringLiteral("paper_fig07b_reset_b_vs_pid");
@@ -117,14 +115,14 @@ PaperFigure fig7b(const FigureData& data) {
   const ControllerResult* a = computed(data, "reset_a");
   if (!pid || !a || !a->resetPid)
     return notAvailable(f, QStringLiteral("the design needs computed controllers \"pid\" and \"reset_a\""));
+  if (!claims.theoreticalB)
+    return notAvailable(f, QStringLiteral("the theoretical rule cannot be applied to this design: %1")
+                               .arg(QString::fromStdString(claims.theoreticalBError.value_or("no result"))));
   const Design& design = data.study->design;
-  const PlantResponse& plant = data.study->plant;
-  const MetricProbes probes = probesOf(design, plant);
   // The paper's theoretical rule: Reset PID A with Kp raised to the PID's gain at the HF probe.
-  const ResetPidParameters pTheory = matchHighFrequencyGain(*a->resetPid, pid->controller, probes.highFrequency);
+  const ResetPidParameters& pTheory = claims.theoreticalB->parameters;
   const Controller theory = makeResetPid(pTheory);
-  const LoopMetrics mTheory = loopMetrics([&](double w) { return controllerResponse(theory, w) * plant.at(w); },
-                                          [&](double w) { return controllerResponse(theory, w); }, probes);
+  const LoopMetrics& mTheory = claims.theoreticalB->metrics;
   const ControllerResult* b = computed(data, "reset_b");
   const double fc = radPerSecToHz(a->crossover);
   const double fcr = radPerSecToHz(mTheory.crossover.value_or(kNaN));
@@ -133,7 +131,7 @@ PaperFigure fig7b(const FigureData& data) {
   f.claims.push_back(claim(f.id, QStringLiteral("Raising Kp until the high-frequency gain equals the PID's raises the bandwidth "
                                                 "from ω_c to ω_cr."),
                            QStringLiteral("Kp × %1 (%2 → %3) moves the crossover from %4 Hz to %5 Hz (+%6 %).")
-                               .arg(displayFixed(pTheory.kp / a->resetPid->kp, 3), displayScientific(a->resetPid->kp, 3),
+                               .arg(displayFixed(claims.theoreticalB->kpFactor, 3), displayScientific(a->resetPid->kp, 3),
                                     displayScientific(pTheory.kp, 3), displayFixed(fc, 1), displayFixed(fcr, 1),
                                     displayFixed(100.0 * (fcr / fc - 1.0), 1)),
                            fcr > fc ? ClaimVerdict::Reproduced : ClaimVerdict::NotReproduced));
@@ -270,8 +268,8 @@ PaperFigure fig8b(const FigureData& data) {
 
 }  // namespace
 
-std::vector<PaperFigure> controllerFigures(const FigureData& data) {
-  return {fig7a(data), fig7b(data), fig8b(data)};
+std::vector<PaperFigure> controllerFigures(const FigureData& data, const PaperClaims& claims) {
+  return {fig7a(data), fig7b(data, claims), fig8b(data)};
 }
 
 }  // namespace resetlab::ui::paper

@@ -55,8 +55,13 @@ PaperFigure notAvailable(PaperFigure f, const QString& why) {
 std::vector<PaperFigure> paperFigures(const FigureData& data) {
   std::vector<PaperFigure> all;
   if (!data.study) return all;
-  for (auto* group : {&paper::theoryFigures, &paper::controllerFigures, &paper::experimentFigures})
-    for (PaperFigure& f : (*group)(data)) all.push_back(std::move(f));
+  const PaperClaims claims = paperClaims(*data.study);
+  const auto append = [&all](std::vector<PaperFigure> group) {
+    for (PaperFigure& f : group) all.push_back(std::move(f));
+  };
+  append(paper::theoryFigures(data, claims));
+  append(paper::controllerFigures(data, claims));
+  append(paper::experimentFigures(data));
   return all;
 }
 

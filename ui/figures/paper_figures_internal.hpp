@@ -10,6 +10,7 @@
 
 #include "figures/figure_data.hpp"
 #include "figures/paper_figure.hpp"
+#include "resetlab/study/paper_claims.hpp"
 
 namespace resetlab::ui::paper {
 
@@ -26,9 +27,10 @@ inline constexpr double kPaperKpA = 9.24e5;    ///< Kp of Controller A
 inline constexpr double kPaperKpB = 1.74e6;    ///< Kp of Controller B
 
 /// Figs. 2–6: the reset elements and leads (need the design only for corner frequencies).
-std::vector<PaperFigure> theoryFigures(const FigureData& data);
+/// `claims` is paperClaims(*data.study).
+std::vector<PaperFigure> theoryFigures(const FigureData& data, const PaperClaims& claims);
 /// Figs. 7a/b and 8b: controllers of the design and the stage.
-std::vector<PaperFigure> controllerFigures(const FigureData& data);
+std::vector<PaperFigure> controllerFigures(const FigureData& data, const PaperClaims& claims);
 /// Figs. 9, 10, 12, 13: the simulated experiments.
 std::vector<PaperFigure> experimentFigures(const FigureData& data);
 

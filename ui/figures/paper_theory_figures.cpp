@@ -19,6 +19,7 @@
 #include "figures/plot_style.hpp"
 #include "resetlab/lti/loop_metrics.hpp"
 #include "resetlab/reset/reset_element.hpp"
+#include "resetlab/study/paper_claims.hpp"
 
 namespace resetlab::ui::paper {
 
@@ -35,39 +36,6 @@ double gforeHighFrequencyPhaseDeg(double gamma) {
 // The closed form −90° + atan(4(1 − γ)/(π(1 + γ))) of DESIGN §3.4.
 double gforeHighFrequencyPhaseClosedFormDeg(double gamma) {
   return -90.0 + radToDeg(std::atan(4.0 * (1.0 - gamma) / (std::numbers::pi * (1.0 + gamma))));
-}
-
-// First ω/ω_r where the GFORE DF magnitude falls to 1/√2 (−3 dB), by a log scan and bisection.
-double cutoffRatio(double gamma) {
-  const ResetElement e = gfore(1.0, gamma);
-  const double target = 1.0 / std::sqrt(2.0);
-  double prev = 1e-3;
-  for (int i = 1; i <= 600; ++i) {
-    const double w = std::pow(10.0, -3.0 + 6.0 * i / 600.0);
-    if (std::abs(describingFunction(e, w)) <= target) {
-      double lo = prev, hi = w;
-      for (int k = 0; k < 80; ++k) {
-        const double mid = std::sqrt(lo * hi);
-        (std::abs(describingFunction(e, mid)) > target ? lo : hi) = mid;
-      }
-      return std::sqrt(lo * hi);
-    }
-    prev = w;
-  }
-  return std::numeric_limits<double>::quiet_NaN();
-}
-
-// Frequency (rad/s) of the maximum of a phase function on [lo, hi], by golden-section search in log ω.
-double argMaxPhase(const std::function<double(double)>& phase, double lo, double hi) {
-  double a = std::log(lo), b = std::log(hi);
-  const double r = (std::sqrt(5.0) - 1.0) / 2.0;
-  for (int i = 0; i < 200; ++i) {
-    const double c = b - r * (b - a);
-    const double d = a + r * (b - a);
-    if (phase(std::exp(c)) > phase(std::exp(d))) b = d;
-    else a = c;
-  }
-  return std::exp(0.5 * (a + b));
 }
 
 double phaseDeg(Complex z) { return radToDeg(std::arg(z)); }
@@ -213,29 +181,26 @@ PaperFigure fig3() {
   return f;
 }
 
-PaperFigure fig4(const FigureData& data) {
+PaperFigure fig4(const FigureData& data, const PaperClaims& claims) {
   std::vector<double> g, ratio;
   for (int i = -90; i <= 100; i += 2) {
     g.push_back(i / 100.0);
-    ratio.push_back(cutoffRatio(i / 100.0));
+    ratio.push_back(gforeCutoffRatio(i / 100.0));
   }
   struct Marked {
     QString label;
-    double gamma;
-    double alpha;
+    ResetPidCutoff cutoff;
     QColor color;
   };
   std::vector<Marked> marks;
-  for (const char* name : {"reset_a", "reset_b"}) {
-    const ControllerResult* c = computed(data, name);
-    if (c && c->resetPid)
-      marks.push_back({controllerLabel(*c), c->resetPid->gamma, c->resetPid->alpha, controllerColor(name, 0)});
-  }
+  for (const ResetPidCutoff& c : claims.cutoffs)
+    marks.push_back({controllerLabel(*computed(data, c.controller.c_str())), c, controllerColor(c.controller, 0)});
   QStringList markText;
   for (const Marked& m : marks) {
-    const double r = cutoffRatio(m.gamma);
+    const double r = m.cutoff.cutoffRatio;
     markText << QStringLiteral("%1 (γ = %2): %3, so α = 1/%3 = %4 would put the DF's −3 dB point at ω_d; the design uses α = %5")
-                    .arg(m.label, displayFixed(m.gamma, 3), displayFixed(r, 3), displayFixed(1.0 / r, 3), displayFixed(m.alpha, 2));
+                    .arg(m.label, displayFixed(m.cutoff.gamma, 3), displayFixed(r, 3), displayFixed(1.0 / r, 3),
+                         displayFixed(m.cutoff.alpha, 2));
   }
   PaperFigure f;
   f.id = QStringLiteral("Fig. 4");
@@ -243,8 +208,8 @@ PaperFigure fig4(const FigureData& data) {
   f.title = QStringLiteral("Cutoff ratio of the GFORE versus γ");
   f.aspect = 0.55;
   const QString values = QStringLiteral("cutoff ratio %1 at γ = −0.5, %2 at γ = 0, %3 at γ = 0.5, %4 at γ = 1")
-                             .arg(displayFixed(cutoffRatio(-0.5), 3), displayFixed(cutoffRatio(0.0), 3),
-                                  displayFixed(cutoffRatio(0.5), 3), displayFixed(cutoffRatio(1.0), 3));
+                             .arg(displayFixed(gforeCutoffRatio(-0.5), 3), displayFixed(gforeCutoffRatio(0.0), 3),
+                                  displayFixed(gforeCutoffRatio(0.5), 3), displayFixed(gforeCutoffRatio(1.0), 3));
   f.claims.push_back(claim(f.id, QStringLiteral("The cutoff frequency of the GFORE varies with γ (the paper calls the ratio β)."),
                            values + QStringLiteral("."), ClaimVerdict::Reproduced));
   f.caption = caption(QStringLiteral("the ratio of the GFORE's cutoff frequency to the lag filter's (named β in the paper; "
@@ -261,8 +226,8 @@ PaperFigure fig4(const FigureData& data) {
     addHorizontalLine(rect, 1.0, referenceLineColor(), Qt::DashLine);
     bool first = true;
     for (const Marked& m : marks) {
-      addPointMarker(rect, m.gamma, cutoffRatio(m.gamma), m.color,
-                     QStringLiteral("%1: %2").arg(m.label, displayFixed(cutoffRatio(m.gamma), 3)),
+      addPointMarker(rect, m.cutoff.gamma, m.cutoff.cutoffRatio, m.color,
+                     QStringLiteral("%1: %2").arg(m.label, displayFixed(m.cutoff.cutoffRatio, 3)),
                      first ? (Qt::AlignRight | Qt::AlignTop) : (Qt::AlignLeft | Qt::AlignBottom));
       first = false;
     }
@@ -288,13 +253,13 @@ LeadCorners pidLead(const FigureData& data) {
   return l;
 }
 
-PaperFigure fig5a(const FigureData& data) {
+PaperFigure fig5a(const FigureData& data, const PaperClaims& claims) {
   const LeadCorners l = pidLead(data);
   PaperFigure f;
   f.id = QStringLiteral("Fig. 5a");
   f.fileStem = QStringLiteral("paper_fig05a_tamed_differentiator");
   f.title = QStringLiteral("The tamed differentiator (lead) of the PID");
-  if (!l.fromDesign) {
+  if (!l.fromDesign || !claims.pidLead) {
     f.caption = QStringLiteral("The design has no computed controller named \"pid\"; the PID's lead cannot be drawn.");
     f.build = [](QCustomPlot& plot) { resetPlot(plot, 1);
       showPlotMessage(plot, QStringLiteral("No PID in the design")); };
@@ -308,8 +273,8 @@ PaperFigure fig5a(const FigureData& data) {
                     QStringLiteral("tamed differentiator (s/ω_d + 1)/(s/ω_t + 1)"), true});
   curves.push_back({bodeData([&](double w) { return untamed.at(w); }, hz), curvePen(controllerColor("pid", 0), 1.2, Qt::DashLine),
                     QStringLiteral("untamed differentiator s/ω_d + 1"), true});
-  const double wMax = argMaxPhase([&](double w) { return phaseDeg(tamed.at(w)); }, l.wd, l.wt);
-  const double maxPhase = phaseDeg(tamed.at(wMax));
+  const double wMax = claims.pidLead->omega;
+  const double maxPhase = claims.pidLead->phaseDeg;
   const double untamedHf = phaseDeg(untamed.at(hzToRadPerSec(kTheoryStopHz)));
   const double fd = radPerSecToHz(l.wd), ft = radPerSecToHz(l.wt), fc = radPerSecToHz(l.wc);
   f.claims.push_back(claim(f.id, QStringLiteral("Without the taming pole the differentiator's maximum phase lead would be 90°."),
@@ -527,12 +492,12 @@ PaperFigure fig6b(const FigureData& data) {
 
 }  // namespace
 
-std::vector<PaperFigure> theoryFigures(const FigureData& data) {
+std::vector<PaperFigure> theoryFigures(const FigureData& data, const PaperClaims& claims) {
   std::vector<PaperFigure> v;
   v.push_back(fig2());
   v.push_back(fig3());
-  v.push_back(fig4(data));
-  v.push_back(fig5a(data));
+  v.push_back(fig4(data, claims));
+  v.push_back(fig5a(data, claims));
   v.push_back(fig5b(data));
   v.push_back(fig6a(data));
   v.push_back(fig6b(data));

@@ -8,6 +8,7 @@
 
 #include "resetlab/harmonics/closed_loop_harmonics.hpp"
 #include "resetlab/lti/state_space.hpp"
+#include "paper_claims_json.hpp"
 
 namespace resetlab {
 
@@ -219,6 +220,7 @@ std::string analysisJson(const StudyResult& study) {
   json controllers = json::object();
   for (const ControllerResult& c : study.controllers) controllers[c.spec.name] = controllerJson(c);
   doc["controllers"] = controllers;
+  doc["paper_claims"] = detail::paperClaimsJson(paperClaims(study));
   return doc.dump(2) + "\n";
 }
 
