@@ -22,8 +22,9 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
                             <optional> <string> <vector>)
 endif()
 
-# The built-in paper design: resources/paper_design.json compiled into the library.
-set(RESETLAB_PAPER_DESIGN ${PROJECT_SOURCE_DIR}/resources/paper_design.json)
+# The built-in paper design: resources/examples/paper_design.json (the first example of File →
+# Open Example) compiled into the library, so that every command has it without a data folder.
+set(RESETLAB_PAPER_DESIGN ${PROJECT_SOURCE_DIR}/resources/examples/paper_design.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RESETLAB_PAPER_DESIGN})
 file(READ ${RESETLAB_PAPER_DESIGN} RESETLAB_PAPER_DESIGN_JSON)
 configure_file(paper_design_json.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_design_json.hpp @ONLY)

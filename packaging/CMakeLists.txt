@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Desktop integration, man page, licence, packaging tests and the CPack DEB package of ResetLab.
+# Desktop integration, man page, licence, examples, packaging tests and the CPack DEB package of
+# ResetLab.
 # Expects the including project to have called include(GNUInstallDirs) and to define the target
 # `resetlab` with its own install() rule.
 
@@ -19,6 +20,9 @@ install(FILES ${RESETLAB_MIME_FILE}     DESTINATION ${CMAKE_INSTALL_DATADIR}/mim
 install(FILES ${RESETLAB_ICON_SVG}
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES ${RESETLAB_LICENSE_FILE}  DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# --- Examples: the designs of File → Open Example (built into the window) for the command line ----
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/../resources/examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
 
 # --- Raster icons, rendered from the SVG at build time ---------------------------------------------
 find_program(RESETLAB_RSVG_CONVERT rsvg-convert)

@@ -13,6 +13,7 @@ target_compile_definitions(core_tests PRIVATE
   RESETLAB_EXPORT_DRIVER="${CMAKE_CURRENT_SOURCE_DIR}/core/export_driver.c"
   RESETLAB_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   RESETLAB_RESOURCES_DIR="${PROJECT_SOURCE_DIR}/resources"
+  RESETLAB_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/resources/examples"
   RESETLAB_SANITIZED_BUILD=$<BOOL:${RESETLAB_SANITIZE}>)
 # GoogleTest, Eigen and nlohmann-json parsed once for the 40-odd test files (with clang: see
 # core/CMakeLists.txt for GCC 12).

@@ -2,7 +2,8 @@
 #pragma once
 /// @file builtin_resources.hpp
 /// The files compiled into the ui library as a Qt resource (resources/resetlab.qrc): the window
-/// icon, the example designs and the built-in tour.
+/// icon, the examples (resources/examples: their index, designs and data, under "examples/") and
+/// the built-in tour.
 #include <QByteArray>
 #include <QString>
 
@@ -12,7 +13,8 @@ namespace resetlab::ui {
 
 /// Registers the resource (once; the window, the report and the tests call it before reading).
 void initBuiltinResources();
-/// The contents of ":/resetlab/<name>". Throws InputError if this build does not have it.
+/// The contents of ":/resetlab/<name>" ("tour.json", "examples/remedy_design.json"). Throws
+/// InputError if this build does not have it.
 QByteArray builtinResource(const QString& name);
 /// The built-in tour (resources/tour/tour.json), parsed. Throws InputError.
 Tour builtinTour();

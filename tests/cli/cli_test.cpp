@@ -179,7 +179,7 @@ TEST(Cli, MalformedDesignExitsTwoNamingTheKey) {
 }
 
 TEST(Cli, UncomputableDesignExitsThree) {
-  auto j = nlohmann::json::parse(readFile(std::string(RESETLAB_RESOURCES_DIR) + "/paper_design.json"));
+  auto j = nlohmann::json::parse(readFile(std::string(RESETLAB_EXAMPLES_DIR) + "/paper_design.json"));
   j["controllers"][1]["phase_margin_deg"] = 89.0;  // beyond what γ ∈ (−1, 1) can give
   const std::string err = std::filesystem::temp_directory_path() / "resetlab_cli_err3.txt";
   const std::string path = tempFile("resetlab_unreachable.json", j.dump());
@@ -199,9 +199,9 @@ TEST(Cli, UncomputableDesignExitsThree) {
             std::string::npos);
 }
 
-// The structures of DESIGN §3.13 through the same commands (tests/data/structures_design.json):
+// The structures of DESIGN §3.13 through the same commands (resources/examples/structures_design.json):
 // every kind is tuned to the design's crossover and phase margin, as the rules say.
-const std::string kStructures = std::string(RESETLAB_TEST_DATA_DIR) + "/structures_design.json";
+const std::string kStructures = std::string(RESETLAB_EXAMPLES_DIR) + "/structures_design.json";
 const std::array<std::pair<const char*, const char*>, 8> kStructureKinds = {{{"pid", "pid"},
                                                                              {"reset_a", "reset_pid"},
                                                                              {"reset_after", "reset_pid"},
@@ -387,7 +387,7 @@ TEST(Cli, TuneWithAnInfeasibleConstraintSetExitsThree) {
 }
 
 TEST(Cli, TuneTakesItsSettingsFromTheDesignFile) {
-  auto j = nlohmann::json::parse(readFile(std::string(RESETLAB_RESOURCES_DIR) + "/paper_design.json"));
+  auto j = nlohmann::json::parse(readFile(std::string(RESETLAB_EXAMPLES_DIR) + "/paper_design.json"));
   j["tuning"] = {{"controller", "reset_a"}, {"objective", "tracking"}, {"vary", {"alpha"}},
                  {"bounds", {{"alpha", {0.5, 1.0}}}}, {"budget", 40}};
   const std::string design = tempFile("resetlab_with_tuning.json", j.dump());

@@ -26,15 +26,15 @@ using export_test::exact;
 using export_test::runDriver;
 
 struct ExportCase {
-  const char* design;  // file under tests/data or resources; empty: the built-in paper design
+  const char* design;  // file under resources/examples or tests/data; empty: the built-in paper design
   const char* controller;
 };
 
 std::string designPath(const ExportCase& c) {
   const std::string f = c.design;
   if (f.empty()) return {};
-  if (f == "remedy_design.json") return std::string(RESETLAB_RESOURCES_DIR) + "/" + f;
-  return std::string(RESETLAB_TEST_DATA_DIR) + "/" + f;
+  if (f == "export_design.json") return std::string(RESETLAB_TEST_DATA_DIR) + "/" + f;
+  return std::string(RESETLAB_EXAMPLES_DIR) + "/" + f;
 }
 
 struct StudiedDesign {

@@ -41,7 +41,7 @@ TEST(DesignIo, BuiltInPaperDesignHasTheThreeControllers) {
 }
 
 TEST(DesignIo, ResourceFileIsTheBuiltInDesign) {
-  std::ifstream in(std::string(RESETLAB_RESOURCES_DIR) + "/paper_design.json");
+  std::ifstream in(std::string(RESETLAB_EXAMPLES_DIR) + "/paper_design.json");
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_EQ(text.str(), paperDesignJson());

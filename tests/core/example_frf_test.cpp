@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// resources/example_stage_frf.csv: synthetic data that this test regenerates and compares byte
+// resources/examples/example_stage_frf.csv: synthetic data that this test regenerates and compares byte
 // for byte, then the fit and the stability verdicts on it.
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@
 namespace resetlab {
 namespace {
 
-const std::filesystem::path kExampleFile = std::filesystem::path(RESETLAB_RESOURCES_DIR) / "example_stage_frf.csv";
+const std::filesystem::path kExampleFile = std::filesystem::path(RESETLAB_EXAMPLES_DIR) / "example_stage_frf.csv";
 
 TEST(ExampleStageFrf, CommittedFileIsReproducible) {
   const std::string expected = testing::exampleStageFrfCsv();

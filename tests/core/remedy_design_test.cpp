@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The shaping-filter remedy of DESIGN §3.13 for the paper's Reset PID A (resources/
+// The shaping-filter remedy of DESIGN §3.13 for the paper's Reset PID A (resources/examples/
 // remedy_design.json), measured on the sampled loop the way the identification sweep measures it:
 // a sensor sine, r = 0, resets counted per period from the reset flags (reset_count.hpp).
 //
@@ -30,7 +30,7 @@ namespace resetlab {
 namespace {
 
 const DesignSource& remedy() {
-  static const DesignSource source = readDesignFile(std::string(RESETLAB_RESOURCES_DIR) + "/remedy_design.json");
+  static const DesignSource source = readDesignFile(std::string(RESETLAB_EXAMPLES_DIR) + "/remedy_design.json");
   return source;
 }
 

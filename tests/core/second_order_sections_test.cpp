@@ -30,8 +30,9 @@ double worstMismatch(const DiscreteLinearBlock& block, double samplingHz) {
 }
 
 TEST(SecondOrderSections, EveryBlockOfEveryExportedControllerMatchesItsStateSpace) {
-  for (const char* file : {"structures_design.json", "export_design.json"}) {
-    const DesignSource source = readDesignFile(std::string(RESETLAB_TEST_DATA_DIR) + "/" + std::string(file));
+  for (const std::string& file : {std::string(RESETLAB_EXAMPLES_DIR) + "/structures_design.json",
+                                 std::string(RESETLAB_TEST_DATA_DIR) + "/export_design.json"}) {
+    const DesignSource source = readDesignFile(file);
     for (const ControllerSpec& spec : source.design.controllers) {
       const ControllerExport e = controllerExport(source, spec.name);
       const DiscreteController& c = e.controller;

@@ -2,7 +2,7 @@
 #pragma once
 // Synthetic frequency responses for the measured-FRF tests: transfer functions sampled on a grid,
 // seeded complex noise, the loop blocks of a controller, and the example stage of
-// resources/example_stage_frf.csv.
+// resources/examples/example_stage_frf.csv.
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -95,7 +95,7 @@ LoopSamples loopSamples(const Controller& c, const PlantResponse& plant, const s
   return s;
 }
 
-/// The synthetic two-mass stage of resources/example_stage_frf.csv, force on mass 1 to the
+/// The synthetic two-mass stage of resources/examples/example_stage_frf.csv, force on mass 1 to the
 /// position of mass 1 (collocated): mass 1 is the default stage (m₁, c₁, k₁ to the frame), mass 2
 /// (m₂ = 0.2 kg) hangs on it through k₂ = 4.5e6 N/m and c₂ = 20 N·s/m.
 ///   P(s) = (m₂s² + c₂s + k₂) / [(m₁s² + (c₁ + c₂)s + k₁ + k₂)(m₂s² + c₂s + k₂) − (c₂s + k₂)²].
@@ -115,7 +115,7 @@ inline constexpr double kExampleNoise = 0.01;        // relative RMS
 inline constexpr std::uint64_t kExampleSeed = 1;
 inline constexpr int kExamplePoints = 2000;
 
-/// The text of resources/example_stage_frf.csv: the two-mass stage with a 0.1 ms delay and 1 %
+/// The text of resources/examples/example_stage_frf.csv: the two-mass stage with a 0.1 ms delay and 1 %
 /// complex noise, 2000 log-spaced points from 1 Hz to 10 kHz, written with 10 significant digits.
 inline std::string exampleStageFrfCsv() {
   const TwoMassStage stage;

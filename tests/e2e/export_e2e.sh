@@ -80,7 +80,7 @@ mkdir "$work/empty"
 expect_bad "no controller named 'reset_c'" "$work/empty" --controller reset_c -o "$work/empty"
 expect_bad "$work/missing: no such folder" "$work/empty" --controller reset_a -o "$work/missing"
 expect_bad "cannot create a file in /proc" /proc --controller reset_a -o /proc
-sed 's/"name": "reset_a"/"name": "reset-a"/' "$(dirname "$0")/../../resources/paper_design.json" > "$work/dashed.json"
+sed 's/"name": "reset_a"/"name": "reset-a"/' "$(dirname "$0")/../../resources/examples/paper_design.json" > "$work/dashed.json"
 expect_bad "'reset-a' is not a C identifier" "$work/empty" "$work/dashed.json" --controller reset-a -o "$work/empty"
 expect_bad "--c-name reset_a" "$work/empty" "$work/dashed.json" --controller reset-a -o "$work/empty"
 expect_bad "--format" "$work/empty" --controller reset_a --format cpp -o "$work/empty"

@@ -14,13 +14,13 @@ trap 'rm -rf "$work"' EXIT
 
 mkdir "$work/design"
 cp tests/fuzz/corpus/design/* "$work/design/"
-cp resources/paper_design.json "$work/design/paper_design.json"
+cp resources/examples/paper_design.json "$work/design/paper_design.json"
 "$build/tests/fuzz/fuzz_design_file" -max_total_time="$seconds" -max_len=8192 -timeout=10 \
   -dict=tests/fuzz/design.dict "$work/design"
 echo "fuzz_design_file: no crash in ${seconds} s"
 
 mkdir "$work/frf"
 cp tests/fuzz/corpus/frf/* "$work/frf/"
-head -n 60 resources/example_stage_frf.csv >"$work/frf/example_stage_frf_head.csv"
+head -n 60 resources/examples/example_stage_frf.csv >"$work/frf/example_stage_frf_head.csv"
 "$build/tests/fuzz/fuzz_frf_csv" -max_total_time="$seconds" -max_len=8192 -timeout=10 "$work/frf"
 echo "fuzz_frf_csv: no crash in ${seconds} s"

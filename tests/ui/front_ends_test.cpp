@@ -77,9 +77,9 @@ private Q_SLOTS:
   }
   void sameNumbers_data() {
     QTest::addColumn<QString>("design");
-    QTest::newRow("paper design") << dataFile("resources/paper_design.json");
+    QTest::newRow("paper design") << dataFile("resources/examples/paper_design.json");
     QTest::newRow("second stage") << dataFile("tests/data/second_stage.json");
-    QTest::newRow("measured stage") << dataFile("resources/example_frf_design.json");
+    QTest::newRow("measured stage") << dataFile("resources/examples/example_frf_design.json");
   }
   void sameNumbers();
 };

@@ -60,7 +60,7 @@ private Q_SLOTS:
 void RemedyTest::theReportComparesTheShapedTriggerWithTheUnshapedOne() {
   ReportOptions o;
   o.landscape = false;
-  const DesignSource source = readDesignFile((sourceDir() + QStringLiteral("/resources/remedy_design.json")).toStdString());
+  const DesignSource source = readDesignFile((sourceDir() + QStringLiteral("/resources/examples/remedy_design.json")).toStdString());
   const std::unique_ptr<ReportData> data = computeReportData(source, o);
   const std::vector<ReportBlock> blocks = reportBlocks(*data, nullptr);
   const QString text = allText(blocks);
@@ -100,7 +100,7 @@ void RemedyTest::theWindowOpensTheExampleAndShowsTheResetsPerPeriod() {
   w.show();
   QVERIFY(w.openExample(QStringLiteral("remedy_design.json")));
   QCOMPARE(QString::fromStdString(serializeDesign(w.document()->design())),
-           QString::fromStdString(serializeDesign(parseDesign(builtinResource(QStringLiteral("remedy_design.json")).toStdString()))));
+           QString::fromStdString(serializeDesign(parseDesign(builtinResource(QStringLiteral("examples/remedy_design.json")).toStdString()))));
   QVERIFY(!w.document()->isModified());
   QVERIFY(w.document()->filePath().isEmpty());
   // After the sweep, the row shows each reset controller's most resets; the PID has none.

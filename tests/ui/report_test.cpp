@@ -288,7 +288,7 @@ void ReportTest::controllerThatCannotBeComputedIsReported() {
 }
 
 void ReportTest::measuredStageHasItsStagePageAndTheFittedModelOnTheTimeDomain() {
-  const std::filesystem::path design = fsPath(goldenDir()) / "../../../resources/example_frf_design.json";
+  const std::filesystem::path design = fsPath(goldenDir()) / "../../../resources/examples/example_frf_design.json";
   ReportOptions options;
   options.landscape = false;
   options.paper = true;

@@ -390,7 +390,7 @@ void StructuresTest::reportHasTheStructureSection() {
   QFETCH(QString, design);
   DesignSource source;
   if (design == QStringLiteral("remedy")) {
-    source = readDesignFile((sourceDir() + QStringLiteral("/resources/remedy_design.json")).toStdString());
+    source = readDesignFile((sourceDir() + QStringLiteral("/resources/examples/remedy_design.json")).toStdString());
   } else {
     source = paperDesignSource();
     Design& d = source.design;

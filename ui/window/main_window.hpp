@@ -88,8 +88,8 @@ public:
 
   /// Opens a design file; on failure reports the loader's message and keeps the current design.
   bool openFile(const QString& path);
-  /// Opens a built-in example (File → Open Example): `name` is a design of the built-in
-  /// resources (builtin_resources.hpp). The window holds it untitled and unmodified, as New does
+  /// Opens a built-in example (File → Open Example): `name` is a file of the examples' index
+  /// (example_menu.hpp). The window holds it untitled and unmodified, as New does
   /// with the paper's design.
   bool openExample(const QString& name);
   /// Saves to `path`; reports a failure.

@@ -20,6 +20,7 @@
 #include "resetlab/plant/measured_frf.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
+#include "window/example_menu.hpp"
 #include "window/export_dialog.hpp"
 #include "window/optimise_dialog.hpp"
 #include "window/parameter_panel.hpp"
@@ -42,13 +43,9 @@ void MainWindow::buildMenus() {
   file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newDesign)
       ->setStatusTip(tr("Start from the paper's design (PID, Reset PID A and B on the fitted stage)."));
   file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::open);
-  QMenu* examples = file->addMenu(tr("Open E&xample"));
-  examples->addAction(tr("The paper's PID, Reset PID A and B"), this, &MainWindow::newDesign);
-  examples->addAction(tr("Reset PID A with a shaping filter in its reset trigger"), this, [this] {
-        if (maybeSave()) openExample(QStringLiteral("remedy_design.json"));
-      })
-      ->setStatusTip(tr("The paper's three controllers and Reset PID A with a filter that removes extra resets per period; "
-                        "compare their resets per period, identified |S|, tracking and precision."));
+  addExampleActions(*file->addMenu(tr("Open E&xample")), [this](const QString& example) {
+    if (maybeSave()) openExample(example);
+  });
   QMenu* recentMenu = file->addMenu(tr("Open &Recent"));
   recent_ = new RecentFiles(recentMenu, this);
   connect(recent_, &RecentFiles::openRequested, this, [this](const QString& path) {
@@ -148,8 +145,7 @@ bool MainWindow::openFile(const QString& path) {
 
 bool MainWindow::openExample(const QString& name) {
   try {
-    const QByteArray text = builtinResource(name);
-    document_->reset(parseDesign(text.toStdString(), "built-in example " + name.toStdString()), QString());
+    document_->reset(loadBuiltinExample(name), QString());
   } catch (const std::exception& e) {
     reportError(tr("Cannot open example"), tr("The current design is unchanged.\n\n%1").arg(QString::fromStdString(e.what())));
     return false;

@@ -32,7 +32,7 @@ DesignSource readDesignFile(const std::filesystem::path& path);
 /// readDesignFile(path).design.
 Design loadDesign(const std::filesystem::path& path);
 
-/// The text of the built-in paper design file (resources/paper_design.json).
+/// The text of the built-in paper design file (resources/examples/paper_design.json).
 const char* paperDesignJson();
 /// The paper's design, parsed from paperDesignJson().
 Design paperDesign();

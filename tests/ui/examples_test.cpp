@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// File → Open Example on the offscreen platform: the menu holds one entry per example of the
+// index (resources/examples/examples.json), and each opens from it unmodified, equal to its file
+// in the source tree, and is computed without an error.
+#include <QAction>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QMenu>
+#include <QMenuBar>
+#include <QStandardPaths>
+#include <QtTest>
+#include <filesystem>
+
+#include "resetlab/base/errors.hpp"
+#include "resetlab/design/design_io.hpp"
+#include "resetlab/study/study.hpp"
+#include "window/autosave.hpp"
+#include "window/document.hpp"
+#include "window/example_menu.hpp"
+#include "window/live_result.hpp"
+#include "window/main_window.hpp"
+#include "window/recompute_engine.hpp"
+
+using namespace resetlab;
+using namespace resetlab::ui;
+
+namespace {
+
+constexpr int kTimeoutMs = 120000;
+
+QString examplesDir() {
+  const QByteArray root = qgetenv("RESETLAB_SOURCE_DIR");
+  return (root.isEmpty() ? QStringLiteral(QT_TESTCASE_SOURCEDIR "/../..") : QString::fromLocal8Bit(root)) +
+         QStringLiteral("/resources/examples");
+}
+
+QMenu* exampleMenu(MainWindow& w) {
+  for (QAction* top : w.menuBar()->actions())
+    if (top->menu())
+      for (QAction* a : top->menu()->actions())
+        if (a->menu() && a->text().remove(QLatin1Char('&')) == QStringLiteral("Open Example")) return a->menu();
+  return nullptr;
+}
+
+}  // namespace
+
+class ExamplesTest : public QObject {
+  Q_OBJECT
+
+private Q_SLOTS:
+  void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+  void theMenuHasOneEntryPerExample();
+  void eachOpensFromTheMenuUnmodifiedAndComputes();
+  void anUnknownExampleIsRefused();
+};
+
+void ExamplesTest::theMenuHasOneEntryPerExample() {
+  MainWindow w;
+  QMenu* menu = exampleMenu(w);
+  QVERIFY(menu);
+  const std::vector<Example> examples = builtinExamples();
+  QCOMPARE(menu->actions().size(), static_cast<qsizetype>(examples.size()));
+  for (std::size_t i = 0; i < examples.size(); ++i) {
+    const QAction* a = menu->actions().at(static_cast<qsizetype>(i));
+    QCOMPARE(a->text(), examples[i].title);
+    QCOMPARE(a->statusTip(), examples[i].description);
+    QVERIFY(a->isEnabled());
+  }
+}
+
+void ExamplesTest::eachOpensFromTheMenuUnmodifiedAndComputes() {
+  MainWindow w;
+  w.autosave()->setEnabled(false);
+  QStringList errors;
+  w.setErrorReporter([&errors](const QString& title, const QString& text) { errors << title + QStringLiteral(": ") + text; });
+  w.setSavePrompt([] { return QMessageBox::Discard; });
+  w.setIdentificationEnabled(false);
+  w.show();
+  QMenu* menu = exampleMenu(w);
+  QVERIFY(menu);
+  for (QAction* action : menu->actions()) {
+    const QString file = action->data().toString();
+    const std::string where = file.toStdString();
+    action->trigger();
+    QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
+    QVERIFY2(!w.document()->isModified(), where.c_str());
+    QVERIFY2(w.document()->filePath().isEmpty(), where.c_str());
+    // The design is the file's, its data read from the examples folder of the data location.
+    const std::filesystem::path source = (examplesDir() + QLatin1Char('/') + file).toStdString();
+    const Design expected = loadDesign(source);
+    const Design& shown = w.document()->design();
+    const std::filesystem::path dataDir = shown.plant.frfFile.empty() ? source.parent_path()
+                                                                      : std::filesystem::path(shown.plant.frfFile).parent_path();
+    QCOMPARE(QString::fromStdString(serializeDesign(shown, dataDir)),
+             QString::fromStdString(serializeDesign(expected, source.parent_path())));
+    if (!shown.plant.frfFile.empty()) {
+      QCOMPARE(QString::fromStdString(dataDir.string()), QDir::cleanPath(exampleDataFolder()));
+      QVERIFY(shown.plant.frf && expected.plant.frf);
+      QVERIFY(shown.plant.frf->response == expected.plant.frf->response);
+    }
+    // Computed: every controller tuned, with its runs.
+    QElapsedTimer t;
+    t.start();
+    while ((!w.isUpToDate() || w.engine()->busy()) && t.elapsed() < kTimeoutMs) QTest::qWait(10);
+    QVERIFY2(w.isUpToDate(), where.c_str());
+    const LiveResult* result = w.currentResult();
+    QVERIFY(result);
+    QVERIFY2(!result->error, (where + ": " + result->error.value_or("")).c_str());
+    QCOMPARE(result->study->controllers.size(), expected.controllers.size());
+    for (const ControllerResult& c : result->study->controllers) {
+      QVERIFY2(c.ok(), (where + ": " + c.spec.name + ": " + c.error.value_or("")).c_str());
+      QVERIFY2(!c.timeDomainError, (where + ": " + c.spec.name + ": " + c.timeDomainError.value_or("")).c_str());
+    }
+  }
+}
+
+void ExamplesTest::anUnknownExampleIsRefused() {
+  QVERIFY_THROWS_EXCEPTION(InputError, loadBuiltinExample(QStringLiteral("no_such_example.json")));
+}
+
+QTEST_MAIN(ExamplesTest)
+#include "examples_test.moc"
