@@ -17,6 +17,7 @@
 #include "resetlab/lti/state_space.hpp"
 #include "resetlab/study/study.hpp"
 #include "resetlab/simulation/trajectory.hpp"
+#include "test_helpers.hpp"
 
 namespace resetlab {
 namespace {
@@ -36,6 +37,13 @@ std::string designPath(const ExportCase& c) {
   if (f == "export_design.json") return std::string(RESETLAB_TEST_DATA_DIR) + "/" + f;
   return std::string(RESETLAB_EXAMPLES_DIR) + "/" + f;
 }
+
+// "paper pid", "structures_design reset_after".
+std::string caseName(const ExportCase& c) {
+  const std::string design = c.design;
+  return (design.empty() ? std::string("paper") : design.substr(0, design.find('.'))) + " " + c.controller;
+}
+void PrintTo(const ExportCase& c, std::ostream* os) { *os << caseName(c); }
 
 struct StudiedDesign {
   DesignSource source;
@@ -203,9 +211,7 @@ INSTANTIATE_TEST_SUITE_P(
                       ExportCase{"remedy_design.json", "reset_a_shaped"},
                       ExportCase{"export_design.json", "partial"},
                       ExportCase{"export_design.json", "partial_gamma"}),
-    [](const ::testing::TestParamInfo<ExportCase>& param) {
-      return std::string(*param.param.design ? "file_" : "paper_") + param.param.controller;
-    });
+    testing::CaseNames());
 
 }  // namespace
 }  // namespace resetlab

@@ -10,6 +10,7 @@
 
 #include "resetlab/design/design_io.hpp"
 #include "resetlab/base/errors.hpp"
+#include "test_helpers.hpp"
 
 namespace resetlab {
 namespace {
@@ -130,6 +131,9 @@ struct BadStructure {
   const char* mustMention;
 };
 
+std::string caseName(const BadStructure& c) { return c.what; }
+void PrintTo(const BadStructure& c, std::ostream* os) { *os << c.what; }
+
 class DesignStructureValidation : public ::testing::TestWithParam<BadStructure> {};
 
 TEST_P(DesignStructureValidation, NamesTheKeyAndWhatWasExpected) {
@@ -192,7 +196,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadStructure{"cglp taming", {{"name", "x"}, {"kind", "cglp"}, {"taming_ratio", -1}}, "controllers[1].taming_ratio must be > 0"},
         BadStructure{"cglp gain rule", {{"name", "x"}, {"kind", "cglp"}, {"gain_rule", "crossover"}}, "unknown key controllers[1].gain_rule"},
         BadStructure{"huge block", resetKind({{"num", {1}}, {"den", json(std::vector<double>(30, 1.0))}}),
-                     "controllers[1].reset must be of order <= 20"}));
+                     "controllers[1].reset must be of order <= 20"}),
+    testing::CaseNames());
 
 }  // namespace
 }  // namespace resetlab

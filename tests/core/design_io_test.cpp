@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "resetlab/base/errors.hpp"
+#include "test_helpers.hpp"
 
 namespace resetlab {
 namespace {
@@ -111,6 +112,9 @@ struct BadCase {
   const char* mustMention;
 };
 
+std::string caseName(const BadCase& c) { return c.what; }
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.what; }
+
 class DesignValidation : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(DesignValidation, NamesTheKeyAndWhatWasExpected) {
@@ -169,7 +173,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"id nyquist", [](json& j) { j["scenario"]["identification"]["stop_hz"] = 15000; }, "Nyquist"},
         BadCase{"id points", [](json& j) { j["scenario"]["identification"]["points"] = 0; }, "scenario.identification.points"},
         BadCase{"probe", [](json& j) { j["probes"]["high_hz"] = 0; }, "probes.high_hz must be > 0"},
-        BadCase{"scenario type", [](json& j) { j["scenario"] = 7; }, "scenario must be an object"}));
+        BadCase{"scenario type", [](json& j) { j["scenario"] = 7; }, "scenario must be an object"}),
+    testing::CaseNames());
 
 TEST(DesignIo, MalformedJsonIsAnInputError) {
   try {

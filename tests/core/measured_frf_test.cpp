@@ -75,6 +75,9 @@ struct BadInput {
   std::string expected;  // the message contains it
 };
 
+std::string caseName(const BadInput& c) { return c.name; }
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
 class FrfCsvRejects : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(FrfCsvRejects, WithFileLineAndExpectation) {
@@ -115,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "stage.csv:11: expected at least 10 data rows, got 9"},
         BadInput{"FiveColumnsNeedNumbersEverywhere", "hz,re,im,mag_db,phase_deg\n1,1,1,,\n",
                  "stage.csv:2: mag_db is empty; expected a number"}),
-    [](const ::testing::TestParamInfo<BadInput>& param) { return std::string(param.param.name); });
+    testing::CaseNames());
 
 TEST(FrfCsv, MissingFileNamesThePath) {
   try {

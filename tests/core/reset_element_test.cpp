@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "resetlab/base/errors.hpp"
+#include "resetlab/base/format.hpp"
 #include "resetlab/lti/loop_metrics.hpp"
 #include "test_helpers.hpp"
 
@@ -38,6 +39,9 @@ struct GforePhaseCase {
   double expectedDeg;
 };
 
+std::string caseName(const GforePhaseCase& c) { return "gamma " + formatNumber(c.gamma); }
+void PrintTo(const GforePhaseCase& c, std::ostream* os) { *os << caseName(c); }
+
 class GforeHighFrequencyPhase : public ::testing::TestWithParam<GforePhaseCase> {};
 
 TEST_P(GforeHighFrequencyPhase, MatchesClosedForm) {
@@ -52,7 +56,8 @@ TEST_P(GforeHighFrequencyPhase, MatchesClosedForm) {
 
 INSTANTIATE_TEST_SUITE_P(DesignTable, GforeHighFrequencyPhase,
                          ::testing::Values(GforePhaseCase{-0.5, -14.67}, GforePhaseCase{0.0, -38.15},
-                                           GforePhaseCase{0.5, -67.00}, GforePhaseCase{0.8, -81.95}));
+                                           GforePhaseCase{0.5, -67.00}, GforePhaseCase{0.8, -81.95}),
+                         testing::CaseNames());
 
 TEST(ResetElementDf, GforeAtCornerTabulatedValues) {
   // DESIGN §3.4: ω_r = 1, ω = 1.

@@ -11,8 +11,10 @@
 
 #include "resetlab/reset/controller.hpp"
 #include "resetlab/base/errors.hpp"
+#include "resetlab/base/format.hpp"
 #include "resetlab/simulation/simulation.hpp"
 #include "resetlab/structures/tuning.hpp"
+#include "test_helpers.hpp"
 
 namespace resetlab {
 namespace {
@@ -30,6 +32,11 @@ struct DelayCase {
   int wholeSamples;
   double fraction;
 };
+
+std::string caseName(const DelayCase& c) {
+  return std::to_string(c.wholeSamples) + " samples and " + formatNumber(c.fraction);
+}
+void PrintTo(const DelayCase& c, std::ostream* os) { *os << caseName(c); }
 
 class SimulationDelay : public ::testing::TestWithParam<DelayCase> {};
 
@@ -68,7 +75,8 @@ TEST_P(SimulationDelay, MatchesTheDelayedDifferenceEquation) {
 
 INSTANTIATE_TEST_SUITE_P(WholeAndFractional, SimulationDelay,
                          ::testing::Values(DelayCase{0, 0.0}, DelayCase{1, 0.0}, DelayCase{2, 0.0},
-                                           DelayCase{0, 0.25}, DelayCase{2, 0.5}, DelayCase{7, 0.9}));
+                                           DelayCase{0, 0.25}, DelayCase{2, 0.5}, DelayCase{7, 0.9}),
+                         testing::CaseNames());
 
 TEST(SimulationDelay, ADelayOfWholeSamplesShiftsTheOpenLoopResponse) {
   // With no feedback (K = 0) the stage sees the feedforward D samples later: y shifts by D.

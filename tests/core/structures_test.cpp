@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "resetlab/base/errors.hpp"
+#include "resetlab/base/format.hpp"
 #include "resetlab/lti/loop_metrics.hpp"
 #include "resetlab/structures/tuning.hpp"
 #include "test_helpers.hpp"
@@ -130,6 +131,9 @@ struct CglpPhaseCase {
   double gforeDeg;  // DESIGN §3.4: −90° + atan(4(1−γ)/(π(1+γ)))
 };
 
+std::string caseName(const CglpPhaseCase& c) { return "gamma " + formatNumber(c.gamma); }
+void PrintTo(const CglpPhaseCase& c, std::ostream* os) { *os << caseName(c); }
+
 class CglpHighFrequencyPhase : public ::testing::TestWithParam<CglpPhaseCase> {};
 
 TEST_P(CglpHighFrequencyPhase, IsTheGforeLimitPlusTheLeadsPhase) {
@@ -147,7 +151,8 @@ TEST_P(CglpHighFrequencyPhase, IsTheGforeLimitPlusTheLeadsPhase) {
 
 INSTANTIATE_TEST_SUITE_P(DesignTable, CglpHighFrequencyPhase,
                          ::testing::Values(CglpPhaseCase{-0.5, -14.67}, CglpPhaseCase{0.0, -38.15},
-                                           CglpPhaseCase{0.5, -67.00}, CglpPhaseCase{0.8, -81.95}));
+                                           CglpPhaseCase{0.5, -67.00}, CglpPhaseCase{0.8, -81.95}),
+                         testing::CaseNames());
 
 TEST(Structures, ThePhaseOfTheFactorsIsTheArgumentOfTheResponse) {
   // controllerPhase sums continuous factor phases; at a frequency where the total stays inside
