@@ -176,6 +176,15 @@ TEST(Cli, MalformedDesignExitsTwoNamingTheKey) {
   EXPECT_EQ(resetlab("frf --controller reset_a --response bogus --hz 1", err).exitCode, 2);
   EXPECT_EQ(resetlab("frf --controller reset_a --response sensitivity --hz 1 --order 3", err).exitCode, 2);
   EXPECT_EQ(resetlab("frobnicate", err).exitCode, 2);
+  // A reset element whose state grows between resets has no describing function: refused where it
+  // is read, not where e^{A_R π/ω} overflows.
+  const std::string huge = tempFile("resetlab_huge.json", R"({"schema": "resetlab.design/1", "controllers": [
+      {"name": "r", "kind": "reset", "reset": {"A": [[1e308]], "B": [[1]], "C": [[1]]}}]})");
+  EXPECT_EQ(resetlab("analyze " + huge, err).exitCode, 2);
+  EXPECT_NE(readFile(err).find("controllers[0].reset.A must be a stable or integrating reset element (poles with real "
+                               "part <= 0), got a pole with real part 1e+308"),
+            std::string::npos)
+      << readFile(err);
 }
 
 TEST(Cli, UncomputableDesignExitsThree) {

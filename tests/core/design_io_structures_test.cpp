@@ -195,6 +195,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadStructure{"cglp ratio", {{"name", "x"}, {"kind", "cglp"}, {"reset_ratio", 0}}, "controllers[1].reset_ratio must be > 0"},
         BadStructure{"cglp taming", {{"name", "x"}, {"kind", "cglp"}, {"taming_ratio", -1}}, "controllers[1].taming_ratio must be > 0"},
         BadStructure{"cglp gain rule", {{"name", "x"}, {"kind", "cglp"}, {"gain_rule", "crossover"}}, "unknown key controllers[1].gain_rule"},
+        BadStructure{"growing R", resetKind({{"A", {{1e308}}}, {"B", {{1.0}}}, {"C", {{1.0}}}}),
+                     "controllers[1].reset.A must be a stable or integrating reset element (poles with real part <= 0), got "
+                     "a pole with real part 1e+308"},
+        BadStructure{"growing R in a pair", resetKind(with(kTwoStates, "A", {{0.0, 4.0}, {-1.0, 0.5}})),
+                     "controllers[1].reset.A must be a stable or integrating reset element (poles with real part <= 0), got "
+                     "a pole with real part 0.25"},
+        BadStructure{"growing R as a tf", resetKind({{"num", {1}}, {"den", {1, -3}}}),
+                     "controllers[1].reset.den must be a stable or integrating reset element (poles with real part <= 0), got "
+                     "a pole with real part 3"},
         BadStructure{"huge block", resetKind({{"num", {1}}, {"den", json(std::vector<double>(30, 1.0))}}),
                      "controllers[1].reset must be of order <= 20"}),
     testing::CaseNames());

@@ -100,6 +100,14 @@ void validateStructure(const ControllerSpec& c, const std::string& key) {
     gammaInRange(key + ".gamma", c.gamma, true);
     if (!c.gamma && c.kp) fail(key + ".kp", "\"auto\" when gamma is \"auto\" (the phase margin is taken at crossover_hz)", *c.kp);
   }
+  // The describing function is that of R's periodic steady state: a state of R that grows between
+  // resets has none, and e^{A_R π/ω} overflows (DESIGN §3.2).
+  const Eigen::MatrixXd aR = resetElementOf(s, 1.0).A_R;
+  const double fastestGrowth = aR.eigenvalues().real().maxCoeff();
+  if (fastestGrowth > 1e-9 * std::max(1.0, aR.cwiseAbs().maxCoeff()))
+    fail(key + (std::holds_alternative<StateSpace>(s.reset) ? ".reset.A" : ".reset.den"),
+         "a stable or integrating reset element (poles with real part <= 0)",
+         "a pole with real part " + formatNumber(fastestGrowth));
   if (c.kp) positive(key + ".kp", *c.kp);
 }
 
