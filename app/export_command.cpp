@@ -30,7 +30,7 @@ void addExportCommand(CLI::App& app, Action& action) {
   cmd->add_flag("--float32", o->float32, "C arithmetic in float instead of double");
   cmd->add_option("--c-name", o->cName,
                   "The NAME of resetlab_NAME_step when the controller's name is not a C identifier");
-  cmd->add_option("-o,--output", o->output, "Existing folder to write the files into")->required();
+  cmd->add_option("-o,--output", o->output, "Folder to write the files into (created if its parent folder exists)")->required();
   cmd->callback([o, &action] {
     action = [o] {
       const DesignSource source = o->design.empty() ? paperDesignSource() : readDesignFile(o->design);

@@ -181,16 +181,33 @@ TEST(ControllerExport, WritesBothFilesOrNone) {
 
 TEST(ControllerExport, AFolderThatCannotTakeTheFilesIsNamed) {
   const ControllerExport& e = paperResetB();
-  const fs::path missing = export_test::freshFolder("missing") / "nowhere";
+  const fs::path missing = export_test::freshFolder("missing") / "nowhere" / "deeper";
   const std::string m = messageOf([&] { (void)writeControllerExport(e, ExportFormat::C, ExportPrecision::Double, missing); });
-  EXPECT_NE(m.find(missing.string()), std::string::npos) << m;
-  EXPECT_FALSE(fs::exists(missing));
+  EXPECT_NE(m.find(missing.string() + ": no such folder to export into, nor its parent"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(missing.parent_path()));
+  // A folder that cannot be created is named, and nothing is left.
+  const std::string p = messageOf([&] { (void)writeControllerExport(e, ExportFormat::C, ExportPrecision::Double, "/proc/resetlab_rig"); });
+  EXPECT_NE(p.find("/proc/resetlab_rig: cannot create the folder"), std::string::npos) << p;
+  EXPECT_FALSE(fs::exists("/proc/resetlab_rig"));
   // /proc takes no new files, not even from root.
   EXPECT_THROW((void)writeControllerExport(e, ExportFormat::C, ExportPrecision::Double, "/proc"), InputError);
   EXPECT_FALSE(fs::exists("/proc/resetlab_reset_b.h"));
   const fs::path file = export_test::freshFolder("notafolder") / "file";
   std::ofstream(file) << "x";
   EXPECT_THROW((void)writeControllerExport(e, ExportFormat::C, ExportPrecision::Double, file), InputError);
+}
+
+TEST(ControllerExport, AMissingFolderInsideAnExistingOneIsCreated) {
+  const ControllerExport& e = paperResetB();
+  const fs::path parent = export_test::freshFolder("new");
+  for (const fs::path& dir : {parent / "rig", parent / "rig2/"}) {
+    const auto written = writeControllerExport(e, ExportFormat::C, ExportPrecision::Double, dir);
+    ASSERT_EQ(written.size(), 2u);
+    EXPECT_TRUE(fs::is_regular_file(written[0])) << written[0];
+    EXPECT_TRUE(fs::is_regular_file(written[1])) << written[1];
+    EXPECT_TRUE(fs::equivalent(written[0].parent_path(), dir)) << written[0];
+  }
+  fs::remove_all(parent);
 }
 
 TEST(ControllerExport, FeedforwardFollowsTheDesign) {

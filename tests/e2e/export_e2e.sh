@@ -78,7 +78,13 @@ expect_bad() {
 }
 mkdir "$work/empty"
 expect_bad "no controller named 'reset_c'" "$work/empty" --controller reset_c -o "$work/empty"
-expect_bad "$work/missing: no such folder" "$work/empty" --controller reset_a -o "$work/missing"
+expect_bad "$work/missing/folder: no such folder" "$work/empty" --controller reset_a -o "$work/missing/folder"
+[ ! -e "$work/missing" ] || fail "export into a folder with no parent created $work/missing"
+expect_bad "/proc/resetlab_rig: cannot create the folder" /proc --controller reset_a -o /proc/resetlab_rig
+# A new folder inside an existing one is made for the files.
+"$bin" export --controller reset_a -o "$work/new_rig/" > /dev/null || fail "export into a new folder exited $?"
+[ -f "$work/new_rig/resetlab_reset_a.h" ] && [ -f "$work/new_rig/resetlab_reset_a.c" ] \
+  || fail "export into a new folder did not write resetlab_reset_a.h and .c"
 expect_bad "cannot create a file in /proc" /proc --controller reset_a -o /proc
 sed 's/"name": "reset_a"/"name": "reset-a"/' "$(dirname "$0")/../../resources/examples/paper_design.json" > "$work/dashed.json"
 expect_bad "'reset-a' is not a C identifier" "$work/empty" "$work/dashed.json" --controller reset-a -o "$work/empty"

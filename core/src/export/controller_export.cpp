@@ -122,7 +122,18 @@ std::vector<std::filesystem::path> writeControllerExport(const ControllerExport&
                                                          ExportPrecision precision, const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::exists(dir, ec)) throw InputError(dir.string() + ": no such folder to export into; nothing was written");
+  // A new folder is made only inside an existing one, and removed again if the files fail.
+  bool created = false;
+  if (!fs::exists(dir, ec)) {
+    const fs::path folder = dir.has_filename() ? dir : dir.parent_path();  // "rig/" is the folder "rig"
+    const fs::path parent = folder.has_parent_path() ? folder.parent_path() : fs::path(".");
+    if (!fs::is_directory(parent, ec))
+      throw InputError(dir.string() + ": no such folder to export into, nor its parent " + parent.string() +
+                       "; nothing was written");
+    if (!fs::create_directory(folder, ec))
+      throw InputError(dir.string() + ": cannot create the folder (" + ec.message() + "); nothing was written");
+    created = true;
+  }
   if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": not a folder; nothing was written");
   std::vector<std::pair<fs::path, std::string>> files;
   std::vector<fs::path> paths;
@@ -130,7 +141,12 @@ std::vector<std::filesystem::path> writeControllerExport(const ControllerExport&
     paths.push_back(dir / f.fileName);
     files.emplace_back(paths.back(), std::move(f.contents));
   }
-  writeFilesAtomically(files);
+  try {
+    writeFilesAtomically(files);
+  } catch (const InputError&) {
+    if (created) fs::remove(dir, ec);
+    throw;
+  }
   return paths;
 }
 

@@ -88,10 +88,11 @@ std::string exportJson(const ControllerExport& e);
 /// The files of `format`: the header and the source, or the JSON.
 std::vector<ExportedFile> exportFiles(const ControllerExport& e, ExportFormat format, ExportPrecision precision);
 
-/// Writes the files of `format` into the existing folder `dir`, all or none: every file is first
-/// written to a temporary file next to it, and only when all are complete are they renamed into
-/// place. Returns their paths. Throws InputError naming the folder if it does not exist, is not a
-/// folder or cannot be written.
+/// Writes the files of `format` into the folder `dir`, all or none: every file is first written to
+/// a temporary file next to it, and only when all are complete are they renamed into place. A
+/// `dir` that does not exist is created when its parent folder exists (and removed again if the
+/// files cannot be written). Returns their paths. Throws InputError naming the folder if neither
+/// it nor its parent exists, it is not a folder, or it cannot be created or written.
 std::vector<std::filesystem::path> writeControllerExport(const ControllerExport& e, ExportFormat format,
                                                          ExportPrecision precision, const std::filesystem::path& dir);
 
