@@ -21,6 +21,13 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_precompile_headers(resetlab_core PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <complex> <functional> <memory>
                             <optional> <string> <vector>)
 endif()
+# GCC 12 at -O3 (the release build) warns -Wrestrict falsely where it inlines
+# operator+(const char*, std::string&&): a memcpy of "9223372036854775810 or more bytes" that may
+# overlap (GCC bug 105329). Silenced in the files where it arises, for GCC before 13 only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set_source_files_properties(src/base/text_file.cpp src/design/design_validation.cpp src/tour/tour_quantity.cpp
+                              src/tuning/autotune_export.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
+endif()
 
 # The built-in paper design: resources/examples/paper_design.json (the first example of File →
 # Open Example) compiled into the library, so that every command has it without a data folder.
