@@ -21,9 +21,17 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_precompile_headers(resetlab_core PRIVATE <Eigen/Dense> <nlohmann/json.hpp> <complex> <functional> <memory>
                             <optional> <string> <vector>)
 endif()
+# GCC 12 at -O3 (the release build) warns -Wrestrict falsely where it inlines
+# operator+(const char*, std::string&&): a memcpy of "9223372036854775810 or more bytes" that may
+# overlap (GCC bug 105329). Silenced in the files where it arises, for GCC before 13 only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set_source_files_properties(src/base/text_file.cpp src/design/design_validation.cpp src/tour/tour_quantity.cpp
+                              src/tuning/autotune_export.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
+endif()
 
-# The built-in paper design: resources/paper_design.json compiled into the library.
-set(RESETLAB_PAPER_DESIGN ${PROJECT_SOURCE_DIR}/resources/paper_design.json)
+# The built-in paper design: resources/examples/paper_design.json (the first example of File →
+# Open Example) compiled into the library, so that every command has it without a data folder.
+set(RESETLAB_PAPER_DESIGN ${PROJECT_SOURCE_DIR}/resources/examples/paper_design.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RESETLAB_PAPER_DESIGN})
 file(READ ${RESETLAB_PAPER_DESIGN} RESETLAB_PAPER_DESIGN_JSON)
 configure_file(paper_design_json.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_design_json.hpp @ONLY)

@@ -176,10 +176,19 @@ TEST(Cli, MalformedDesignExitsTwoNamingTheKey) {
   EXPECT_EQ(resetlab("frf --controller reset_a --response bogus --hz 1", err).exitCode, 2);
   EXPECT_EQ(resetlab("frf --controller reset_a --response sensitivity --hz 1 --order 3", err).exitCode, 2);
   EXPECT_EQ(resetlab("frobnicate", err).exitCode, 2);
+  // A reset element whose state grows between resets has no describing function: refused where it
+  // is read, not where e^{A_R π/ω} overflows.
+  const std::string huge = tempFile("resetlab_huge.json", R"({"schema": "resetlab.design/1", "controllers": [
+      {"name": "r", "kind": "reset", "reset": {"A": [[1e308]], "B": [[1]], "C": [[1]]}}]})");
+  EXPECT_EQ(resetlab("analyze " + huge, err).exitCode, 2);
+  EXPECT_NE(readFile(err).find("controllers[0].reset.A must be a stable or integrating reset element (poles with real "
+                               "part <= 0), got a pole with real part 1e+308"),
+            std::string::npos)
+      << readFile(err);
 }
 
 TEST(Cli, UncomputableDesignExitsThree) {
-  auto j = nlohmann::json::parse(readFile(std::string(RESETLAB_RESOURCES_DIR) + "/paper_design.json"));
+  auto j = nlohmann::json::parse(readFile(std::string(RESETLAB_EXAMPLES_DIR) + "/paper_design.json"));
   j["controllers"][1]["phase_margin_deg"] = 89.0;  // beyond what γ ∈ (−1, 1) can give
   const std::string err = std::filesystem::temp_directory_path() / "resetlab_cli_err3.txt";
   const std::string path = tempFile("resetlab_unreachable.json", j.dump());
@@ -199,9 +208,9 @@ TEST(Cli, UncomputableDesignExitsThree) {
             std::string::npos);
 }
 
-// The structures of DESIGN §3.13 through the same commands (tests/data/structures_design.json):
+// The structures of DESIGN §3.13 through the same commands (resources/examples/structures_design.json):
 // every kind is tuned to the design's crossover and phase margin, as the rules say.
-const std::string kStructures = std::string(RESETLAB_TEST_DATA_DIR) + "/structures_design.json";
+const std::string kStructures = std::string(RESETLAB_EXAMPLES_DIR) + "/structures_design.json";
 const std::array<std::pair<const char*, const char*>, 8> kStructureKinds = {{{"pid", "pid"},
                                                                              {"reset_a", "reset_pid"},
                                                                              {"reset_after", "reset_pid"},
@@ -387,7 +396,7 @@ TEST(Cli, TuneWithAnInfeasibleConstraintSetExitsThree) {
 }
 
 TEST(Cli, TuneTakesItsSettingsFromTheDesignFile) {
-  auto j = nlohmann::json::parse(readFile(std::string(RESETLAB_RESOURCES_DIR) + "/paper_design.json"));
+  auto j = nlohmann::json::parse(readFile(std::string(RESETLAB_EXAMPLES_DIR) + "/paper_design.json"));
   j["tuning"] = {{"controller", "reset_a"}, {"objective", "tracking"}, {"vary", {"alpha"}},
                  {"bounds", {{"alpha", {0.5, 1.0}}}}, {"budget", 40}};
   const std::string design = tempFile("resetlab_with_tuning.json", j.dump());

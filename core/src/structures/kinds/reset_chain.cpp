@@ -5,6 +5,8 @@
 /// Its rule (tuneResetChain): with A_ρ = γI, γ given or solved for the phase margin on the DF loop
 /// continued from the base linear loop; then C_pos scaled by `kp`, or by the factor that makes
 /// |L_DF(jω_c)| = 1.
+#include <algorithm>
+
 #include "../blocks.hpp"
 #include "../common_parameters.hpp"
 #include "../structure_catalog.hpp"
@@ -121,7 +123,8 @@ public:
 
   void validate(const ControllerSpec& spec, const std::string& key, const ControllerLookup& find) const override {
     Structure::validate(spec, key, find);
-    const int n = orderOf(*spec.parameters.block("reset"));
+    const LinearBlock& reset = *spec.parameters.block("reset");
+    const int n = orderOf(reset);
     const std::optional<double> gamma = spec.parameters.number("gamma");
     const std::optional<double> kp = spec.parameters.number("kp");
     if (const Eigen::MatrixXd* rho = spec.parameters.matrix("A_rho")) {
@@ -132,6 +135,16 @@ public:
     } else if (!gamma && kp) {
       throw InputError(key + ".kp must be \"auto\" when gamma is \"auto\" (the phase margin is taken at crossover_hz), got " +
                        formatNumber(*kp));
+    }
+    // The describing function is that of R's periodic steady state: a state of R that grows between
+    // resets has none, and e^{A_R π/ω} overflows (DESIGN §3.2).
+    const Eigen::MatrixXd aR = stateSpaceOf(reset).A;
+    if (aR.size() > 0) {
+      const double fastestGrowth = aR.eigenvalues().real().maxCoeff();
+      if (fastestGrowth > 1e-9 * std::max(1.0, aR.cwiseAbs().maxCoeff()))
+        throw InputError(key + (std::holds_alternative<StateSpace>(reset) ? ".reset.A" : ".reset.den") +
+                         " must be a stable or integrating reset element (poles with real part <= 0), got a pole with "
+                         "real part " + formatNumber(fastestGrowth));
     }
   }
 
