@@ -2,6 +2,7 @@
 // The numbers behind the paper's Figs. 4, 5a and 7b against closed forms: the scalar GFORE
 // describing function of DESIGN §3.2 (Θ in closed form, not the matrix DF), the lead's peak, and
 // the series PID and Reset PID written out factor by factor on the mass-spring-damper.
+#include "resetlab/study/paper_controllers.hpp"
 #include "resetlab/study/paper_claims.hpp"
 
 #include <gtest/gtest.h>
@@ -108,7 +109,7 @@ TEST(PaperClaims, MarksEachResetPidAtItsGamma) {
   EXPECT_EQ(claims.cutoffs[0].controller, "reset_a");
   EXPECT_EQ(claims.cutoffs[1].controller, "reset_b");
   for (const ResetPidCutoff& c : claims.cutoffs) {
-    const ResetPidParameters& p = *study.find(c.controller)->resetPid;
+    const ResetPidParameters p = resetPidParametersOf(*study.find(c.controller)).value();
     EXPECT_EQ(c.gamma, p.gamma);
     EXPECT_EQ(c.alpha, 0.7);
     EXPECT_NEAR(c.cutoffRatio, cutoffByScan(p.gamma), 1e-10);
@@ -120,7 +121,7 @@ TEST(PaperClaims, ThePidLeadPeaksAtTheCrossover) {
   const PaperClaims claims = paperClaims(paperStudy());
   ASSERT_TRUE(claims.pidLead);
   EXPECT_NEAR(claims.pidLead->omega / (2.0 * kPi * 150.0), 1.0, 1e-6);
-  const PidParameters& p = *paperStudy().find("pid")->pid;
+  const PidParameters p = pidParametersOf(*paperStudy().find("pid")).value();
   EXPECT_NEAR(claims.pidLead->phaseDeg,
               std::asin((p.tamingCorner - p.derivativeCorner) / (p.tamingCorner + p.derivativeCorner)) * 180.0 / kPi, 1e-9);
 }
@@ -130,8 +131,8 @@ TEST(PaperClaims, TheTheoreticalControllerBMatchesThePidAtTheHighFrequencyProbe)
   const PaperClaims claims = paperClaims(study);
   ASSERT_TRUE(claims.theoreticalB) << claims.theoreticalBError.value_or("");
   const TheoreticalControllerB& b = *claims.theoreticalB;
-  const ResetPidParameters& a = *study.find("reset_a")->resetPid;
-  const PidParameters& pid = *study.find("pid")->pid;
+  const ResetPidParameters a = resetPidParametersOf(*study.find("reset_a")).value();
+  const PidParameters pid = pidParametersOf(*study.find("pid")).value();
   const Corners pidCorners{pid.kp, pid.integratorCorner, pid.derivativeCorner, pid.tamingCorner, pid.lowPassCorner};
   const double hf = 2.0 * kPi * 1500.0, lf = 2.0 * kPi * 5.0;
   // Only Kp moves, until the gains at 1.5 kHz are equal.

@@ -14,6 +14,7 @@
 #include "resetlab/base/errors.hpp"
 #include "resetlab/design/design_io.hpp"
 #include "resetlab/study/study.hpp"
+#include "window/session.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
 #include "window/example_menu.hpp"
@@ -70,11 +71,11 @@ void ExamplesTest::theMenuHasOneEntryPerExample() {
 
 void ExamplesTest::eachOpensFromTheMenuUnmodifiedAndComputes() {
   MainWindow w;
-  w.autosave()->setEnabled(false);
+  w.session()->autosave()->setEnabled(false);
   QStringList errors;
   w.setErrorReporter([&errors](const QString& title, const QString& text) { errors << title + QStringLiteral(": ") + text; });
   w.setSavePrompt([] { return QMessageBox::Discard; });
-  w.setIdentificationEnabled(false);
+  w.session()->setIdentificationEnabled(false);
   w.show();
   QMenu* menu = exampleMenu(w);
   QVERIFY(menu);
@@ -83,12 +84,12 @@ void ExamplesTest::eachOpensFromTheMenuUnmodifiedAndComputes() {
     const std::string where = file.toStdString();
     action->trigger();
     QVERIFY2(errors.isEmpty(), qPrintable(errors.join(QLatin1Char('\n'))));
-    QVERIFY2(!w.document()->isModified(), where.c_str());
-    QVERIFY2(w.document()->filePath().isEmpty(), where.c_str());
+    QVERIFY2(!w.session()->document()->isModified(), where.c_str());
+    QVERIFY2(w.session()->document()->filePath().isEmpty(), where.c_str());
     // The design is the file's, its data read from the examples folder of the data location.
     const std::filesystem::path source = (examplesDir() + QLatin1Char('/') + file).toStdString();
     const Design expected = loadDesign(source);
-    const Design& shown = w.document()->design();
+    const Design& shown = w.session()->document()->design();
     const std::filesystem::path dataDir = shown.plant.frfFile.empty() ? source.parent_path()
                                                                       : std::filesystem::path(shown.plant.frfFile).parent_path();
     QCOMPARE(QString::fromStdString(serializeDesign(shown, dataDir)),
@@ -101,9 +102,9 @@ void ExamplesTest::eachOpensFromTheMenuUnmodifiedAndComputes() {
     // Computed: every controller tuned, with its runs.
     QElapsedTimer t;
     t.start();
-    while ((!w.isUpToDate() || w.engine()->busy()) && t.elapsed() < kTimeoutMs) QTest::qWait(10);
-    QVERIFY2(w.isUpToDate(), where.c_str());
-    const LiveResult* result = w.currentResult();
+    while ((!w.session()->isUpToDate() || w.session()->engine()->busy()) && t.elapsed() < kTimeoutMs) QTest::qWait(10);
+    QVERIFY2(w.session()->isUpToDate(), where.c_str());
+    const LiveResult* result = w.session()->currentResult();
     QVERIFY(result);
     QVERIFY2(!result->error, (where + ": " + result->error.value_or("")).c_str());
     QCOMPARE(result->study->controllers.size(), expected.controllers.size());
