@@ -3,6 +3,7 @@
 #include "tune_summary.hpp"
 
 #include "resetlab/base/format.hpp"
+#include "resetlab/study/metric_table.hpp"
 #include "text_table.hpp"
 
 namespace resetlab::app {
@@ -102,7 +103,7 @@ void printTuneSummary(const AutotuneResult& r, const std::string& output, const 
 
   out << "\nConstraints at the " << (r.found ? "tuned design" : "best candidate") << ":";
   for (const ConstraintValue& c : best.constraints) {
-    const std::string unit = quantityUnit(c.constraint.quantity);
+    const std::string unit = metricOf(c.constraint.quantity).unit;
     out << "\n  " << toString(c.constraint) << "  " << (c.holds ? "holds" : "FAILS");
     if (c.value && !isCondition(c.constraint.quantity)) out << " (" << formatNumber(*c.value, 5) << (unit.empty() ? "" : " " + unit) << ")";
   }

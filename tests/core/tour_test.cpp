@@ -160,7 +160,8 @@ TEST(Tour, ConditionsAndAnswersReadTheLiveStudy) {
 
   const TourAnswer notYet = checkAnswer(q, 0, *start, *start);
   EXPECT_FALSE(notYet.taskDone);
-  EXPECT_NE(notYet.explanation.find("Raise the crossover first. Now: crossover of PID = 150.0 Hz"), std::string::npos);
+  EXPECT_NE(notYet.explanation.find("Raise the crossover first. Now: Gain crossover of PID = 150.0 Hz"),
+            std::string::npos);
   const TourAnswer right = checkAnswer(q, 0, *live, *start);
   EXPECT_TRUE(right.correct);
   EXPECT_EQ(right.right, 0u);

@@ -106,13 +106,15 @@ void RemedyTest::theWindowOpensTheExampleAndShowsTheResetsPerPeriod() {
   // After the sweep, the row shows each reset controller's most resets; the PID has none.
   QElapsedTimer t;
   t.start();
-  const auto value = [&w](const char* name) { return w.metricsModel()->value(MetricsModel::ResetsPerPeriod, name); };
+  const auto value = [&w](const char* name) {
+    return w.metricsModel()->value("harmonics.max_resets_per_period", name);
+  };
   while ((!value("reset_a") || !value("reset_a_shaped")) && t.elapsed() < kTimeoutMs) QTest::qWait(20);
   QVERIFY(value("reset_a").has_value());
   QVERIFY(*value("reset_a") > 2.0);
   QVERIFY(*value("reset_a_shaped") < *value("reset_a"));
   QVERIFY(!value("pid").has_value());
-  QCOMPARE(w.metricsModel()->text(MetricsModel::ResetsPerPeriod, "pid"), QStringLiteral("—"));
+  QCOMPARE(w.metricsModel()->text("harmonics.max_resets_per_period", "pid"), QStringLiteral("—"));
   QVERIFY(errors.isEmpty());
   QVERIFY(!w.openExample(QStringLiteral("no_such_example.json")));
   QCOMPARE(errors.size(), 1);

@@ -97,9 +97,9 @@ void StageWindowTest::importSwitchAndUndo() {
   QCOMPARE(w.document()->undoStack()->count(), 1);
   QVERIFY(waitUpToDate(w));
   // The data are the model: the paper's Kp for Controller A, PM 45°.
-  const auto kp = w.metricsModel()->value(MetricsModel::Kp, "reset_a");
+  const auto kp = w.metricsModel()->value("kp", "reset_a");
   QVERIFY(kp && std::abs(*kp / 9.24e5 - 1.0) < 0.01);
-  QVERIFY(std::abs(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a") - 45.0) < 0.05);
+  QVERIFY(std::abs(*w.metricsModel()->value("phase_margin_deg", "reset_a") - 45.0) < 0.05);
 
   // The Stage tab: the 2000 measured points and the fitted model.
   w.tabs()->setCurrentWidget(w.stageView());
@@ -124,7 +124,7 @@ void StageWindowTest::importSwitchAndUndo() {
   while (w.document()->undoStack()->canUndo()) w.document()->undoStack()->undo();
   QCOMPARE(serializeDesign(w.document()->design()), original);
   QVERIFY(waitUpToDate(w));
-  QVERIFY(std::abs(*w.metricsModel()->value(MetricsModel::Kp, "reset_a") / 9.24e5 - 1.0) < 0.01);
+  QVERIFY(std::abs(*w.metricsModel()->value("kp", "reset_a") / 9.24e5 - 1.0) < 0.01);
 }
 
 void StageWindowTest::malformedFileChangesNothing() {

@@ -142,13 +142,13 @@ void WindowTest::metricsAgreeWithTheCore() {
   for (const ControllerResult& c : study->controllers) {
     const std::string& n = c.spec.name;
     QVERIFY(c.ok() && c.tracking && c.noise);
-    QCOMPARE(*m.value(MetricsModel::Kp, n), c.kp);
-    QCOMPARE(*m.value(MetricsModel::Crossover, n), radPerSecToHz(*c.metrics.crossover));
-    QCOMPARE(*m.value(MetricsModel::PhaseMargin, n), *c.metrics.phaseMarginDeg);
-    QCOMPARE(*m.value(MetricsModel::PeakSensitivity, n), c.metrics.peakSensitivityDb);
-    QCOMPARE(*m.value(MetricsModel::TrackingRms, n), c.tracking->rms * 1e9);
-    QCOMPARE(*m.value(MetricsModel::NoiseMax, n), c.noise->max * 1e9);
-    QCOMPARE(m.text(MetricsModel::HBeta, n), QString::fromUtf8(toString(c.stability.hBeta)));
+    QCOMPARE(*m.value("kp", n), c.kp);
+    QCOMPARE(*m.value("crossover_hz", n), radPerSecToHz(*c.metrics.crossover));
+    QCOMPARE(*m.value("phase_margin_deg", n), *c.metrics.phaseMarginDeg);
+    QCOMPARE(*m.value("peak_sensitivity_db", n), c.metrics.peakSensitivityDb);
+    QCOMPARE(*m.value("tracking.rms_nm", n), c.tracking->rms * 1e9);
+    QCOMPARE(*m.value("noise.max_nm", n), c.noise->max * 1e9);
+    QCOMPARE(m.text("stability.h_beta", n), QString::fromUtf8(toString(c.stability.hBeta)));
   }
 }
 
@@ -162,7 +162,7 @@ void WindowTest::anEditSignalsOnlyTheMetricsItChanged() {
   const int columns = model.columnCount();
   QCOMPARE(columns, 7);  // metric, then value and Δ of PID, A, B
   std::vector<QString> shown;
-  for (int r = 0; r < MetricsModel::RowCount; ++r)
+  for (int r = 0; r < model.rowCount(); ++r)
     for (int c = 0; c < columns; ++c) shown.push_back(model.data(model.index(r, c), Qt::DisplayRole).toString());
 
   for (ControllerSpec& c : design.controllers)
@@ -183,16 +183,18 @@ void WindowTest::anEditSignalsOnlyTheMetricsItChanged() {
     }
     return false;
   };
-  for (int r = 0; r < MetricsModel::RowCount; ++r)
+  for (int r = 0; r < model.rowCount(); ++r)
     for (int c = 0; c < columns; ++c) {
       const QString now = model.data(model.index(r, c), Qt::DisplayRole).toString();
       if (now != shown[static_cast<std::size_t>(r * columns) + static_cast<std::size_t>(c)])
         QVERIFY2(signalled(r, c), qPrintable(QStringLiteral("row %1, column %2 changed unsignalled").arg(r).arg(c)));
       if (c != 3 && c != 4) QVERIFY2(!signalled(r, c), qPrintable(QStringLiteral("row %1, column %2").arg(r).arg(c)));
     }
-  QCOMPARE(*model.value(MetricsModel::Gamma, "reset_a"), 0.3);
-  QCOMPARE(*model.value(MetricsModel::Kp, "reset_a"), after.find("reset_a")->kp);
-  QVERIFY(!model.data(model.index(MetricsModel::PhaseMargin, 4), Qt::DisplayRole).toString().isEmpty());  // its Δ
+  QCOMPARE(*model.value("gamma", "reset_a"), 0.3);
+  QCOMPARE(*model.value("kp", "reset_a"), after.find("reset_a")->kp);
+  QVERIFY(!model.data(model.index(MetricsModel::rowOf("phase_margin_deg"), 4), Qt::DisplayRole)
+               .toString()
+               .isEmpty());  // its Δ
 }
 
 void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {
@@ -200,9 +202,9 @@ void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {
   MainWindow& w = f.window;
   QVERIFY(waitUpToDate(w));
   // The paper's numbers for Controller A with the default stage (DESIGN §4, paper §V.A).
-  QVERIFY(w.metricsModel()->value(MetricsModel::Kp, "reset_a").has_value());
-  QVERIFY(std::abs(*w.metricsModel()->value(MetricsModel::Kp, "reset_a") / 9.24e5 - 1.0) < 0.01);
-  QVERIFY(std::abs(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a") - 45.0) < 0.1);
+  QVERIFY(w.metricsModel()->value("kp", "reset_a").has_value());
+  QVERIFY(std::abs(*w.metricsModel()->value("kp", "reset_a") / 9.24e5 - 1.0) < 0.01);
+  QVERIFY(std::abs(*w.metricsModel()->value("phase_margin_deg", "reset_a") - 45.0) < 0.1);
 
   ParameterPanel* panel = w.parameterPanel();
   panel->selectController("reset_a");
@@ -219,8 +221,8 @@ void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {
   QVERIFY(pointCount(bodeA) > 100);
   QVERIFY(pointCount(bodePid) > 100);
   QVERIFY(pointCount(trackA) > 100);
-  const auto pm = w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a");
-  const auto rms = w.metricsModel()->value(MetricsModel::TrackingRms, "reset_a");
+  const auto pm = w.metricsModel()->value("phase_margin_deg", "reset_a");
+  const auto rms = w.metricsModel()->value("tracking.rms_nm", "reset_a");
   const auto gammaBefore = w.document()->design().find("reset_a")->gamma;
   QVERIFY(pm && rms && gammaBefore);
 
@@ -229,12 +231,12 @@ void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {
   const double gammaAfter = *w.document()->design().find("reset_a")->gamma;
   QVERIFY(std::abs(gammaAfter - (*gammaBefore - 0.199)) < 2e-3);
   QVERIFY(waitUpToDate(w));
-  QCOMPARE(*w.metricsModel()->value(MetricsModel::Gamma, "reset_a"), gammaAfter);
+  QCOMPARE(*w.metricsModel()->value("gamma", "reset_a"), gammaAfter);
   QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode), a) != bodeA);
   QVERIFY(curvesOf(plotOf(w, FigureKind::Sensitivity), a) != sensA);
   QVERIFY(curvesOf(plotOf(w, FigureKind::Tracking), a) != trackA);
-  QVERIFY(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a") != *pm);
-  QVERIFY(*w.metricsModel()->value(MetricsModel::TrackingRms, "reset_a") != *rms);
+  QVERIFY(*w.metricsModel()->value("phase_margin_deg", "reset_a") != *pm);
+  QVERIFY(*w.metricsModel()->value("tracking.rms_nm", "reset_a") != *rms);
   // γ of A does not touch the PID.
   QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode), pid) == bodePid);
 
@@ -244,8 +246,8 @@ void WindowTest::gammaSliderChangesControllerAAndUndoRestoresIt() {
   QVERIFY(curvesOf(plotOf(w, FigureKind::OpenLoopBode), a) == bodeA);
   QVERIFY(curvesOf(plotOf(w, FigureKind::Sensitivity), a) == sensA);
   QVERIFY(curvesOf(plotOf(w, FigureKind::Tracking), a) == trackA);
-  QCOMPARE(*w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a"), *pm);
-  QCOMPARE(*w.metricsModel()->value(MetricsModel::TrackingRms, "reset_a"), *rms);
+  QCOMPARE(*w.metricsModel()->value("phase_margin_deg", "reset_a"), *pm);
+  QCOMPARE(*w.metricsModel()->value("tracking.rms_nm", "reset_a"), *rms);
   QVERIFY(std::abs(panel->gammaControl()->value() - *gammaBefore) < 1e-3);
 }
 
@@ -368,8 +370,8 @@ void WindowTest::unreachablePhaseMarginShowsAMessage() {
   QVERIFY(waitUpToDate(w));
   const ControllerResult* a = w.currentResult()->study->find("reset_a");
   QVERIFY(a && !a->ok());
-  QCOMPARE(w.metricsModel()->text(MetricsModel::Kp, "reset_a"), QStringLiteral("cannot compute"));
-  QVERIFY(!w.metricsModel()->value(MetricsModel::PhaseMargin, "reset_a").has_value());
+  QCOMPARE(w.metricsModel()->text("kp", "reset_a"), QStringLiteral("cannot compute"));
+  QVERIFY(!w.metricsModel()->value("phase_margin_deg", "reset_a").has_value());
   QVERIFY(w.problemsText().contains(QString::fromStdString(*a->error)));
   // No curve of A anywhere, and no NaN in any curve.
   for (FigureKind kind : kPlotGridFigures) {
@@ -467,7 +469,7 @@ void WindowTest::burstOfEditsEndsWithTheLastEdit() {
   QVERIFY(waitIdle(w));
   const Design last = w.document()->design();
   QCOMPARE(serializeDesign(w.currentResult()->study->design), serializeDesign(last));
-  QCOMPARE(*w.metricsModel()->value(MetricsModel::Gamma, "reset_a"), *last.find("reset_a")->gamma);
+  QCOMPARE(*w.metricsModel()->value("gamma", "reset_a"), *last.find("reset_a")->gamma);
 
   // Once results stop, every figure is redrawn in full quality.
   for (PlotView* v : w.plotPane()->views()) QTRY_VERIFY_WITH_TIMEOUT(!v->isDraft(), 5000);

@@ -5,10 +5,12 @@
 
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
+#include "figures/metric_display.hpp"
 #include "figures/structure_names.hpp"
 #include "report/report_data.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
+#include "resetlab/study/metric_table.hpp"
 #include "resetlab/study/stage_description.hpp"
 
 namespace resetlab::ui::sections {
@@ -22,15 +24,6 @@ const QString kBad = QStringLiteral("#b3261e");
 const QString kNeutral = QStringLiteral("#6b6b6b");
 
 QString hz(double omega) { return displayFixed(radPerSecToHz(omega), 2); }
-QString hzOpt(const std::optional<double>& omega, int decimals = 1) {
-  return omega ? displayFixed(radPerSecToHz(*omega), decimals) : QStringLiteral("none");
-}
-QString opt(const std::optional<double>& v, int decimals) {
-  return v ? displayFixed(*v, decimals) : QStringLiteral("none");
-}
-QString nm(const std::optional<ErrorSummary>& e, bool rms) {
-  return e ? displayFixed((rms ? e->rms : e->max) * 1e9, 2) : QStringLiteral("—");
-}
 
 QString poles(const std::vector<std::complex<double>>& p) {
   QStringList parts;
@@ -173,36 +166,34 @@ QString parameters(const StudyResult& study) {
   return table.toHtml(30);
 }
 
+QString verdictColour(VerdictTone tone) {
+  return tone == VerdictTone::Good ? kGood : tone == VerdictTone::Bad ? kBad : kNeutral;
+}
+
+// Every metric of the table, a row each, the paper's Table 1 quantities in bold.
 QString metrics(const StudyResult& study) {
-  const Design& d = study.design;
   ControllerTable table(study, QStringLiteral("Metric"));
-  table.resultRow(QStringLiteral("Gain crossover [Hz]"), [](const ControllerResult& c) { return hzOpt(c.metrics.crossover); });
-  table.resultRow(QStringLiteral("Phase margin [°]"), [](const ControllerResult& c) { return opt(c.metrics.phaseMarginDeg, 2); });
-  table.resultRow(QStringLiteral("Gain margin [dB]"), [](const ControllerResult& c) { return opt(c.metrics.gainMarginDb, 2); });
-  table.resultRow(QStringLiteral("Bandwidth, |T| = −3 dB [Hz]"), [](const ControllerResult& c) { return hzOpt(c.metrics.bandwidth); });
-  table.resultRow(QStringLiteral("Peak |S| [dB]"), [](const ControllerResult& c) { return displayFixed(c.metrics.peakSensitivityDb, 2); });
-  table.resultRow(QStringLiteral("|C| at %1 Hz (tracking) [dB]").arg(displayFixed(d.probes.lowHz, 1)),
-      [](const ControllerResult& c) { return displayFixed(c.metrics.lowFrequencyGainDb, 2); });
-  table.resultRow(QStringLiteral("|C| at %1 Hz (precision) [dB]").arg(displayFixed(d.probes.highHz, 0)),
-      [](const ControllerResult& c) { return displayFixed(c.metrics.highFrequencyGainDb, 2); });
-  table.resultRow(QStringLiteral("<b>RMS tracking error [nm]</b>"), [](const ControllerResult& c) { return QStringLiteral("<b>%1</b>").arg(nm(c.tracking, true)); });
-  table.resultRow(QStringLiteral("Max tracking error [nm]"), [](const ControllerResult& c) { return nm(c.tracking, false); });
-  table.resultRow(QStringLiteral("<b>Max. steady-state error, noise [nm]</b>"),
-      [](const ControllerResult& c) { return QStringLiteral("<b>%1</b>").arg(nm(c.noise, false)); });
-  table.resultRow(QStringLiteral("RMS steady-state error, noise [nm]"), [](const ControllerResult& c) { return nm(c.noise, true); });
-  table.resultRow(QStringLiteral("Base linear loop (γ = 1)"), [](const ControllerResult& c) {
-    return c.stability.baseLinearStable ? html::colored(QStringLiteral("stable"), kGood) : html::colored(QStringLiteral("unstable"), kBad);
-  });
-  table.resultRow(QStringLiteral("H_β condition"), [](const ControllerResult& c) {
-    const QString v = QString::fromLatin1(toString(c.stability.hBeta));
-    if (c.stability.hBeta == HBetaVerdict::Certified) return html::colored(v, kGood);
-    if (c.stability.hBeta == HBetaVerdict::NotCertified) return html::colored(v, kBad);
-    return html::colored(v, kNeutral);
-  });
-  table.resultRow(QStringLiteral("Simulations"), [](const ControllerResult& c) {
-    return c.timeDomainError ? html::colored(QStringLiteral("diverged / failed"), kBad) : html::colored(QStringLiteral("bounded"), kGood);
-  });
+  for (const MetricDescriptor& m : metricTable()) {
+    const QString heading = esc(metricHeading(m, study.design));
+    table.resultRow(m.headline ? QStringLiteral("<b>%1</b>").arg(heading) : heading,
+                    [&m, &study](const ControllerResult& c) {
+                      const MetricValue v = readMetric(m, c, study);
+                      const QString text = esc(displayMetric(m, v));
+                      if (v.isVerdict()) return html::colored(text, verdictColour(v.tone));
+                      if (v.state == MetricValue::State::Failed) return html::colored(text, kBad);
+                      return m.headline ? QStringLiteral("<b>%1</b>").arg(text) : text;
+                    });
+  }
   return table.toHtml(34);
+}
+
+// What each metric is, for the table above.
+QString definitions(const StudyResult& study) {
+  QStringList items;
+  for (const MetricDescriptor& m : metricTable())
+    items
+        << QStringLiteral("<b>%1</b>: %2").arg(esc(metricLabel(m, study.design)), esc(QString::fromUtf8(m.definition)));
+  return QStringLiteral("<p style=\"font-size:7pt; color:#555\">%1</p>").arg(items.join(QStringLiteral(" · ")));
 }
 
 }  // namespace
@@ -220,10 +211,12 @@ void summary(std::vector<ReportBlock>& out, const ReportData& data) {
   out.push_back(html::heading(QStringLiteral("Metrics (in the style of the paper's Table 1)"), 1));
   out.push_back(html::paragraph(
       metrics(study) +
-      QStringLiteral("<p style=\"font-size:7.5pt; color:#555\">Frequency-domain metrics from the continuous-time describing "
-                     "function loop, as in the paper; time-domain errors from the sampled %1 kHz simulation (true error r − y). "
-                     "RMS and max tracking error from the end of the first move to the end of the last.</p>")
-          .arg(displayFixed(study.design.samplingHz / 1e3, 0))));
+      QStringLiteral(
+          "<p style=\"font-size:7.5pt; color:#555\">Frequency-domain metrics from the continuous-time describing "
+          "function loop, as in the paper; time-domain errors from the sampled %1 kHz simulation (true error r − y). "
+          "RMS and max tracking error from the end of the first move to the end of the last.</p>")
+          .arg(displayFixed(study.design.samplingHz / 1e3, 0)) +
+      definitions(study)));
 
   // Stability: the verdicts with their reasons, and what stands in for H_β where it cannot certify.
   QString text;

@@ -15,6 +15,7 @@
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
 #include "resetlab/design/design_io.hpp"
+#include "resetlab/study/metric_table.hpp"
 #include "resetlab/study/stage_description.hpp"
 
 namespace resetlab::ui {
@@ -135,7 +136,7 @@ QString metricsTable(const AutotuneResult& r, const QString& startName) {
 QString constraintsTable(const AutotuneResult& r) {
   std::vector<QStringList> rows{{QStringLiteral("Constraint"), QStringLiteral("At the tuned design"), QStringLiteral("Holds")}};
   for (const ConstraintValue& c : r.bestEvaluation().constraints) {
-    const char* unit = quantityUnit(c.constraint.quantity);
+    const char* unit = metricOf(c.constraint.quantity).unit;
     const QString value = !c.value ? QStringLiteral("none")
                           : isCondition(c.constraint.quantity)
                               ? (*c.value > 0.5 ? QStringLiteral("holds") : QStringLiteral("does not hold"))

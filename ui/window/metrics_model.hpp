@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file metrics_model.hpp
-/// The metrics table: one row per metric (DESIGN §3.6 loop metrics, time-domain errors, the two
-/// stability verdicts), a value and a Δ column per shown controller. Δ is the change since the
+/// The metrics table: one row per metric of the table (resetlab/study/metric_table.hpp, its
+/// definition as the row's tooltip), a value and a Δ column per shown controller. Δ is the change since the
 /// result shown before the last edit step (a merged slider drag is one step). A new study of the
 /// same controllers signals, per column, the rows whose text changed (dataChanged), so the view
 /// repaints those cells only; any other change resets the model.
@@ -12,9 +12,10 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
-#include "resetlab/study/study.hpp"
+#include "resetlab/study/metric.hpp"
 
 namespace resetlab::ui {
 
@@ -22,12 +23,10 @@ class MetricsModel : public QAbstractTableModel {
   Q_OBJECT
 
 public:
-  enum Row {
-    Kp, Gamma, Crossover, PhaseMargin, GainMargin, Bandwidth, PeakSensitivity, LowFrequencyGain,
-    HighFrequencyGain, TrackingRms, TrackingMax, NoiseRms, NoiseMax, ResetsPerPeriod, BaseLinear, HBeta, RowCount
-  };
-
   explicit MetricsModel(QObject* parent = nullptr);
+
+  /// The row of the metric with this id ("phase_margin_deg"); −1 if there is none.
+  static int rowOf(std::string_view id);
 
   /// Shows a new study. With `newStep` the values shown so far become the Δ baseline.
   void setStudy(const StudyResult& study, bool newStep);
@@ -35,13 +34,13 @@ public:
   void clear();
   void setShown(const std::vector<std::string>& names);
   /// The identification so far of a reset controller (hz and the most resets in one period at
-  /// each): sets its "Resets/period (max)" cell, with the bands above two in the tooltip.
+  /// each): sets its harmonics.max_resets_per_period cell, with the bands above two in the tooltip.
   void setResetCounts(const std::string& controller, std::span<const double> hz, std::span<const int> counts);
 
-  /// The numeric value of a metric of a controller, if it has one.
-  std::optional<double> value(Row row, const std::string& controller) const;
-  /// The text shown for a metric of a controller.
-  QString text(Row row, const std::string& controller) const;
+  /// The number shown for a metric (by its id) of a controller, if it shows one.
+  std::optional<double> value(std::string_view id, const std::string& controller) const;
+  /// The text shown for a metric (by its id) of a controller.
+  QString text(std::string_view id, const std::string& controller) const;
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
@@ -50,19 +49,19 @@ public:
 
 private:
   struct Cell {
-    std::optional<double> value;
+    MetricValue value;
     QString text;
-    QString tooltip;
   };
   using Column = std::vector<Cell>;  // one cell per row
-  static Cell resetCountCell(std::span<const double> hz, std::span<const int> counts);
+  static Cell cellOf(int row, MetricValue value);
 
-  static Column columnOf(const ControllerResult& c);
-  const Cell* cell(Row row, const std::string& controller, bool baseline) const;
-  QString deltaText(Row row, const std::string& controller, QString* tooltip) const;
+  static Column columnOf(const ControllerResult& c, const StudyResult& study);
+  const Cell* cell(int row, const std::string& controller, bool baseline) const;
+  QString deltaText(int row, const std::string& controller, QString* tooltip) const;
   /// The display text of every cell, row by row (column 0, the metric names, left empty).
   std::vector<QString> shownTexts() const;
 
+  std::vector<QString> headings_;             // per row: its heading for the study's design
   std::vector<std::string> order_;            // controllers of the study, in design order
   std::map<std::string, QString> labels_;
   std::map<std::string, Column> current_;

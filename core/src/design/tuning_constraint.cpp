@@ -15,25 +15,26 @@ namespace resetlab {
 
 namespace {
 
+// The names of the expressions. What each quantity is (its unit, its value at a candidate) is the
+// metric that carries it (metric_table.hpp, above the design files).
 struct QuantityInfo {
   ConstraintQuantity quantity;
   const char* name;
-  const char* unit;
 };
 
 constexpr std::array<QuantityInfo, 12> kQuantities{{
-    {ConstraintQuantity::PhaseMargin, "pm", "°"},
-    {ConstraintQuantity::GainMargin, "gm_db", "dB"},
-    {ConstraintQuantity::PeakSensitivity, "peak_s_db", "dB"},
-    {ConstraintQuantity::PeakPseudoSensitivity, "peak_s_inf_db", "dB"},
-    {ConstraintQuantity::Bandwidth, "bandwidth_hz", "Hz"},
-    {ConstraintQuantity::TrackingRms, "tracking_rms_nm", "nm"},
-    {ConstraintQuantity::TrackingMax, "tracking_max_nm", "nm"},
-    {ConstraintQuantity::PrecisionRms, "precision_rms_nm", "nm"},
-    {ConstraintQuantity::PrecisionMax, "precision_max_nm", "nm"},
-    {ConstraintQuantity::NoDivergence, "no_divergence", ""},
-    {ConstraintQuantity::BaseLinearStable, "base_linear_stable", ""},
-    {ConstraintQuantity::HBeta, "h_beta", ""},
+    {ConstraintQuantity::PhaseMargin, "pm"},
+    {ConstraintQuantity::GainMargin, "gm_db"},
+    {ConstraintQuantity::PeakSensitivity, "peak_s_db"},
+    {ConstraintQuantity::PeakPseudoSensitivity, "peak_s_inf_db"},
+    {ConstraintQuantity::Bandwidth, "bandwidth_hz"},
+    {ConstraintQuantity::TrackingRms, "tracking_rms_nm"},
+    {ConstraintQuantity::TrackingMax, "tracking_max_nm"},
+    {ConstraintQuantity::PrecisionRms, "precision_rms_nm"},
+    {ConstraintQuantity::PrecisionMax, "precision_max_nm"},
+    {ConstraintQuantity::NoDivergence, "no_divergence"},
+    {ConstraintQuantity::BaseLinearStable, "base_linear_stable"},
+    {ConstraintQuantity::HBeta, "h_beta"},
 }};
 
 const QuantityInfo& info(ConstraintQuantity q) {
@@ -71,8 +72,6 @@ std::string exactNumber(double v) {
 }  // namespace
 
 const char* quantityName(ConstraintQuantity q) { return info(q).name; }
-
-const char* quantityUnit(ConstraintQuantity q) { return info(q).unit; }
 
 bool isCondition(ConstraintQuantity q) {
   return q == ConstraintQuantity::NoDivergence || q == ConstraintQuantity::BaseLinearStable ||

@@ -8,6 +8,7 @@
 
 #include "resetlab/harmonics/closed_loop_harmonics.hpp"
 #include "resetlab/lti/state_space.hpp"
+#include "resetlab/study/metric_table.hpp"
 
 namespace resetlab {
 
@@ -17,15 +18,31 @@ namespace {
 
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-json optionalNumber(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
-
-json optionalHz(const std::optional<double>& omega) {
-  return omega ? number(radPerSecToHz(*omega)) : json(nullptr);
+// The key of a metric's id in `o`: "tracking.rms_nm" is o["tracking"]["rms_nm"].
+json& at(json& o, const std::string& id) {
+  const std::size_t dot = id.find('.');
+  if (dot == std::string::npos) return o[id];
+  return at(o[id.substr(0, dot)], id.substr(dot + 1));
 }
 
-json errorSummary(const std::optional<ErrorSummary>& e) {
-  if (!e) return nullptr;
-  return {{"rms_nm", number(e->rms * 1e9)}, {"max_nm", number(e->max * 1e9)}};
+// A metric's value: a number, a verdict (a string, or a bool for a flag), or null where there is
+// none; absent where it is not a quantity of the controller (the harmonics of a linear loop).
+void writeMetric(json& o, const MetricDescriptor& m, const MetricValue& v) {
+  switch (v.state) {
+    case MetricValue::State::Number:
+      at(o, m.id) = number(v.number);
+      return;
+    case MetricValue::State::Verdict:
+      at(o, m.id) = m.kind == MetricKind::Flag ? json(v.holds()) : json(v.text);
+      return;
+    case MetricValue::State::NotApplicable:
+      return;
+    case MetricValue::State::None:
+    case MetricValue::State::NotComputed:
+    case MetricValue::State::Failed:
+      at(o, m.id) = nullptr;
+      return;
+  }
 }
 
 json poles(const std::vector<std::complex<double>>& p) {
@@ -34,30 +51,25 @@ json poles(const std::vector<std::complex<double>>& p) {
   return list;
 }
 
-// The closed-loop harmonics of a reset controller: the predicted peak error for a sine
-// (|S_∞|) and, from the identification sweep, the resets counted per period and the bands where
-// the DF does not hold.
-json harmonicsJson(const ControllerResult& c) {
-  json o;
-  json peak = nullptr, peakHz = nullptr, predicted = nullptr, order = nullptr;
+// The closed-loop harmonics of a reset controller beside its metrics (the peak |S_∞| and the
+// most resets counted in a period): where |S_∞| peaks, the harmonics' order and predicted resets,
+// and from the identification sweep the bands where the DF does not hold.
+void harmonicsJson(json& o, const ControllerResult& c) {
+  json peakHz = nullptr, predicted = nullptr, order = nullptr;
   if (c.harmonics && !c.harmonics->pseudoSensitivity.empty()) {
     const std::vector<double>& s = c.harmonics->pseudoSensitivity;
     const auto it = std::max_element(s.begin(), s.end());
-    peak = number(toDb(*it));
     peakHz = number(radPerSecToHz(c.harmonics->omega[static_cast<std::size_t>(it - s.begin())]));
     const std::vector<int>& r = c.harmonics->predictedResetsPerPeriod;
     predicted = *std::max_element(r.begin(), r.end());
     order = c.harmonics->maxOrder;
   }
-  o["pseudo_sensitivity_peak_db"] = peak;
   o["pseudo_sensitivity_peak_hz"] = peakHz;
   o["harmonic_order"] = order;
   o["max_predicted_resets_per_period"] = predicted;
-  json counted = nullptr;
   json bands = nullptr;
   json bandResets = nullptr;
   if (c.identification) {
-    if (const std::optional<int> most = mostResetsPerPeriod(c.identification->resetsPerPeriod)) counted = *most;
     bands = json::array();
     bandResets = json::array();
     for (const DfUnreliableBand& b : dfUnreliableBands(*c.identification)) {
@@ -65,11 +77,9 @@ json harmonicsJson(const ControllerResult& c) {
       bandResets.push_back(b.maxResetsPerPeriod);
     }
   }
-  o["max_resets_per_period"] = counted;
   o["df_unreliable_bands_hz"] = bands;
   o["df_unreliable_bands_max_resets"] = bandResets;
   o["error"] = c.harmonicsError ? json(*c.harmonicsError) : json(nullptr);
-  return o;
 }
 
 json transferFunction(const TransferFunction& g) {
@@ -102,30 +112,15 @@ json structureJson(const Controller& c) {
   return o;
 }
 
-json controllerJson(const ControllerResult& c) {
+json controllerJson(const ControllerResult& c, const StudyResult& study) {
   json o;
   o["label"] = c.spec.label;
   o["kind"] = toString(c.spec.kind);
   o["error"] = c.error ? json(*c.error) : json(nullptr);
   o["design_crossover_hz"] = number(c.spec.crossoverHz);
-  if (!c.ok()) {
-    for (const char* k : {"kp", "gamma", "crossover_hz", "phase_margin_deg", "gain_margin_db", "bandwidth_hz",
-                          "peak_sensitivity_db", "lf_gain_db", "hf_gain_db", "stability", "tracking", "noise"})
-      o[k] = nullptr;
-    return o;
-  }
-  const LoopMetrics& m = c.metrics;
-  o["kp"] = number(c.kp);
-  o["gamma"] = optionalNumber(c.gamma);
-  o["crossover_hz"] = optionalHz(m.crossover);
-  o["phase_margin_deg"] = optionalNumber(m.phaseMarginDeg);
-  o["gain_margin_db"] = optionalNumber(m.gainMarginDb);
-  o["phase_crossover_hz"] = optionalHz(m.phaseCrossover);
-  o["bandwidth_hz"] = optionalHz(m.bandwidth);
-  o["peak_sensitivity_db"] = number(m.peakSensitivityDb);
-  o["peak_sensitivity_hz"] = number(radPerSecToHz(m.peakSensitivityFrequency));
-  o["lf_gain_db"] = number(m.lowFrequencyGainDb);
-  o["hf_gain_db"] = number(m.highFrequencyGainDb);
+  // Every metric (metric_table.hpp); all null for a controller that could not be computed.
+  for (const MetricDescriptor& m : metricTable()) writeMetric(o, m, readMetric(m, c, study));
+  if (!c.ok()) return o;
   if (c.pid) {
     o["parameters"] = {{"integrator_hz", number(radPerSecToHz(c.pid->integratorCorner))},
                        {"derivative_hz", number(radPerSecToHz(c.pid->derivativeCorner))},
@@ -152,14 +147,10 @@ json controllerJson(const ControllerResult& c) {
   if (s.betaInterval) {
     interval = {number(s.betaInterval->first), number(s.betaInterval->second)};  // ±∞ → null
   }
-  o["stability"] = {{"base_linear", s.baseLinearStable},
-                    {"base_linear_rightmost_poles", poles(s.rightmostPoles)},
-                    {"h_beta", toString(s.hBeta)},
-                    {"beta_interval", interval},
-                    {"reason", s.reason}};
-  if (c.controller.resetElement) o["harmonics"] = harmonicsJson(c);
-  o["tracking"] = errorSummary(c.tracking);
-  o["noise"] = errorSummary(c.noise);
+  o["stability"]["base_linear_rightmost_poles"] = poles(s.rightmostPoles);
+  o["stability"]["beta_interval"] = interval;
+  o["stability"]["reason"] = s.reason;
+  if (c.controller.resetElement) harmonicsJson(o["harmonics"], c);
   o["time_domain_error"] = c.timeDomainError ? json(*c.timeDomainError) : json(nullptr);
   return o;
 }
@@ -217,7 +208,7 @@ std::string analysisJson(const StudyResult& study) {
   doc["sampling_hz"] = study.design.samplingHz;
   doc["plant"] = plantJson(study);
   json controllers = json::object();
-  for (const ControllerResult& c : study.controllers) controllers[c.spec.name] = controllerJson(c);
+  for (const ControllerResult& c : study.controllers) controllers[c.spec.name] = controllerJson(c, study);
   doc["controllers"] = controllers;
   return doc.dump(2) + "\n";
 }

@@ -278,19 +278,18 @@ std::vector<const TourMeasure*> measuresOf(const TourQuestion& q) {
   return out;
 }
 
-bool readsAny(const TourQuestion& q, std::initializer_list<TourQuantity> quantities) {
+bool readsPart(const TourQuestion& q, StudyPart part) {
   const std::vector<const TourMeasure*> measures = measuresOf(q);
-  return std::any_of(measures.begin(), measures.end(), [&quantities](const TourMeasure* m) {
-    return std::find(quantities.begin(), quantities.end(), m->quantity) != quantities.end();
-  });
+  return std::any_of(measures.begin(), measures.end(),
+                     [part](const TourMeasure* m) { return partOf(m->quantity) == part; });
 }
 
 }  // namespace
 
 StudyRequest tourQuestionRequest(const TourQuestion& q) {
   StudyRequest r;
-  r.timeDomain = readsAny(q, {TourQuantity::TrackingRmsNm, TourQuantity::NoiseRmsNm, TourQuantity::NoiseMaxNm});
-  r.identification = readsAny(q, {TourQuantity::ResetsPerPeriodMax});
+  r.timeDomain = readsPart(q, StudyPart::TimeDomain);
+  r.identification = readsPart(q, StudyPart::Identification);
   for (const TourMeasure* m : measuresOf(q)) {
     if (std::find(r.only.begin(), r.only.end(), m->controller) == r.only.end()) r.only.push_back(m->controller);
   }

@@ -5,46 +5,51 @@
 #include <cmath>
 #include <limits>
 
-#include "resetlab/reset/controller.hpp"
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
-#include "resetlab/harmonics/reset_count.hpp"
-#include "resetlab/reset/reset_element.hpp"
-#include "resetlab/tour/tour.hpp"
 #include "resetlab/base/units.hpp"
+#include "resetlab/reset/controller.hpp"
+#include "resetlab/reset/reset_element.hpp"
+#include "resetlab/study/metric_table.hpp"
+#include "resetlab/tour/tour.hpp"
 
 namespace resetlab {
 
 namespace {
 
+// A quantity is a metric of the table, read and named by its descriptor, or one of the tour's
+// own: a parameter, or a response at a frequency.
 struct QuantityInfo {
   TourQuantity quantity;
-  const char* key;    ///< in the tour file
-  const char* name;   ///< for a student
-  const char* unit;
-  int decimals;
+  const char* key;     ///< in the tour file
+  const char* metric;  ///< the metric's id (metric_table.hpp); null for the tour's own
+  const char* name;    ///< the tour's own: for a student
+  const char* unit;    ///< the tour's own
+  int decimals;        ///< the tour's own
   bool frequency;
 };
 
 constexpr QuantityInfo kQuantities[] = {
-    {TourQuantity::Gamma, "gamma", "γ", "", 3, false},
-    {TourQuantity::Alpha, "alpha", "α", "", 2, false},
-    {TourQuantity::Kp, "kp", "Kp", "", 4, false},
-    {TourQuantity::CrossoverHz, "crossover_hz", "crossover", " Hz", 1, false},
-    {TourQuantity::PhaseMarginDeg, "phase_margin_deg", "phase margin", "°", 1, false},
-    {TourQuantity::PeakSensitivityDb, "peak_sensitivity_db", "peak |S|", " dB", 2, false},
-    {TourQuantity::BandwidthHz, "bandwidth_hz", "bandwidth", " Hz", 1, false},
-    {TourQuantity::LowFrequencyGainDb, "lf_gain_db", "low-frequency controller gain", " dB", 1, false},
-    {TourQuantity::HighFrequencyGainDb, "hf_gain_db", "high-frequency controller gain", " dB", 1, false},
-    {TourQuantity::ControllerGainDb, "controller_gain_db", "controller gain |C|", " dB", 1, true},
-    {TourQuantity::ControllerPhaseDeg, "controller_phase_deg", "controller phase ∠C", "°", 1, true},
-    {TourQuantity::ResetPhaseDeg, "reset_phase_deg", "phase of the reset element's DF", "°", 1, true},
-    {TourQuantity::OpenLoopGainDb, "open_loop_gain_db", "open-loop gain |L|", " dB", 1, true},
-    {TourQuantity::TrackingRmsNm, "tracking_rms_nm", "RMS tracking error", " nm", 2, false},
-    {TourQuantity::NoiseRmsNm, "noise_rms_nm", "RMS error under noise", " nm", 2, false},
-    {TourQuantity::NoiseMaxNm, "noise_max_nm", "max error under noise", " nm", 2, false},
-    {TourQuantity::ResetsPerPeriodMax, "resets_per_period_max", "most resets per period", "", 0, false},
-    {TourQuantity::BaseLinearStable, "base_linear_stable", "base linear loop stable (1 yes, 0 no)", "", 0, false},
+    {TourQuantity::Gamma, "gamma", "gamma", nullptr, nullptr, 0, false},
+    {TourQuantity::Alpha, "alpha", nullptr, "α", "", 2, false},
+    {TourQuantity::Kp, "kp", "kp", nullptr, nullptr, 0, false},
+    {TourQuantity::CrossoverHz, "crossover_hz", "crossover_hz", nullptr, nullptr, 0, false},
+    {TourQuantity::PhaseMarginDeg, "phase_margin_deg", "phase_margin_deg", nullptr, nullptr, 0, false},
+    {TourQuantity::PeakSensitivityDb, "peak_sensitivity_db", "peak_sensitivity_db", nullptr, nullptr, 0, false},
+    {TourQuantity::BandwidthHz, "bandwidth_hz", "bandwidth_hz", nullptr, nullptr, 0, false},
+    {TourQuantity::LowFrequencyGainDb, "lf_gain_db", "lf_gain_db", nullptr, nullptr, 0, false},
+    {TourQuantity::HighFrequencyGainDb, "hf_gain_db", "hf_gain_db", nullptr, nullptr, 0, false},
+    {TourQuantity::ControllerGainDb, "controller_gain_db", nullptr, "controller gain |C|", "dB", 1, true},
+    {TourQuantity::ControllerPhaseDeg, "controller_phase_deg", nullptr, "controller phase ∠C", "°", 1, true},
+    {TourQuantity::ResetPhaseDeg, "reset_phase_deg", nullptr, "phase of the reset element's DF", "°", 1, true},
+    {TourQuantity::OpenLoopGainDb, "open_loop_gain_db", nullptr, "open-loop gain |L|", "dB", 1, true},
+    {TourQuantity::TrackingRmsNm, "tracking_rms_nm", "tracking.rms_nm", nullptr, nullptr, 0, false},
+    {TourQuantity::NoiseRmsNm, "noise_rms_nm", "noise.rms_nm", nullptr, nullptr, 0, false},
+    {TourQuantity::NoiseMaxNm, "noise_max_nm", "noise.max_nm", nullptr, nullptr, 0, false},
+    {TourQuantity::ResetsPerPeriodMax, "resets_per_period_max", "harmonics.max_resets_per_period", nullptr, nullptr, 0,
+     false},
+    // 1 if the base linear loop is stable, 0 if not (the metric is a flag).
+    {TourQuantity::BaseLinearStable, "base_linear_stable", "stability.base_linear", nullptr, nullptr, 0, false},
 };
 
 const QuantityInfo& infoOf(TourQuantity q) {
@@ -53,24 +58,42 @@ const QuantityInfo& infoOf(TourQuantity q) {
   return kQuantities[0];
 }
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const MetricDescriptor* metricOf(TourQuantity q) { return infoOf(q).metric ? findMetric(infoOf(q).metric) : nullptr; }
 
-double orNaN(const std::optional<double>& v) { return v ? *v : kNaN; }
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string labelOf(const StudyResult& study, const std::string& name) {
   const ControllerResult* c = study.find(name);
   return c ? c->spec.labelOrName() : name;
 }
 
-std::string valueText(TourQuantity q, double v) {
+// The metric a measure reads, for a controller that could be computed.
+MetricValue metricValue(const MetricDescriptor& metric, const TourMeasure& m, const StudyResult& study) {
+  const ControllerResult* c = study.find(m.controller);
+  return c ? readMetric(metric, *c, study) : MetricValue::notComputed();
+}
+
+// A measure's value for a student: with its unit, the verdict of a flag, "not available".
+std::string valueText(const TourMeasure& m, const StudyResult& study) {
+  if (const MetricDescriptor* metric = metricOf(m.quantity)) {
+    const MetricValue v = metricValue(*metric, m, study);
+    if (v.isNumber()) return withUnit(metricText(*metric, v), metric->unit);
+    if (v.isVerdict() || v.state == MetricValue::State::None) return metricText(*metric, v);
+    return "not available";
+  }
+  const double v = measureValue(m, study);
   if (!std::isfinite(v)) return "not available";
-  return formatFixed(v, infoOf(q).decimals) + infoOf(q).unit;
+  return withUnit(formatFixed(v, infoOf(m.quantity).decimals), infoOf(m.quantity).unit);
 }
 
 }  // namespace
 
 const char* toString(TourQuantity q) { return infoOf(q).key; }
 bool needsFrequency(TourQuantity q) { return infoOf(q).frequency; }
+StudyPart partOf(TourQuantity q) {
+  const MetricDescriptor* metric = metricOf(q);
+  return metric ? metric->part : StudyPart::Tuning;
+}
 
 TourQuantity parseTourQuantity(const std::string& key) {
   std::string known;
@@ -84,40 +107,31 @@ TourQuantity parseTourQuantity(const std::string& key) {
 double measureValue(const TourMeasure& m, const StudyResult& study) {
   const ControllerResult* c = study.find(m.controller);
   if (!c || !c->ok()) return kNaN;
-  const LoopMetrics& lm = c->metrics;
+  if (const MetricDescriptor* metric = metricOf(m.quantity)) {
+    const MetricValue v = readMetric(*metric, *c, study);
+    if (v.isVerdict()) return v.holds() ? 1.0 : 0.0;
+    return v.isNumber() ? v.number : kNaN;
+  }
   const double omega = hzToRadPerSec(m.atHz);
   switch (m.quantity) {
-    case TourQuantity::Gamma: return orNaN(c->gamma);
     case TourQuantity::Alpha: return c->spec.alpha;
-    case TourQuantity::Kp: return c->kp;
-    case TourQuantity::CrossoverHz: return lm.crossover ? radPerSecToHz(*lm.crossover) : kNaN;
-    case TourQuantity::PhaseMarginDeg: return orNaN(lm.phaseMarginDeg);
-    case TourQuantity::PeakSensitivityDb: return lm.peakSensitivityDb;
-    case TourQuantity::BandwidthHz: return lm.bandwidth ? radPerSecToHz(*lm.bandwidth) : kNaN;
-    case TourQuantity::LowFrequencyGainDb: return lm.lowFrequencyGainDb;
-    case TourQuantity::HighFrequencyGainDb: return lm.highFrequencyGainDb;
     case TourQuantity::ControllerGainDb: return toDb(std::abs(controllerResponse(c->controller, omega)));
     case TourQuantity::ControllerPhaseDeg: return radToDeg(std::arg(controllerResponse(c->controller, omega)));
     case TourQuantity::ResetPhaseDeg:
       return c->controller.resetElement ? radToDeg(std::arg(describingFunction(*c->controller.resetElement, omega))) : kNaN;
     case TourQuantity::OpenLoopGainDb:
       return toDb(std::abs(controllerResponse(c->controller, omega) * study.plant.at(omega)));
-    case TourQuantity::TrackingRmsNm: return c->tracking ? c->tracking->rms * 1e9 : kNaN;
-    case TourQuantity::NoiseRmsNm: return c->noise ? c->noise->rms * 1e9 : kNaN;
-    case TourQuantity::NoiseMaxNm: return c->noise ? c->noise->max * 1e9 : kNaN;
-    case TourQuantity::ResetsPerPeriodMax: {
-      const std::optional<int> most = c->identification ? mostResetsPerPeriod(c->identification->resetsPerPeriod) : std::nullopt;
-      return most ? *most : kNaN;
-    }
-    case TourQuantity::BaseLinearStable: return c->stability.baseLinearStable ? 1.0 : 0.0;
+    default:
+      return kNaN;  // the metrics, read above
   }
-  return kNaN;
 }
 
 std::string describeMeasure(const TourMeasure& m, const StudyResult& study) {
-  std::string text = std::string(infoOf(m.quantity).name) + " of " + labelOf(study, m.controller);
+  const MetricDescriptor* metric = metricOf(m.quantity);
+  std::string text = (metric ? metricLabel(*metric, study.design) : std::string(infoOf(m.quantity).name)) + " of " +
+                     labelOf(study, m.controller);
   if (needsFrequency(m.quantity)) text += " at " + formatPlain(m.atHz) + " Hz";
-  return text + " = " + valueText(m.quantity, measureValue(m, study));
+  return text + " = " + valueText(m, study);
 }
 
 bool holds(const TourCondition& c, const StudyResult& live, const StudyResult* start, const TourQuestion* question) {
@@ -164,8 +178,7 @@ TourAnswer checkAnswer(const TourQuestion& q, std::size_t chosen, const StudyRes
   // choices compare.
   std::string numbers;
   if (q.watch) {
-    numbers = "When the step began, " + describeMeasure(*q.watch, start) + "; now " +
-              valueText(q.watch->quantity, measureValue(*q.watch, live)) + ".";
+    numbers = "When the step began, " + describeMeasure(*q.watch, start) + "; now " + valueText(*q.watch, live) + ".";
   }
   std::vector<TourMeasure> compared;
   for (const TourChoice& c : q.choices) {

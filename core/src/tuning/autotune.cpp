@@ -12,6 +12,7 @@
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
+#include "resetlab/study/metric_table.hpp"
 #include "resetlab/tuning/pareto.hpp"
 #include "tuning_search.hpp"
 
@@ -105,7 +106,7 @@ std::string describeFailedConstraints(const TuningEvaluation& e) {
   std::string out;
   for (const ConstraintValue& c : e.constraints) {
     if (c.holds) continue;
-    const char* unit = quantityUnit(c.constraint.quantity);
+    const char* unit = metricOf(c.constraint.quantity).unit;
     std::string value = !c.value ? "none"
                         : isCondition(c.constraint.quantity) ? "does not hold"
                                                              : formatNumber(*c.value, 4) + (*unit ? " " : "") + unit;

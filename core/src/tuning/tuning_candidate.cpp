@@ -5,15 +5,20 @@
 
 #include <algorithm>
 
-#include "resetlab/harmonics/closed_loop_harmonics.hpp"
 #include "resetlab/base/errors.hpp"
-#include "resetlab/base/units.hpp"
+#include "resetlab/study/metric_table.hpp"
 
 namespace resetlab {
 
 namespace {
 
 constexpr double kMissingViolation = 100.0;
+
+// The number the metric of constraint `q` reads at `c`, if it reads one.
+std::optional<double> numberAt(ConstraintQuantity q, const ControllerResult& c, const StudyResult& study) {
+  const MetricValue v = readMetric(metricOf(q), c, study);
+  return v.isNumber() ? std::optional<double>(v.number) : std::nullopt;
+}
 
 std::optional<double> valueOf(ConstraintQuantity q, const CandidateMetrics& m) {
   const auto nm = [&](double metres) { return m.computed ? std::optional<double>(metres * 1e9) : std::nullopt; };
@@ -65,11 +70,9 @@ std::vector<ConstraintValue> checkConstraints(const std::vector<TuningConstraint
   return out;
 }
 
-std::optional<double> peakPseudoSensitivityDb(const ControllerResult& c) {
+std::optional<double> peakPseudoSensitivityDb(const ControllerResult& c, const StudyResult& study) {
   if (!c.controller.resetElement) return c.metrics.peakSensitivityDb;
-  if (!c.harmonics || c.harmonics->pseudoSensitivity.empty()) return std::nullopt;
-  const std::vector<double>& s = c.harmonics->pseudoSensitivity;
-  return toDb(*std::max_element(s.begin(), s.end()));
+  return numberAt(ConstraintQuantity::PeakPseudoSensitivity, c, study);
 }
 
 CandidateEvaluator::CandidateEvaluator(const Design& design, const std::string& controller, bool pseudoSensitivity)
@@ -130,11 +133,11 @@ CandidateEvaluator::Outcome CandidateEvaluator::outcomeOf(std::shared_ptr<const 
     m.tuned = true;
     m.kp = c->kp;
     m.gamma = c->gamma;
-    m.phaseMarginDeg = c->metrics.phaseMarginDeg;
-    m.gainMarginDb = c->metrics.gainMarginDb;
-    if (c->metrics.bandwidth) m.bandwidthHz = radPerSecToHz(*c->metrics.bandwidth);
+    m.phaseMarginDeg = numberAt(ConstraintQuantity::PhaseMargin, *c, *study);
+    m.gainMarginDb = numberAt(ConstraintQuantity::GainMargin, *c, *study);
+    m.bandwidthHz = numberAt(ConstraintQuantity::Bandwidth, *c, *study);
     m.peakSensitivityDb = c->metrics.peakSensitivityDb;
-    m.baseLinearStable = c->stability.baseLinearStable;
+    m.baseLinearStable = readMetric(metricOf(ConstraintQuantity::BaseLinearStable), *c, *study).holds();
     m.hBeta = c->stability.hBeta;
     if (c->timeDomainError) {
       m.failure = *c->timeDomainError;
@@ -146,7 +149,7 @@ CandidateEvaluator::Outcome CandidateEvaluator::outcomeOf(std::shared_ptr<const 
       m.failure = name_ + ": the sampled runs did not finish";
     }
     if (pseudoSensitivity_ && !out.cancelled) {
-      m.peakPseudoSensitivityDb = peakPseudoSensitivityDb(*c);
+      m.peakPseudoSensitivityDb = peakPseudoSensitivityDb(*c, *study);
       if (!m.peakPseudoSensitivityDb) {
         m.computed = false;
         m.failure = name_ + ": the pseudo-sensitivity cannot be computed" +

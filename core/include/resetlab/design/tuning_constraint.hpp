@@ -54,10 +54,9 @@ struct TuningConstraint {
   bool operator==(const TuningConstraint&) const = default;
 };
 
-/// The expression's name of a quantity ("pm", "peak_s_db", "h_beta").
+/// The expression's name of a quantity ("pm", "peak_s_db", "h_beta"). Its unit and its value are
+/// those of the metric that carries it (metricOf in metric_table.hpp).
 const char* quantityName(ConstraintQuantity q);
-/// The unit a quantity is given in ("°", "dB", "Hz", "nm"; "" for a condition).
-const char* quantityUnit(ConstraintQuantity q);
 /// True for the conditions written alone (no_divergence, base_linear_stable, h_beta).
 bool isCondition(ConstraintQuantity q);
 

@@ -18,7 +18,9 @@ namespace resetlab {
 
 inline constexpr const char* kTourSchema = "resetlab.tour/1";
 
-/// A number the tour reads from a study, for one controller (DESIGN §3, the window's metrics).
+/// A number the tour reads from a study, for one controller: a metric of the table
+/// (metric_table.hpp), which names it, gives its unit and reads it, or one of the tour's own
+/// (α, and the responses at a frequency).
 enum class TourQuantity {
   Gamma,                ///< γ of the reset element
   Alpha,                ///< α, the Reset PID's corner ratio
@@ -44,6 +46,8 @@ enum class TourQuantity {
 /// (`at_hz`).
 const char* toString(TourQuantity q);
 bool needsFrequency(TourQuantity q);
+/// The part of the pipeline that computes a quantity (its metric's; the tuning for the tour's own).
+StudyPart partOf(TourQuantity q);
 /// Throws InputError naming the known keys.
 TourQuantity parseTourQuantity(const std::string& key);
 
@@ -144,7 +148,7 @@ Tour loadTour(const std::filesystem::path& path);
 /// The value of a measure on a study; NaN when the study does not have it (no identification, a
 /// controller that could not be computed, no crossover).
 double measureValue(const TourMeasure& m, const StudyResult& study);
-/// "phase margin of Reset PID A = 45.0°": a measure and its value for a student.
+/// "Phase margin of Reset PID A = 45.00°": a measure and its value for a student.
 std::string describeMeasure(const TourMeasure& m, const StudyResult& study);
 
 /// Whether a condition holds on the live study; `start` is the study when the step began (for

@@ -54,10 +54,11 @@ std::vector<ConstraintValue> checkConstraints(const std::vector<TuningConstraint
 /// (where N = 15 harmonics are within 0.05 dB, closed_loop_harmonics.hpp) to 10ω_c.
 inline constexpr CrossoverBand kPseudoSensitivityBand{4.0 / 15.0, 10.0, 80};
 
-/// The peak pseudo-sensitivity |S_∞| of a computed controller in dB: the largest of its
-/// closed-loop harmonics (the study's, asked on kPseudoSensitivityBand); |S_DF| for a linear
-/// controller; empty for a reset controller without harmonics (harmonicsError says why).
-std::optional<double> peakPseudoSensitivityDb(const ControllerResult& controller);
+/// The peak pseudo-sensitivity |S_∞| of a computed controller of `study` in dB: its metric
+/// harmonics.pseudo_sensitivity_peak_db, the largest of its closed-loop harmonics (the study's,
+/// asked on kPseudoSensitivityBand); |S_DF| for a linear controller; empty for a reset controller
+/// without harmonics (harmonicsError says why).
+std::optional<double> peakPseudoSensitivityDb(const ControllerResult& controller, const StudyResult& study);
 
 /// Evaluates candidates for one controller of one design. Built once per tuning run: it runs the
 /// pipeline on the starting design (the tuned controller and the one its gain rule refers to,
