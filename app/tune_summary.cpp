@@ -28,14 +28,12 @@ std::string withUnit(TuningVariable v) {
   return std::string(symbol(v)) + (unit.empty() ? "" : " (" + unit + ")");
 }
 
-std::string nm(double metres) { return formatFixed(metres * 1e9, 2); }
-
 std::string opt(const std::optional<double>& v, int decimals) { return v ? formatFixed(*v, decimals) : "none"; }
 
 std::string objectiveText(const AutotuneResult& r) {
   const TuningSettings& s = r.problem.settings;
   const std::string prec = std::string("precision ") + (s.precision == PrecisionMeasure::Rms ? "RMS" : "max");
-  const std::string t0 = nm(r.scale.tracking) + " nm", p0 = nm(r.scale.precision) + " nm";
+  const std::string t0 = formatNanometres(r.scale.tracking) + " nm", p0 = formatNanometres(r.scale.precision) + " nm";
   switch (s.objective) {
     case TuningObjective::Tracking: return "tracking RMS / " + t0;
     case TuningObjective::Precision: return prec + " / " + p0;
@@ -89,10 +87,14 @@ void printTuneSummary(const AutotuneResult& r, const std::string& output, const 
   const auto row = [&](const std::string& name, auto cell) { m.addRow({name, cell(start), cell(best)}); };
   const auto ifComputed = [](const TuningEvaluation& e, const std::string& text) { return e.metrics.computed ? text : "—"; };
   row("Objective J", [](const TuningEvaluation& e) { return e.objective ? formatFixed(*e.objective, 4) : "—"; });
-  row("RMS tracking error (nm)", [&](const TuningEvaluation& e) { return ifComputed(e, nm(e.metrics.tracking.rms)); });
-  row("Max tracking error (nm)", [&](const TuningEvaluation& e) { return ifComputed(e, nm(e.metrics.tracking.max)); });
-  row("RMS error, noise (nm)", [&](const TuningEvaluation& e) { return ifComputed(e, nm(e.metrics.precision.rms)); });
-  row("Max error, noise (nm)", [&](const TuningEvaluation& e) { return ifComputed(e, nm(e.metrics.precision.max)); });
+  row("RMS tracking error (nm)",
+      [&](const TuningEvaluation& e) { return ifComputed(e, formatNanometres(e.metrics.tracking.rms)); });
+  row("Max tracking error (nm)",
+      [&](const TuningEvaluation& e) { return ifComputed(e, formatNanometres(e.metrics.tracking.max)); });
+  row("RMS error, noise (nm)",
+      [&](const TuningEvaluation& e) { return ifComputed(e, formatNanometres(e.metrics.precision.rms)); });
+  row("Max error, noise (nm)",
+      [&](const TuningEvaluation& e) { return ifComputed(e, formatNanometres(e.metrics.precision.max)); });
   row("Kp", [](const TuningEvaluation& e) { return e.metrics.tuned ? formatNumber(e.metrics.kp, 4) : "—"; });
   row("γ", [](const TuningEvaluation& e) { return opt(e.metrics.gamma, 4); });
   row("Phase margin (°)", [](const TuningEvaluation& e) { return opt(e.metrics.phaseMarginDeg, 2); });
@@ -116,7 +118,8 @@ void printTuneSummary(const AutotuneResult& r, const std::string& output, const 
     const std::size_t shown = std::min<std::size_t>(r.pareto.size(), 12);
     for (std::size_t k = 0; k < shown; ++k) {
       const std::size_t i = r.pareto[k * (r.pareto.size() - 1) / std::max<std::size_t>(shown - 1, 1)];
-      f.addRow({nm(r.evaluations[i].metrics.tracking.rms), nm(r.evaluations[i].metrics.precision.rms), describeCandidate(r, i)});
+      f.addRow({formatNanometres(r.evaluations[i].metrics.tracking.rms),
+                formatNanometres(r.evaluations[i].metrics.precision.rms), describeCandidate(r, i)});
     }
     f.print(out);
     if (shown < r.pareto.size()) out << "(" << shown << " of " << r.pareto.size() << " shown, evenly spread)\n";

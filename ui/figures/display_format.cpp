@@ -29,6 +29,8 @@ QString displayFixed(double value, int decimals) {
   return s;
 }
 
+QString displayNanometres(double metres, int decimals) { return displayFixed(metres * 1e9, decimals); }
+
 QString displayScientific(double value, int significant) {
   if (!std::isfinite(value)) return QStringLiteral("n/a");
   if (value == 0.0) return QStringLiteral("0");

@@ -12,6 +12,8 @@ namespace resetlab::ui {
 
 /// `value` with `decimals` digits after the point: "−3.21".
 QString displayFixed(double value, int decimals);
+/// A length in metres as nanometres, as core's formatNanometres: "21.00", "−3.50".
+QString displayNanometres(double metres, int decimals = 2);
 /// `value` with `significant` significant digits: 9.24·10⁵, 0.0123, 150.
 QString displayScientific(double value, int significant = 3);
 /// `value` with at most `significant` significant digits and no trailing zeros, as core's

@@ -75,8 +75,8 @@ double worstDfGapDb(const ControllerResult& c) {
   return worst;
 }
 
-QString nm(const std::optional<ErrorSummary>& e, bool rms) {
-  return e ? displayFixed((rms ? e->rms : e->max) * 1e9, 2) : QStringLiteral("—");
+QString runError(const std::optional<ErrorSummary>& e, bool rms) {
+  return e ? displayNanometres(rms ? e->rms : e->max) : QStringLiteral("—");
 }
 
 QString change(const std::optional<ErrorSummary>& before, const std::optional<ErrorSummary>& after, bool rms) {
@@ -118,15 +118,16 @@ QString comparisonTable(const ControllerResult& before, const ControllerResult& 
       {QStringLiteral("GM [dB]"), gm(before), gm(after), QString()},
       {QStringLiteral("DF peak |S| [dB]"), displayFixed(before.metrics.peakSensitivityDb, 2),
        displayFixed(after.metrics.peakSensitivityDb, 2), QString()},
-      {QStringLiteral("Tracking RMS [nm]"), nm(before.tracking, true), nm(after.tracking, true),
+      {QStringLiteral("Tracking RMS [nm]"), runError(before.tracking, true), runError(after.tracking, true),
        change(before.tracking, after.tracking, true)},
-      {QStringLiteral("Tracking max [nm]"), nm(before.tracking, false), nm(after.tracking, false),
+      {QStringLiteral("Tracking max [nm]"), runError(before.tracking, false), runError(after.tracking, false),
        change(before.tracking, after.tracking, false)},
-      {QStringLiteral("Precision: noise RMS [nm]"), nm(before.noise, true), nm(after.noise, true),
+      {QStringLiteral("Precision: noise RMS [nm]"), runError(before.noise, true), runError(after.noise, true),
        change(before.noise, after.noise, true)},
-      {QStringLiteral("Precision: noise max [nm]"), nm(before.noise, false), nm(after.noise, false),
+      {QStringLiteral("Precision: noise max [nm]"), runError(before.noise, false), runError(after.noise, false),
        change(before.noise, after.noise, false)},
-      {QStringLiteral("Base linear loop"), before.stability.baseLinearStable ? QStringLiteral("stable") : QStringLiteral("unstable"),
+      {QStringLiteral("Base linear loop"),
+       before.stability.baseLinearStable ? QStringLiteral("stable") : QStringLiteral("unstable"),
        after.stability.baseLinearStable ? QStringLiteral("stable") : QStringLiteral("unstable"), QString()}};
   return html::table(rows, 30);
 }
@@ -177,11 +178,13 @@ QString reading(const ControllerResult& before, const ControllerResult& after, c
   QStringList cost;
   if (before.tracking && after.tracking)
     cost << QStringLiteral("tracking RMS %1 → %2 nm (%3)")
-                .arg(nm(before.tracking, true), nm(after.tracking, true), change(before.tracking, after.tracking, true));
+                .arg(runError(before.tracking, true), runError(after.tracking, true),
+                     change(before.tracking, after.tracking, true));
   if (before.noise && after.noise)
     cost << QStringLiteral("noise RMS %1 → %2 nm (%3), noise max %4 → %5 nm (%6)")
-                .arg(nm(before.noise, true), nm(after.noise, true), change(before.noise, after.noise, true),
-                     nm(before.noise, false), nm(after.noise, false), change(before.noise, after.noise, false));
+                .arg(runError(before.noise, true), runError(after.noise, true), change(before.noise, after.noise, true),
+                     runError(before.noise, false), runError(after.noise, false),
+                     change(before.noise, after.noise, false));
   cost << QStringLiteral("DF peak |S| %1 → %2 dB").arg(displayFixed(before.metrics.peakSensitivityDb, 2),
                                                        displayFixed(after.metrics.peakSensitivityDb, 2));
   if (before.gamma && after.gamma)

@@ -50,8 +50,6 @@ std::vector<TuningVariable> variablesOf(const AutotuneResult& r) {
   return out;
 }
 
-QString nm(double metres) { return displayFixed(metres * 1e9, 2); }
-
 // "−12.3 %" from `before` to `after`; a dash where it means nothing.
 QString change(double before, double after) {
   if (!(std::abs(before) > 0.0)) return kDash;
@@ -123,10 +121,14 @@ QString metricsTable(const AutotuneResult& r, const QString& startName) {
   add(QStringLiteral("Base linear loop"), a.baseLinearStable ? QStringLiteral("stable") : QStringLiteral("unstable"),
       b.baseLinearStable ? QStringLiteral("stable") : QStringLiteral("unstable"));
   add(QStringLiteral("H_β"), esc(std::string(toString(a.hBeta))), esc(std::string(toString(b.hBeta))));
-  add(QStringLiteral("Tracking RMS [nm]"), nm(a.tracking.rms), nm(b.tracking.rms), change(a.tracking.rms, b.tracking.rms));
-  add(QStringLiteral("Tracking max [nm]"), nm(a.tracking.max), nm(b.tracking.max), change(a.tracking.max, b.tracking.max));
-  add(QStringLiteral("Precision RMS [nm]"), nm(a.precision.rms), nm(b.precision.rms), change(a.precision.rms, b.precision.rms));
-  add(QStringLiteral("Precision max [nm]"), nm(a.precision.max), nm(b.precision.max), change(a.precision.max, b.precision.max));
+  add(QStringLiteral("Tracking RMS [nm]"), displayNanometres(a.tracking.rms), displayNanometres(b.tracking.rms),
+      change(a.tracking.rms, b.tracking.rms));
+  add(QStringLiteral("Tracking max [nm]"), displayNanometres(a.tracking.max), displayNanometres(b.tracking.max),
+      change(a.tracking.max, b.tracking.max));
+  add(QStringLiteral("Precision RMS [nm]"), displayNanometres(a.precision.rms), displayNanometres(b.precision.rms),
+      change(a.precision.rms, b.precision.rms));
+  add(QStringLiteral("Precision max [nm]"), displayNanometres(a.precision.max), displayNanometres(b.precision.max),
+      change(a.precision.max, b.precision.max));
   const std::optional<double>& ja = r.start().objective;
   const std::optional<double>& jb = r.bestEvaluation().objective;
   add(QStringLiteral("Objective J"), number(ja, 4), number(jb, 4));
@@ -158,8 +160,8 @@ QString frontTable(const AutotuneResult& r, std::size_t count) {
   for (std::size_t k = 0; k < shown; ++k) {
     const std::size_t i = r.pareto[shown > 1 ? k * (n - 1) / (shown - 1) : 0];
     const TuningEvaluation& e = r.evaluations[i];
-    rows.push_back({nm(e.metrics.tracking.rms), nm(e.metrics.precision.rms), number(e.objective, 3),
-                    esc(variableValues(vars, e.values))});
+    rows.push_back({displayNanometres(e.metrics.tracking.rms), displayNanometres(e.metrics.precision.rms),
+                    number(e.objective, 3), esc(variableValues(vars, e.values))});
   }
   QString out = html::table(rows, std::vector<int>{18, 18, 12, 52});
   if (shown < n)

@@ -21,7 +21,7 @@ namespace resetlab::ui {
 
 namespace {
 
-QString nm(double metres) { return displayFixed(metres * 1e9, 2) + QStringLiteral(" nm"); }
+QString nm(double metres) { return displayNanometres(metres) + QStringLiteral(" nm"); }
 
 QString valueOr(const std::optional<double>& v, int decimals, const QString& unit) {
   return v ? displayFixed(*v, decimals) + unit : QStringLiteral("none");

@@ -24,4 +24,6 @@ std::string formatFixed(double value, int decimals) {
   return buffer;
 }
 
+std::string formatNanometres(double metres, int decimals) { return formatFixed(metres * 1e9, decimals); }
+
 }  // namespace resetlab

@@ -19,4 +19,8 @@ std::string formatFixed(double value, int decimals);
 /// physical values in messages.
 std::string formatPlain(double value, int significant = 4);
 
+/// A length in metres as nanometres with `decimals` digits after the point, no unit: 2.1e-8 →
+/// "21.00". The errors of the sampled runs are shown so everywhere.
+std::string formatNanometres(double metres, int decimals = 2);
+
 }  // namespace resetlab
