@@ -155,6 +155,8 @@ TEST(TimeDomainInputs, HoldTheWaveTheWindowAndTheNoise) {
   const TimeDomainInputs in = timeDomainInputs(d, SimulatedStage{d.plant.model, 0.0});
   EXPECT_EQ(in.firstMoveEnd, 1090u);
   EXPECT_EQ(in.lastMoveEnd, 8650u);
+  EXPECT_EQ(in.moveStarts, (std::vector<std::size_t>{0, 1090, 2980, 4870, 6760}));
+  EXPECT_EQ(in.moveEnds, (std::vector<std::size_t>{1090, 2980, 4870, 6760, 8650}));
   EXPECT_EQ(in.tracking.reference.size(), 9651u);
   EXPECT_EQ(in.tracking.feedforward.size(), 9651u);
   EXPECT_EQ(in.noise.reference.size(), 20001u);

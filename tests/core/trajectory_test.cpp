@@ -434,6 +434,9 @@ TEST(TriangleWave, DefaultWaveShape) {
   EXPECT_EQ(w.velocity[0], 0.0);
   EXPECT_EQ(w.acceleration[0], 0.0);
   const std::size_t ends[] = {1090, 2980, 4870, 6760, 8650};
+  EXPECT_EQ(w.moveEnds, std::vector<std::size_t>(std::begin(ends), std::end(ends)));
+  // Back to back: each move starts where the one before it ends.
+  EXPECT_EQ(w.moveStarts, (std::vector<std::size_t>{0, 1090, 2980, 4870, 6760}));
   for (std::size_t i = 0; i < 5; ++i) {
     const double target = i % 2 == 0 ? kAmp : -kAmp;
     EXPECT_NEAR(w.position[ends[i]], target, 1e-12 * kAmp) << "move " << i;
@@ -475,6 +478,9 @@ TEST(TriangleWave, SampleCountWhenMovesEndBetweenSamples) {
   const SampledTrajectory w = triangleWave(withoutSettle(), 7000.0);
   EXPECT_EQ(w.size(), 3029u);
   EXPECT_EQ(w.firstMoveEnd, 382u);
+  ASSERT_EQ(w.moveStarts.size(), 5u);
+  EXPECT_EQ(w.moveStarts[1], 382u);  // the first 2A move starts between samples 381 and 382
+  EXPECT_EQ(w.moveEnds.back(), 3028u);
   const double tau = 382.0 / 7000.0 - 0.0545;
   EXPECT_NEAR(w.position[382], kAmp - kD * std::pow(tau, 4) / 24, 1e-12 * kAmp);
   EXPECT_NEAR(w.velocity[382], -kD * std::pow(tau, 3) / 6, 1e-12 * kV);
@@ -506,6 +512,8 @@ TEST(TriangleWave, SettleAndMoveCount) {
   EXPECT_EQ(single.size(), 1091u);
   EXPECT_EQ(single.firstMoveEnd, 1090u);
   EXPECT_EQ(single.lastMoveEnd, 1090u);
+  EXPECT_EQ(single.moveStarts, std::vector<std::size_t>{0});
+  EXPECT_EQ(single.moveEnds, std::vector<std::size_t>{1090});
   EXPECT_EQ(single.position.back(), kAmp);
   // One 2A move ends at −A: (0.0545 + 0.0945)·20000 = 2980 periods, 2981 samples.
   spec.moves = 1;

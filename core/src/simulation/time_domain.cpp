@@ -87,6 +87,8 @@ TimeDomainInputs timeDomainInputs(const Design& design, const SimulatedStage& st
   in.tracking.reference = ref.position;
   in.firstMoveEnd = ref.firstMoveEnd;
   in.lastMoveEnd = ref.lastMoveEnd;
+  in.moveStarts = ref.moveStarts;
+  in.moveEnds = ref.moveEnds;
   in.noise = noiseInput(design);
   in.source = design;
   in.source.controllers.clear();

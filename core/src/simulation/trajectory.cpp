@@ -232,8 +232,15 @@ SampledTrajectory triangleWave(const TrajectorySpec& spec, double samplingHz) {
   out.position.resize(n);
   out.velocity.resize(n);
   out.acceleration.resize(n);
-  out.firstMoveEnd = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, ceilSamples(tFirst))));
-  out.lastMoveEnd = std::min(n - 1, static_cast<std::size_t>(std::max(0.0, ceilSamples(tMoves))));
+  const auto sampleAt = [&](double time) {
+    return std::min(n - 1, static_cast<std::size_t>(std::max(0.0, ceilSamples(time))));
+  };
+  out.firstMoveEnd = sampleAt(tFirst);
+  out.lastMoveEnd = sampleAt(tMoves);
+  for (int i = 0; i <= spec.moves; ++i) {
+    out.moveStarts.push_back(i == 0 ? 0 : out.moveEnds.back());
+    out.moveEnds.push_back(sampleAt(tFirst + i * tMove));
+  }
 
   const double finalPosition = spec.moves % 2 == 0 ? A : -A;
   for (std::size_t k = 0; k < n; ++k) {

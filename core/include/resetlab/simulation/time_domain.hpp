@@ -12,6 +12,7 @@
 /// Errors are in metres.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "resetlab/reset/controller.hpp"
 #include "resetlab/design/design.hpp"
@@ -39,6 +40,8 @@ struct TimeDomainInputs {
   SimulationInput tracking;      ///< triangleWave(trajectory, f_s) with the design's feedforward
   std::size_t firstMoveEnd = 0;  ///< first sample of the tracking metrics (end of the first move)
   std::size_t lastMoveEnd = 0;   ///< last sample of the tracking metrics (end of the last move)
+  std::vector<std::size_t> moveStarts;  ///< every move's first sample (SampledTrajectory)
+  std::vector<std::size_t> moveEnds;    ///< every move's last sample
   SimulationInput noise;         ///< r = 0 with the seeded measurement noise
   Design source;                 ///< the design they were built from (its controllers are dropped)
 

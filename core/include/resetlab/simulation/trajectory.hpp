@@ -66,6 +66,11 @@ struct SampledTrajectory {
   std::vector<double> acceleration;
   std::size_t firstMoveEnd = 0;  ///< sample index where the first (0 → +amplitude) move ends
   std::size_t lastMoveEnd = 0;   ///< sample index where the last move ends (the settle follows)
+  /// Every move's first and last sample, in order: the first sample at or after its start and its
+  /// end. Back to back, each move starts at the sample where the one before it ends;
+  /// moveEnds.front() is firstMoveEnd and moveEnds.back() lastMoveEnd.
+  std::vector<std::size_t> moveStarts;
+  std::vector<std::size_t> moveEnds;
 
   std::size_t size() const { return position.size(); }
 };
