@@ -168,6 +168,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"id stop", [](json& j) { j["scenario"]["identification"]["stop_hz"] = 1; }, "scenario.identification.stop_hz must be > start_hz"},
         BadCase{"id nyquist", [](json& j) { j["scenario"]["identification"]["stop_hz"] = 15000; }, "Nyquist"},
         BadCase{"id points", [](json& j) { j["scenario"]["identification"]["points"] = 0; }, "scenario.identification.points"},
+        BadCase{"settle band", [](json& j) { j["scenario"]["settle_band_nm"] = 0; }, "scenario.settle_band_nm must be > 0, got 0"},
+        BadCase{"settle band type", [](json& j) { j["scenario"]["settle_band_nm"] = "tight"; },
+                "scenario.settle_band_nm must be a number"},
         BadCase{"probe", [](json& j) { j["probes"]["high_hz"] = 0; }, "probes.high_hz must be > 0"},
         BadCase{"scenario type", [](json& j) { j["scenario"] = 7; }, "scenario must be an object"}));
 
@@ -190,6 +193,17 @@ TEST(DesignIo, MissingSectionsTakeTheDefaults) {
   EXPECT_EQ(d.samplingHz, 20000.0);
   EXPECT_EQ(d.scenario.feedforward.kind, FeedforwardKind::Acceleration);
   EXPECT_EQ(d.scenario.trajectory.settle, 0.05);
+}
+
+// DESIGN §4: the band of the move-and-settle time, 10 nm by default, in nm in the file.
+TEST(DesignIo, TheSettleBandIsInNanometres) {
+  EXPECT_EQ(paperDesign().scenario.settleBand, 10e-9);
+  json j = paperJson();
+  j["scenario"]["settle_band_nm"] = 2.5;
+  const Design d = parseDesign(j.dump(), "test.json");
+  EXPECT_DOUBLE_EQ(d.scenario.settleBand, 2.5e-9);
+  EXPECT_DOUBLE_EQ(json::parse(serializeDesign(d))["scenario"]["settle_band_nm"].get<double>(), 2.5);
+  EXPECT_EQ(parseDesign(serializeDesign(d)).scenario, d.scenario);
 }
 
 // DESIGN §6.3: every key has a default, `controllers` too: the paper's three.

@@ -133,6 +133,7 @@ Design parseDesign(const std::string& text, const std::string& source, const std
       id.measurePeriods = static_cast<int>(std::clamp<long long>(i.integer("measure_periods", id.measurePeriods), -1, 1000000));
       i.finish();
     }
+    d.scenario.settleBand = s.number("settle_band_nm", d.scenario.settleBand * 1e9) * 1e-9;
     s.finish();
   }
   {
@@ -237,7 +238,8 @@ std::string serializeDesign(const Design& d, const std::filesystem::path& relati
         {"amplitude_nm", nanometres(s.identification.amplitude)},
         {"settle_s", s.identification.settleTime},
         {"settle_periods", s.identification.settlePeriods},
-        {"measure_periods", s.identification.measurePeriods}}}};
+        {"measure_periods", s.identification.measurePeriods}}},
+      {"settle_band_nm", nanometres(s.settleBand)}};
   j["probes"] = {{"low_hz", d.probes.lowHz}, {"high_hz", d.probes.highHz}};
   if (d.tuning) j["tuning"] = detail::tuningJson(*d.tuning);
   return j.dump(2) + "\n";

@@ -228,6 +228,7 @@ void validate(const Design& d) {
   nonNegative("scenario.identification.settle_s", id.settleTime);
   if (id.settlePeriods < 0) fail("scenario.identification.settle_periods", ">= 0", id.settlePeriods);
   if (id.measurePeriods < 1) fail("scenario.identification.measure_periods", ">= 1", id.measurePeriods);
+  positive("scenario.settle_band_nm", d.scenario.settleBand * 1e9);
   positive("probes.low_hz", d.probes.lowHz);
   positive("probes.high_hz", d.probes.highHz);
   if (d.tuning) validateTuningSettings(*d.tuning, d, "tuning");

@@ -125,6 +125,8 @@ struct ScenarioSpec {
   FeedforwardSpec feedforward;
   NoiseSpec noise;
   IdentificationSpec identification;
+  /// m: a move has settled once |e| stays within ±settleBand (the move-and-settle time, DESIGN §4)
+  double settleBand = 10e-9;
 
   bool operator==(const ScenarioSpec&) const = default;
 };
