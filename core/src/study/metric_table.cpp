@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <exception>
 
 #include "resetlab/base/format.hpp"
 #include "resetlab/base/units.hpp"
 #include "resetlab/harmonics/closed_loop_harmonics.hpp"
 #include "resetlab/harmonics/reset_count.hpp"
+#include "resetlab/simulation/move_settle.hpp"
 
 namespace resetlab {
 
@@ -80,6 +82,30 @@ MetricValue trackingMax(const ControllerResult& c, const StudyResult&) {
 }
 MetricValue noiseRms(const ControllerResult& c, const StudyResult&) { return runError(c, c.noise, &ErrorSummary::rms); }
 MetricValue noiseMax(const ControllerResult& c, const StudyResult&) { return runError(c, c.noise, &ErrorSummary::max); }
+
+// DESIGN §4: the longest move-and-settle time of the tracking run, ms.
+MetricValue settleTime(const ControllerResult& c, const StudyResult& study) {
+  if (!c.tracking || !c.trackingRun || !study.inputs) return runFailure(c);
+  const double band = study.design.scenario.settleBand;
+  MoveSettle s;
+  try {
+    s = moveAndSettle(c.trackingRun->e, 1.0 / study.design.samplingHz, study.inputs->moveStarts, study.inputs->moveEnds,
+                      band);
+  } catch (const std::exception& e) {
+    return MetricValue::failed("failed", e.what());
+  }
+  const std::string move = "move " + std::to_string(s.worstMove + 1) + " of " + std::to_string(s.moves.size());
+  const std::string within = "±" + formatNumber(band * 1e9, 4) + " nm";
+  if (!s.worst) {
+    MetricValue v = MetricValue::none();
+    v.detail = "The error of " + move + " is beyond " + within +
+               (s.worstMove + 1 < s.moves.size() ? " when the next move starts." : " at the end of the run.");
+    return v;
+  }
+  MetricValue v = MetricValue::of(*s.worst * 1e3);
+  v.detail = "The longest is " + move + " (" + within + ").";
+  return v;
+}
 
 MetricValue runsBounded(const ControllerResult& c, const StudyResult&) {
   if (c.tracking && c.noise) return MetricValue::verdict("bounded", VerdictTone::Good);
@@ -174,6 +200,12 @@ const MetricDescriptor kMetrics[] = {
     {"tracking.max_nm", "Max tracking error", "nm", K::Number, 2, false,
      "max |r − y| on the triangular reference over the same window. Paper: Fig. 9, Table 1.",
      P::TimeDomain, "none", Q::TrackingMax, false, trackingMax},
+    {"tracking.settle_ms", "Move-and-settle time", "ms", K::Number, 2, false,
+     "For each move of the triangular reference, the time from its end until |r − y| stays within "
+     "±scenario.settle_band_nm (10 nm by default) up to the start of the next move, or to the end of the rest after "
+     "the last; the worst over the moves. Back to back, a move settles at 0 or not at all. The figure of merit of "
+     "wafer stages and wire bonders. DESIGN §4.",
+     P::TimeDomain, "does not settle", std::nullopt, false, settleTime},
     {"noise.rms_nm", "RMS error under noise", "nm", K::Number, 2, false,
      "√(mean (r − y)²) with r = 0 and uniform sensor noise, over the last scenario.noise.window_s. Paper: Fig. 10, "
      "Table 1.",
