@@ -100,9 +100,9 @@ void StageWindowTest::importSwitchAndUndo() {
   QCOMPARE(w.session()->document()->undoStack()->count(), 1);
   QVERIFY(waitUpToDate(w));
   // The data are the model: the paper's Kp for Controller A, PM 45°.
-  const auto kp = w.metricsPanel()->model()->value(MetricsModel::Kp, "reset_a");
+  const auto kp = w.metricsPanel()->model()->value("kp", "reset_a");
   QVERIFY(kp && std::abs(*kp / 9.24e5 - 1.0) < 0.01);
-  QVERIFY(std::abs(*w.metricsPanel()->model()->value(MetricsModel::PhaseMargin, "reset_a") - 45.0) < 0.05);
+  QVERIFY(std::abs(*w.metricsPanel()->model()->value("phase_margin_deg", "reset_a") - 45.0) < 0.05);
 
   // The Stage tab: the 2000 measured points and the fitted model.
   w.tabs()->setCurrentWidget(w.stagePane());
@@ -127,7 +127,7 @@ void StageWindowTest::importSwitchAndUndo() {
   while (w.session()->document()->undoStack()->canUndo()) w.session()->document()->undoStack()->undo();
   QCOMPARE(serializeDesign(w.session()->document()->design()), original);
   QVERIFY(waitUpToDate(w));
-  QVERIFY(std::abs(*w.metricsPanel()->model()->value(MetricsModel::Kp, "reset_a") / 9.24e5 - 1.0) < 0.01);
+  QVERIFY(std::abs(*w.metricsPanel()->model()->value("kp", "reset_a") / 9.24e5 - 1.0) < 0.01);
 }
 
 void StageWindowTest::malformedFileChangesNothing() {

@@ -15,6 +15,7 @@
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
 #include "resetlab/design/design_io.hpp"
+#include "resetlab/study/metric_table.hpp"
 #include "resetlab/study/stage_description.hpp"
 
 namespace resetlab::ui {
@@ -55,8 +56,6 @@ std::vector<TuningVariable> variablesOf(const AutotuneResult& r) {
   for (const TuningVariableRange& v : r.problem.variables) out.push_back(v.variable);
   return out;
 }
-
-QString nm(double metres) { return displayFixed(metres * 1e9, 2); }
 
 // "−12.3 %" from `before` to `after`; a dash where it means nothing.
 QString change(double before, double after) {
@@ -129,10 +128,14 @@ QString metricsTable(const AutotuneResult& r, const QString& startName) {
   add(QStringLiteral("Base linear loop"), a.baseLinearStable ? QStringLiteral("stable") : QStringLiteral("unstable"),
       b.baseLinearStable ? QStringLiteral("stable") : QStringLiteral("unstable"));
   add(QStringLiteral("H_β"), esc(std::string(toString(a.hBeta))), esc(std::string(toString(b.hBeta))));
-  add(QStringLiteral("Tracking RMS [nm]"), nm(a.tracking.rms), nm(b.tracking.rms), change(a.tracking.rms, b.tracking.rms));
-  add(QStringLiteral("Tracking max [nm]"), nm(a.tracking.max), nm(b.tracking.max), change(a.tracking.max, b.tracking.max));
-  add(QStringLiteral("Precision RMS [nm]"), nm(a.precision.rms), nm(b.precision.rms), change(a.precision.rms, b.precision.rms));
-  add(QStringLiteral("Precision max [nm]"), nm(a.precision.max), nm(b.precision.max), change(a.precision.max, b.precision.max));
+  add(QStringLiteral("Tracking RMS [nm]"), displayNanometres(a.tracking.rms), displayNanometres(b.tracking.rms),
+      change(a.tracking.rms, b.tracking.rms));
+  add(QStringLiteral("Tracking max [nm]"), displayNanometres(a.tracking.max), displayNanometres(b.tracking.max),
+      change(a.tracking.max, b.tracking.max));
+  add(QStringLiteral("Precision RMS [nm]"), displayNanometres(a.precision.rms), displayNanometres(b.precision.rms),
+      change(a.precision.rms, b.precision.rms));
+  add(QStringLiteral("Precision max [nm]"), displayNanometres(a.precision.max), displayNanometres(b.precision.max),
+      change(a.precision.max, b.precision.max));
   const std::optional<double>& ja = r.start().objective;
   const std::optional<double>& jb = r.bestEvaluation().objective;
   add(QStringLiteral("Objective J"), number(ja, 4), number(jb, 4));
@@ -142,7 +145,7 @@ QString metricsTable(const AutotuneResult& r, const QString& startName) {
 QString constraintsTable(const AutotuneResult& r) {
   std::vector<QStringList> rows{{QStringLiteral("Constraint"), QStringLiteral("At the tuned design"), QStringLiteral("Holds")}};
   for (const ConstraintValue& c : r.bestEvaluation().constraints) {
-    const char* unit = quantityUnit(c.constraint.quantity);
+    const char* unit = metricOf(c.constraint.quantity).unit;
     const QString value = !c.value ? QStringLiteral("none")
                           : isCondition(c.constraint.quantity)
                               ? (*c.value > 0.5 ? QStringLiteral("holds") : QStringLiteral("does not hold"))
@@ -164,8 +167,8 @@ QString frontTable(const AutotuneResult& r, std::size_t count) {
   for (std::size_t k = 0; k < shown; ++k) {
     const std::size_t i = r.pareto[shown > 1 ? k * (n - 1) / (shown - 1) : 0];
     const TuningEvaluation& e = r.evaluations[i];
-    rows.push_back({nm(e.metrics.tracking.rms), nm(e.metrics.precision.rms), number(e.objective, 3),
-                    esc(variableValues(vars, e.values))});
+    rows.push_back({displayNanometres(e.metrics.tracking.rms), displayNanometres(e.metrics.precision.rms),
+                    number(e.objective, 3), esc(variableValues(vars, e.values))});
   }
   QString out = html::table(rows, std::vector<int>{18, 18, 12, 52});
   if (shown < n)
