@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include "resetlab/design/design_io.hpp"
+#include "resetlab/study/study.hpp"
 #include "resetlab/base/errors.hpp"
+#include "test_helpers.hpp"
 
 namespace resetlab {
 namespace {
@@ -57,32 +59,37 @@ std::string messageOf(const json& j) {
 TEST(DesignStructures, EveryKindReadsAsWritten) {
   const Design d = parseDesign(everyStructure().dump(), "structures.json");
   ASSERT_EQ(d.controllers.size(), 8u);
-  EXPECT_EQ(d.controllers[1].placement, ResetPlacement::AfterLinearPart);
+  EXPECT_EQ(d.controllers[1].parameters.text("placement"), "after");
   ASSERT_TRUE(d.controllers[2].shapingFilter);
   EXPECT_EQ(d.controllers[2].shapingFilter->den, (Polynomial{1e-4, 0.01, 1.0}));
-  EXPECT_EQ(d.controllers[3].kind, ControllerKind::Cglp);
-  EXPECT_FALSE(d.controllers[3].gamma);  // "auto" by default
-  EXPECT_EQ(d.controllers[3].cglpPhaseDeg, 25.0);
-  EXPECT_EQ(d.controllers[3].resetRatio, 4.0);
-  EXPECT_EQ(d.controllers[4].gamma, -0.1);
-  EXPECT_EQ(d.controllers[5].pciWeight, 0.3);
+  EXPECT_EQ(d.controllers[3].kind, "cglp");
+  EXPECT_TRUE(d.controllers[3].parameters.isAuto("gamma"));  // "auto" by default
+  EXPECT_EQ(d.controllers[3].parameters.number("cglp_phase_deg"), 25.0);
+  EXPECT_EQ(d.controllers[3].parameters.number("reset_ratio"), 4.0);
+  EXPECT_EQ(d.controllers[4].parameters.number("gamma"), -0.1);
+  EXPECT_EQ(d.controllers[5].parameters.number("pci_weight"), 0.3);
   const ControllerSpec& general = d.controllers[6];
-  ASSERT_TRUE(general.structure);
-  const StateSpace& r = std::get<StateSpace>(general.structure->reset);
+  ASSERT_TRUE(general.parameters.block("reset"));
+  const StateSpace& r = std::get<StateSpace>(*general.parameters.block("reset"));
   EXPECT_EQ(r.B.rows(), 2);  // a plain list is a column for B
   EXPECT_EQ(r.C.cols(), 2);
   EXPECT_EQ(r.D(0, 0), 0.0);  // D defaults to 0
-  EXPECT_FALSE(general.kp);
-  EXPECT_EQ(general.gamma, 0.1);
+  EXPECT_TRUE(general.parameters.isAuto("kp"));
+  EXPECT_EQ(general.parameters.number("gamma"), 0.1);
   const ControllerSpec& partial = d.controllers[7];
-  EXPECT_EQ(partial.kp, 3.5e5);
-  ASSERT_TRUE(partial.structure->aRho);
-  EXPECT_EQ(partial.structure->aRho->rows(), 2);
-  EXPECT_EQ(std::get<StateSpace>(*partial.structure->post).D(0, 0), 2.0);
-  // The chain of a structure: R's states from the state-space form (or ss() of its transfer
-  // function), A_ρ as given or γI.
-  EXPECT_EQ(resetElementOf(*general.structure, 0.1).aRho, 0.1 * Eigen::MatrixXd::Identity(2, 2));
-  EXPECT_EQ(resetElementOf(*partial.structure, 0.5).resetStateCount(), 1);
+  EXPECT_EQ(partial.parameters.number("kp"), 3.5e5);
+  ASSERT_TRUE(partial.parameters.matrix("A_rho"));
+  EXPECT_EQ(partial.parameters.matrix("A_rho")->rows(), 2);
+  EXPECT_EQ(std::get<StateSpace>(*partial.parameters.block("post")).D(0, 0), 2.0);
+  // The chain the structure builds: R's states from the state-space form (or ss() of its
+  // transfer function), A_ρ as given or γI.
+  const auto study = runStudy(d);
+  const ControllerResult& tunedGeneral = study->controllers[6];
+  const ControllerResult& tunedPartial = study->controllers[7];
+  ASSERT_TRUE(tunedGeneral.ok()) << *tunedGeneral.error;
+  ASSERT_TRUE(tunedPartial.ok()) << *tunedPartial.error;
+  EXPECT_EQ(tunedGeneral.controller.resetElement->aRho, 0.1 * Eigen::MatrixXd::Identity(2, 2));
+  EXPECT_EQ(tunedPartial.controller.resetElement->resetStateCount(), 1);
 }
 
 TEST(DesignStructures, SaveAndLoadRoundTripExactly) {
@@ -129,6 +136,9 @@ struct BadStructure {
   json controller;
   const char* mustMention;
 };
+
+std::string caseName(const BadStructure& c) { return c.what; }
+void PrintTo(const BadStructure& c, std::ostream* os) { *os << c.what; }
 
 class DesignStructureValidation : public ::testing::TestWithParam<BadStructure> {};
 
@@ -191,8 +201,18 @@ INSTANTIATE_TEST_SUITE_P(
         BadStructure{"cglp ratio", {{"name", "x"}, {"kind", "cglp"}, {"reset_ratio", 0}}, "controllers[1].reset_ratio must be > 0"},
         BadStructure{"cglp taming", {{"name", "x"}, {"kind", "cglp"}, {"taming_ratio", -1}}, "controllers[1].taming_ratio must be > 0"},
         BadStructure{"cglp gain rule", {{"name", "x"}, {"kind", "cglp"}, {"gain_rule", "crossover"}}, "unknown key controllers[1].gain_rule"},
+        BadStructure{"growing R", resetKind({{"A", {{1e308}}}, {"B", {{1.0}}}, {"C", {{1.0}}}}),
+                     "controllers[1].reset.A must be a stable or integrating reset element (poles with real part <= 0), got "
+                     "a pole with real part 1e+308"},
+        BadStructure{"growing R in a pair", resetKind(with(kTwoStates, "A", {{0.0, 4.0}, {-1.0, 0.5}})),
+                     "controllers[1].reset.A must be a stable or integrating reset element (poles with real part <= 0), got "
+                     "a pole with real part 0.25"},
+        BadStructure{"growing R as a tf", resetKind({{"num", {1}}, {"den", {1, -3}}}),
+                     "controllers[1].reset.den must be a stable or integrating reset element (poles with real part <= 0), got "
+                     "a pole with real part 3"},
         BadStructure{"huge block", resetKind({{"num", {1}}, {"den", json(std::vector<double>(30, 1.0))}}),
-                     "controllers[1].reset must be of order <= 20"}));
+                     "controllers[1].reset must be of order <= 20"}),
+    testing::CaseNames());
 
 }  // namespace
 }  // namespace resetlab

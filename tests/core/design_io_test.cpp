@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "resetlab/base/errors.hpp"
+#include "test_helpers.hpp"
 
 namespace resetlab {
 namespace {
@@ -34,14 +35,14 @@ TEST(DesignIo, BuiltInPaperDesignHasTheThreeControllers) {
   EXPECT_EQ(d.controllers[1].name, "reset_a");
   EXPECT_EQ(d.controllers[2].name, "reset_b");
   EXPECT_EQ(d.controllers[2].crossoverHz, 200.0);
-  EXPECT_FALSE(d.controllers[1].gamma.has_value());  // "auto"
+  EXPECT_TRUE(d.controllers[1].parameters.isAuto("gamma"));  // "auto"
   EXPECT_DOUBLE_EQ(d.plant.model.mass, 1.759);
   EXPECT_DOUBLE_EQ(d.scenario.trajectory.amplitude, 400e-9);
   EXPECT_DOUBLE_EQ(d.samplingHz, 20000.0);
 }
 
 TEST(DesignIo, ResourceFileIsTheBuiltInDesign) {
-  std::ifstream in(std::string(RESETLAB_RESOURCES_DIR) + "/paper_design.json");
+  std::ifstream in(std::string(RESETLAB_EXAMPLES_DIR) + "/paper_design.json");
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_EQ(text.str(), paperDesignJson());
@@ -49,9 +50,9 @@ TEST(DesignIo, ResourceFileIsTheBuiltInDesign) {
 
 TEST(DesignIo, SaveLoadRoundTrip) {
   Design d = paperDesign();
-  d.controllers[1].gamma = -0.25;
-  d.controllers[2].gainRule = GainRule::MatchHighFrequencyGain;
-  d.controllers[2].reference = "pid";
+  d.controllers[1].parameters.set("gamma", -0.25);
+  d.controllers[2].parameters.set("gain_rule", std::string("match_pid_hf"));
+  d.controllers[2].parameters.set("reference", std::string("pid"));
   d.scenario.feedforward.kind = FeedforwardKind::Inverse;
   d.scenario.noise.seed = 42;
   d.plant.model.mass = 2.5;
@@ -59,8 +60,8 @@ TEST(DesignIo, SaveLoadRoundTrip) {
   saveDesign(d, path);
   const Design back = loadDesign(path);
   EXPECT_EQ(serializeDesign(back), serializeDesign(d));
-  EXPECT_EQ(back.controllers[1].gamma, -0.25);
-  EXPECT_EQ(back.controllers[2].gainRule, GainRule::MatchHighFrequencyGain);
+  EXPECT_EQ(back.controllers[1].parameters.number("gamma"), -0.25);
+  EXPECT_EQ(back.controllers[2].parameters.text("gain_rule"), "match_pid_hf");
   EXPECT_EQ(back.scenario.feedforward.kind, FeedforwardKind::Inverse);
   EXPECT_EQ(back.scenario.noise.seed, 42u);
   EXPECT_EQ(back.plant.model.mass, 2.5);
@@ -110,6 +111,9 @@ struct BadCase {
   std::function<void(json&)> edit;
   const char* mustMention;
 };
+
+std::string caseName(const BadCase& c) { return c.what; }
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.what; }
 
 class DesignValidation : public ::testing::TestWithParam<BadCase> {};
 
@@ -168,8 +172,12 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"id stop", [](json& j) { j["scenario"]["identification"]["stop_hz"] = 1; }, "scenario.identification.stop_hz must be > start_hz"},
         BadCase{"id nyquist", [](json& j) { j["scenario"]["identification"]["stop_hz"] = 15000; }, "Nyquist"},
         BadCase{"id points", [](json& j) { j["scenario"]["identification"]["points"] = 0; }, "scenario.identification.points"},
+        BadCase{"settle band", [](json& j) { j["scenario"]["settle_band_nm"] = 0; }, "scenario.settle_band_nm must be > 0, got 0"},
+        BadCase{"settle band type", [](json& j) { j["scenario"]["settle_band_nm"] = "tight"; },
+                "scenario.settle_band_nm must be a number"},
         BadCase{"probe", [](json& j) { j["probes"]["high_hz"] = 0; }, "probes.high_hz must be > 0"},
-        BadCase{"scenario type", [](json& j) { j["scenario"] = 7; }, "scenario must be an object"}));
+        BadCase{"scenario type", [](json& j) { j["scenario"] = 7; }, "scenario must be an object"}),
+    testing::CaseNames());
 
 TEST(DesignIo, MalformedJsonIsAnInputError) {
   try {
@@ -190,6 +198,17 @@ TEST(DesignIo, MissingSectionsTakeTheDefaults) {
   EXPECT_EQ(d.samplingHz, 20000.0);
   EXPECT_EQ(d.scenario.feedforward.kind, FeedforwardKind::Acceleration);
   EXPECT_EQ(d.scenario.trajectory.settle, 0.05);
+}
+
+// DESIGN §4: the band of the move-and-settle time, 10 nm by default, in nm in the file.
+TEST(DesignIo, TheSettleBandIsInNanometres) {
+  EXPECT_EQ(paperDesign().scenario.settleBand, 10e-9);
+  json j = paperJson();
+  j["scenario"]["settle_band_nm"] = 2.5;
+  const Design d = parseDesign(j.dump(), "test.json");
+  EXPECT_DOUBLE_EQ(d.scenario.settleBand, 2.5e-9);
+  EXPECT_DOUBLE_EQ(json::parse(serializeDesign(d))["scenario"]["settle_band_nm"].get<double>(), 2.5);
+  EXPECT_EQ(parseDesign(serializeDesign(d)).scenario, d.scenario);
 }
 
 // DESIGN §6.3: every key has a default, `controllers` too: the paper's three.
@@ -240,8 +259,8 @@ TEST(DesignIo, TuningObjectRoundTrips) {
   EXPECT_EQ(s.objective, TuningObjective::Tracking);
   EXPECT_EQ(s.precision, PrecisionMeasure::Max);
   EXPECT_EQ(s.trackingWeight, 0.25);
-  EXPECT_EQ(s.vary, (std::vector<TuningVariable>{TuningVariable::Crossover, TuningVariable::Gamma}));
-  EXPECT_EQ(s.bounds.at(TuningVariable::Gamma), (VariableBounds{-0.8, 0.2}));
+  EXPECT_EQ(s.vary, (std::vector<TuningVariable>{"crossover", "gamma"}));
+  EXPECT_EQ(s.bounds.at("gamma"), (VariableBounds{-0.8, 0.2}));
   ASSERT_EQ(s.constraints.size(), 3u);
   EXPECT_EQ(toString(s.constraints[1]), "peak_s_db<=6");
   EXPECT_EQ(s.seed, 7u);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The shaping-filter remedy of DESIGN §3.13 for the paper's Reset PID A (resources/
+// The shaping-filter remedy of DESIGN §3.13 for the paper's Reset PID A (resources/examples/
 // remedy_design.json), measured on the sampled loop the way the identification sweep measures it:
 // a sensor sine, r = 0, resets counted per period from the reset flags (reset_count.hpp).
 //
@@ -30,7 +30,7 @@ namespace resetlab {
 namespace {
 
 const DesignSource& remedy() {
-  static const DesignSource source = readDesignFile(std::string(RESETLAB_RESOURCES_DIR) + "/remedy_design.json");
+  static const DesignSource source = readDesignFile(std::string(RESETLAB_EXAMPLES_DIR) + "/remedy_design.json");
   return source;
 }
 
@@ -124,7 +124,7 @@ TEST(RemedyDesign, WhyNotTwoTheBaseLinearFlowBetweenResetsIsUnstable) {
   // A with α = 5 has a stable base linear loop and resets twice per period at 10–40 Hz, unshaped.
   Design stable = remedy().design;
   stable.controllers.resize(2);
-  stable.controllers[1].alpha = 5.0;
+  stable.controllers[1].parameters.set("alpha", 5.0);
   const std::shared_ptr<const StudyResult> study = runStudy(stable);
   const ControllerResult& c = *study->find("reset_a");
   ASSERT_TRUE(c.ok()) << *c.error;

@@ -18,11 +18,14 @@
 #include "figures/candidate_overlay.hpp"
 #include "figures/figures.hpp"
 #include "figures/qcustomplot_include.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/tuning/autotune.hpp"
 #include "resetlab/design/design_io.hpp"
 #include "window/autosave.hpp"
 #include "window/document.hpp"
+#include "window/job_runner.hpp"
 #include "window/main_window.hpp"
+#include "window/session.hpp"
 #include "window/optimise_dialog.hpp"
 #include "window/plot_pane.hpp"
 #include "window/plot_view.hpp"
@@ -41,10 +44,10 @@ TuningSettings smallProblem(int budget = 40) {
   s.controller = "reset_b";
   s.objective = TuningObjective::Weighted;
   s.trackingWeight = 0.5;
-  s.vary = {TuningVariable::Gamma, TuningVariable::Alpha, TuningVariable::Crossover};
-  s.bounds[TuningVariable::Gamma] = {-0.5, 0.8};
-  s.bounds[TuningVariable::Alpha] = {0.5, 1.5};
-  s.bounds[TuningVariable::Crossover] = {150.0, 260.0};
+  s.vary = {"gamma", "alpha", "crossover"};
+  s.bounds["gamma"] = {-0.5, 0.8};
+  s.bounds["alpha"] = {0.5, 1.5};
+  s.bounds["crossover"] = {150.0, 260.0};
   s.constraints = {parseConstraint("pm>=40"), parseConstraint("peak_s_db<=6")};
   s.seed = 7;
   s.budget = budget;
@@ -82,7 +85,8 @@ void OptimiseDialogTest::initTestCase() {
 
 void OptimiseDialogTest::formShowsTheSettingsItIsGiven() {
   Document doc;
-  OptimiseDialog d(&doc);
+  JobRunner jobs;
+  OptimiseDialog d(&doc, &jobs);
   const TuningSettings s = smallProblem();
   d.form()->setSettings(s);
   QCOMPARE(d.form()->settings(), s);
@@ -90,15 +94,16 @@ void OptimiseDialogTest::formShowsTheSettingsItIsGiven() {
   TuningSettings pid;
   pid.controller = "pid";
   d.form()->setSettings(pid);
-  QVERIFY(!d.form()->varyBox(TuningVariable::Gamma)->isEnabled());
-  QVERIFY(d.form()->varyBox(TuningVariable::Crossover)->isChecked());
-  QCOMPARE(d.form()->settings().vary, defaultVariables(ControllerKind::Pid));
+  QVERIFY(!d.form()->varyBox("gamma")->isEnabled());
+  QVERIFY(d.form()->varyBox("crossover")->isChecked());
+  QCOMPARE(d.form()->settings().vary, defaultVariables(*doc.design().find("pid")));
 }
 
 void OptimiseDialogTest::applyIsOneUndoStepOfTheCoreTunersDesign() {
   Document doc;
+  JobRunner jobs;
   const std::string before = serializeDesign(doc.design());
-  OptimiseDialog d(&doc);
+  OptimiseDialog d(&doc, &jobs);
   d.form()->setSettings(smallProblem());
   d.run();
   QVERIFY(d.isRunning());
@@ -139,7 +144,8 @@ void OptimiseDialogTest::tunedDesignIsTheOneTheCommandLineWrites() {
   QCOMPARE(p.exitCode(), 0);
 
   Document doc;
-  OptimiseDialog d(&doc);
+  JobRunner jobs;
+  OptimiseDialog d(&doc, &jobs);
   d.form()->setSettings(smallProblem());
   d.run();
   QVERIFY(waitFinished(d));
@@ -150,8 +156,9 @@ void OptimiseDialogTest::tunedDesignIsTheOneTheCommandLineWrites() {
 
 void OptimiseDialogTest::cancelStopsWithin100msAndChangesNothing() {
   Document doc;
+  JobRunner jobs;
   const std::string before = serializeDesign(doc.design());
-  OptimiseDialog d(&doc);
+  OptimiseDialog d(&doc, &jobs);
   d.form()->setSettings(smallProblem(100000));
   QSignalSpy finished(&d, &OptimiseDialog::runFinished);
   d.run();
@@ -176,22 +183,23 @@ void OptimiseDialogTest::cancelStopsWithin100msAndChangesNothing() {
 
 void OptimiseDialogTest::badInputIsExplained() {
   Document doc;
-  OptimiseDialog d(&doc);
+  JobRunner jobs;
+  OptimiseDialog d(&doc, &jobs);
   TuningSettings s = smallProblem();
   d.form()->setSettings(s);
-  d.form()->highBox(TuningVariable::Gamma)->setValue(-0.5);  // empty bounds: low = high
+  d.form()->highBox("gamma")->setValue(-0.5);  // empty bounds: low = high
   d.run();
   QVERIFY(!d.isRunning());
   QVERIFY2(d.message().contains(QStringLiteral("gamma")) && d.message().contains(QStringLiteral("empty")),
            qPrintable(d.message()));
 
-  for (TuningVariable v : kTuningVariables) d.form()->varyBox(v)->setChecked(false);
+  for (const TuningVariable& v : tuningVariableNames()) d.form()->varyBox(v)->setChecked(false);
   d.run();
   QVERIFY(!d.isRunning());
   QVERIFY2(d.message().contains(QStringLiteral("at least one variable")), qPrintable(d.message()));
 
   d.form()->setSettings(s);
-  d.form()->varyBox(TuningVariable::PhaseMargin)->setChecked(true);  // γ and the PM together
+  d.form()->varyBox("phase_margin")->setChecked(true);  // γ and the PM together
   d.run();
   QVERIFY(!d.isRunning());
   QVERIFY2(d.message().contains(QStringLiteral("phase_margin")), qPrintable(d.message()));
@@ -200,8 +208,9 @@ void OptimiseDialogTest::badInputIsExplained() {
 
 void OptimiseDialogTest::infeasibleConstraintsAreExplained() {
   Document doc;
+  JobRunner jobs;
   const std::string before = serializeDesign(doc.design());
-  OptimiseDialog d(&doc);
+  OptimiseDialog d(&doc, &jobs);
   TuningSettings s = smallProblem(20);
   s.constraints = {parseConstraint("pm>=89"), parseConstraint("peak_s_db<=0.5")};
   d.form()->setSettings(s);
@@ -215,20 +224,20 @@ void OptimiseDialogTest::infeasibleConstraintsAreExplained() {
 
 void OptimiseDialogTest::bestCandidateIsDrawnDashedOnThePlots() {
   MainWindow w;
-  w.setIdentificationEnabled(false);
+  w.session()->setIdentificationEnabled(false);
   w.show();
   QElapsedTimer t;
   t.start();
-  while (!w.isUpToDate() && t.elapsed() < kTimeoutMs) QTest::qWait(5);
-  QVERIFY(w.isUpToDate());
-  OptimiseDialog* d = openOptimiseDialog(w);
+  while (!w.session()->isUpToDate() && t.elapsed() < kTimeoutMs) QTest::qWait(5);
+  QVERIFY(w.session()->isUpToDate());
+  OptimiseDialog* d = openOptimiseDialog(*w.session(), &w);
   d->form()->setSettings(smallProblem());
   d->run();
   QVERIFY(waitFinished(*d));
   QVERIFY2(d->result() && d->result()->found, qPrintable(d->message()));
   // The candidate travels in the figure data, and every plot that shows it draws it dashed.
-  QVERIFY(w.figureData().candidate);
-  QCOMPARE(w.figureData().candidate->controller, std::string("reset_b"));
+  QVERIFY(w.session()->figureData().candidate);
+  QCOMPARE(w.session()->figureData().candidate->controller, std::string("reset_b"));
   for (FigureKind kind : {FigureKind::OpenLoopBode, FigureKind::Sensitivity, FigureKind::Tracking}) {
     const QCustomPlot& plot = *w.plotPane()->view(kind)->plot();
     int dashed = 0;
@@ -239,7 +248,7 @@ void OptimiseDialogTest::bestCandidateIsDrawnDashedOnThePlots() {
     QVERIFY2(dashed >= 1, qPrintable(figureTitle(kind)));
   }
   d->reject();  // closing the dialog takes the candidate off the plots
-  QVERIFY(!w.figureData().candidate);
+  QVERIFY(!w.session()->figureData().candidate);
 }
 
 QTEST_MAIN(OptimiseDialogTest)

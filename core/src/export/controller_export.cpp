@@ -16,27 +16,13 @@ namespace {
 bool isLetter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-// The gains a rig engineer checks against the design, frequencies in Hz.
+// The gains a rig engineer checks against the design (its structure's tuned values by their
+// analyze --json keys), frequencies in Hz.
 std::vector<ExportParameter> parametersOf(const ControllerResult& c) {
   std::vector<ExportParameter> p{{"Kp", c.kp}, {"f_c (Hz)", radPerSecToHz(c.crossover)}};
   if (c.gamma) p.push_back({"gamma", *c.gamma});
-  if (c.resetPid) {
-    p.push_back({"alpha", c.resetPid->alpha});
-    p.push_back({"f_i (Hz)", radPerSecToHz(c.resetPid->integratorCorner)});
-    p.push_back({"f_d (Hz)", radPerSecToHz(c.resetPid->derivativeCorner)});
-    p.push_back({"f_l (Hz)", radPerSecToHz(c.resetPid->lowPassCorner)});
-  }
-  if (c.pid) {
-    p.push_back({"f_i (Hz)", radPerSecToHz(c.pid->integratorCorner)});
-    p.push_back({"f_d (Hz)", radPerSecToHz(c.pid->derivativeCorner)});
-    p.push_back({"f_t (Hz)", radPerSecToHz(c.pid->tamingCorner)});
-    p.push_back({"f_l (Hz)", radPerSecToHz(c.pid->lowPassCorner)});
-  }
-  if (c.cglp) {
-    p.push_back({"CgLp f_r (Hz)", radPerSecToHz(c.cglp->resetCorner)});
-    p.push_back({"CgLp alpha", c.cglp->alpha});
-  }
-  if (c.pciWeight) p.push_back({"PCI weight p", *c.pciWeight});
+  for (const TunedValue& v : c.tunedValues)
+    if (v.text.empty()) p.push_back({v.key, v.value});
   return p;
 }
 
@@ -95,7 +81,7 @@ ControllerExport controllerExport(const StudyResult& study, const std::string& n
   e.name = name;
   e.cName = identifier;
   e.label = c->spec.label;
-  e.kind = toString(c->spec.kind);
+  e.kind = c->spec.kind;
   e.designName = study.design.name;
   e.designSha256 = sha256Hex(designText);
   e.parameters = parametersOf(*c);
@@ -122,7 +108,18 @@ std::vector<std::filesystem::path> writeControllerExport(const ControllerExport&
                                                          ExportPrecision precision, const std::filesystem::path& dir) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::exists(dir, ec)) throw InputError(dir.string() + ": no such folder to export into; nothing was written");
+  // A new folder is made only inside an existing one, and removed again if the files fail.
+  bool created = false;
+  if (!fs::exists(dir, ec)) {
+    const fs::path folder = dir.has_filename() ? dir : dir.parent_path();  // "rig/" is the folder "rig"
+    const fs::path parent = folder.has_parent_path() ? folder.parent_path() : fs::path(".");
+    if (!fs::is_directory(parent, ec))
+      throw InputError(dir.string() + ": no such folder to export into, nor its parent " + parent.string() +
+                       "; nothing was written");
+    if (!fs::create_directory(folder, ec))
+      throw InputError(dir.string() + ": cannot create the folder (" + ec.message() + "); nothing was written");
+    created = true;
+  }
   if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": not a folder; nothing was written");
   std::vector<std::pair<fs::path, std::string>> files;
   std::vector<fs::path> paths;
@@ -130,7 +127,12 @@ std::vector<std::filesystem::path> writeControllerExport(const ControllerExport&
     paths.push_back(dir / f.fileName);
     files.emplace_back(paths.back(), std::move(f.contents));
   }
-  writeFilesAtomically(files);
+  try {
+    writeFilesAtomically(files);
+  } catch (const InputError&) {
+    if (created) fs::remove(dir, ec);
+    throw;
+  }
   return paths;
 }
 

@@ -7,8 +7,9 @@
 #include <cmath>
 #include <set>
 
-#include "design/json_object_reader.hpp"
+#include "base/json_object_reader.hpp"
 #include "resetlab/design/design_io.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/base/format.hpp"
 #include "resetlab/base/text_file.hpp"
 
@@ -64,13 +65,14 @@ TourMeasure readMeasure(ObjectReader& r, const Design& d) {
   } else if (r.has("at_hz")) {
     r.error(r.key("at_hz"), std::string("absent: ") + toString(m.quantity) + " does not depend on a frequency", "a number");
   }
-  const bool reset = c.kind != ControllerKind::Pid;
+  const Structure& structure = structureOf(c);
+  const bool reset = structure.info().hasResetElement;
   if ((m.quantity == TourQuantity::Gamma || m.quantity == TourQuantity::ResetPhaseDeg ||
        m.quantity == TourQuantity::ResetsPerPeriodMax) && !reset)
     r.error(r.key("controller"), std::string("a controller with a reset element for ") + toString(m.quantity),
             "the linear \"" + m.controller + "\"");
-  if (m.quantity == TourQuantity::Alpha && c.kind != ControllerKind::ResetPid)
-    r.error(r.key("controller"), "a Reset PID for alpha", "\"" + m.controller + "\"");
+  if (m.quantity == TourQuantity::Alpha && !structure.parameter("alpha"))
+    r.error(r.key("controller"), "a controller whose structure has an α (a Reset PID) for alpha", "\"" + m.controller + "\"");
   return m;
 }
 
@@ -278,19 +280,18 @@ std::vector<const TourMeasure*> measuresOf(const TourQuestion& q) {
   return out;
 }
 
-bool readsAny(const TourQuestion& q, std::initializer_list<TourQuantity> quantities) {
+bool readsPart(const TourQuestion& q, StudyPart part) {
   const std::vector<const TourMeasure*> measures = measuresOf(q);
-  return std::any_of(measures.begin(), measures.end(), [&quantities](const TourMeasure* m) {
-    return std::find(quantities.begin(), quantities.end(), m->quantity) != quantities.end();
-  });
+  return std::any_of(measures.begin(), measures.end(),
+                     [part](const TourMeasure* m) { return partOf(m->quantity) == part; });
 }
 
 }  // namespace
 
 StudyRequest tourQuestionRequest(const TourQuestion& q) {
   StudyRequest r;
-  r.timeDomain = readsAny(q, {TourQuantity::TrackingRmsNm, TourQuantity::NoiseRmsNm, TourQuantity::NoiseMaxNm});
-  r.identification = readsAny(q, {TourQuantity::ResetsPerPeriodMax});
+  r.timeDomain = readsPart(q, StudyPart::TimeDomain);
+  r.identification = readsPart(q, StudyPart::Identification);
   for (const TourMeasure* m : measuresOf(q)) {
     if (std::find(r.only.begin(), r.only.end(), m->controller) == r.only.end()) r.only.push_back(m->controller);
   }
