@@ -191,5 +191,26 @@ TEST(MetricTable, AFailedControllerIsNullForEveryIdInTheJson) {
               doc["controllers"]["reset_b"]["gain_margin_db"].is_number());
 }
 
+TEST(MetricTable, ABaseLinearLoopNoTestCanDecideIsNotCheckedNotUnstable) {
+  // A free mass 1/(m s²) with a delay, under controllers with an integrator: the loop has three
+  // integrators at s = 0, and the delay no state space, so only the test from data applies, and it
+  // covers at most one integrator. Neither "stable" nor "unstable" can be said.
+  const Design d = loadDesign(std::string(RESETLAB_EXAMPLES_DIR) + "/free_mass_reset_pi_design.json");
+  const auto study = runStudy(d);
+  const json j = json::parse(analysisJson(*study));
+  for (const ControllerResult& c : study->controllers) {
+    ASSERT_TRUE(c.ok()) << c.spec.name;
+    EXPECT_FALSE(c.stability.baseLinearChecked) << c.spec.name;
+    const MetricValue v = readMetric(*findMetric("stability.base_linear"), c, *study);
+    EXPECT_EQ(v.text, "not checked") << c.spec.name;
+    EXPECT_EQ(v.tone, VerdictTone::Neutral) << c.spec.name;
+    EXPECT_FALSE(v.holds()) << c.spec.name;
+    EXPECT_NE(v.detail.find("3 integrators"), std::string::npos) << v.detail;
+    const json* base = at(j["controllers"][c.spec.name], "stability.base_linear");
+    ASSERT_NE(base, nullptr) << c.spec.name;
+    EXPECT_TRUE(base->is_null()) << c.spec.name << ": " << *base;
+  }
+}
+
 }  // namespace
 }  // namespace resetlab

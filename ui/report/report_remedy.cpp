@@ -127,8 +127,8 @@ QString comparisonTable(const ControllerResult& before, const ControllerResult& 
       {QStringLiteral("Precision: noise max [nm]"), runError(before.noise, false), runError(after.noise, false),
        change(before.noise, after.noise, false)},
       {QStringLiteral("Base linear loop"),
-       before.stability.baseLinearStable ? QStringLiteral("stable") : QStringLiteral("unstable"),
-       after.stability.baseLinearStable ? QStringLiteral("stable") : QStringLiteral("unstable"), QString()}};
+       QString::fromLatin1(baseLinearVerdict(before.stability)), QString::fromLatin1(baseLinearVerdict(after.stability)),
+       QString()}};
   return html::table(rows, 30);
 }
 

@@ -216,7 +216,8 @@ void summary(std::vector<ReportBlock>& out, const ReportData& data) {
     }
     const StabilityReport& s = c.stability;
     QString line = QStringLiteral("<p><b>%1</b>: base linear loop (γ = 1) %2 (rightmost poles %3); H_β <b>%4</b>")
-                       .arg(label, s.baseLinearStable ? QStringLiteral("stable") : QStringLiteral("<b>unstable</b>"),
+                       .arg(label, s.baseLinearChecked && !s.baseLinearStable ? QStringLiteral("<b>unstable</b>")
+                                                                             : QString::fromLatin1(baseLinearVerdict(s)),
                             poles(s.rightmostPoles), esc(QString::fromLatin1(toString(s.hBeta))));
     if (s.betaInterval)
       line += QStringLiteral(" for β ∈ (%1, %2)").arg(displayFixed(s.betaInterval->first, 4), displayFixed(s.betaInterval->second, 4));

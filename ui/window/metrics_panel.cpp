@@ -128,7 +128,7 @@ void MetricsPanel::showProblems() {
       if (c.error)
         problems << tr("%1 cannot be computed: %2").arg(controllerLabel(c), QString::fromStdString(*c.error));
       if (c.timeDomainError) problems << QString::fromStdString(*c.timeDomainError);
-      if (c.ok() && !c.stability.baseLinearStable && c.controller.resetElement)
+      if (c.ok() && c.stability.baseLinearChecked && !c.stability.baseLinearStable && c.controller.resetElement)
         problems << tr("%1: the base linear loop (γ = 1) is unstable, so H_β cannot certify it; the sampled "
                        "simulations are the evidence of stability.")
                         .arg(controllerLabel(c));

@@ -157,6 +157,7 @@ StabilityReport hBetaFromFrf(const HBetaFrfBlocks& b, const NyquistReport& baseL
 
   StabilityReport r;
   r.baseLinearStable = baseLinear.verdict == NyquistVerdict::Stable;
+  r.baseLinearChecked = baseLinear.verdict != NyquistVerdict::NotChecked;
   if (baseLinear.verdict == NyquistVerdict::NotChecked) {
     r.hBeta = HBetaVerdict::NotChecked;
     r.reason = "H_β needs the base linear loop stable, and it was " + baseLinear.reason;

@@ -23,6 +23,11 @@ const char* toString(HBetaVerdict v) {
   return "?";
 }
 
+const char* baseLinearVerdict(const StabilityReport& report) {
+  if (!report.baseLinearChecked) return "not checked";
+  return report.baseLinearStable ? "stable" : "unstable";
+}
+
 namespace {
 
 std::string describePoles(const std::vector<std::complex<double>>& poles) {

@@ -40,6 +40,7 @@ StabilityReport analyseStability(const Controller& controller, const PlantRespon
   for (std::size_t i = 0; i < omega.size(); ++i) loop[i] = base.at(omega[i]) * plant.at(omega[i]);
   StabilityReport report;
   if (integrators > 1) {
+    report.baseLinearChecked = false;
     report.reason = withSource("the base linear loop has " + std::to_string(integrators) +
                                    " integrators; the test from data covers at most one: not checked",
                                plant);
@@ -48,6 +49,7 @@ StabilityReport analyseStability(const Controller& controller, const PlantRespon
   const NyquistReport nyquist = nyquistFromFrf(omega, loop, integrators);
   if (!controller.resetElement || controller.resetElement->resetStateCount() == 0) {
     report.baseLinearStable = nyquist.verdict == NyquistVerdict::Stable;
+    report.baseLinearChecked = nyquist.verdict != NyquistVerdict::NotChecked;
     report.reason = withSource(std::string(controller.resetElement ? "γ = 1: the loop is its base linear loop: "
                                                                    : "linear controller: ") + nyquist.reason,
                                plant);
@@ -55,6 +57,7 @@ StabilityReport analyseStability(const Controller& controller, const PlantRespon
   }
   if (controller.resetElement->resetStateCount() != 1 || controller.resetElement->order() != 1) {
     report.baseLinearStable = nyquist.verdict == NyquistVerdict::Stable;
+    report.baseLinearChecked = nyquist.verdict != NyquistVerdict::NotChecked;
     report.reason = withSource(nyquist.reason + "; more than one reset state: the H_β test covers one reset state", plant);
     return report;
   }

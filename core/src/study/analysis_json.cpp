@@ -26,15 +26,21 @@ json& at(json& o, const std::string& id) {
   return at(o[id.substr(0, dot)], id.substr(dot + 1));
 }
 
-// A metric's value: a number, a verdict (a string, or a bool for a flag), or null where there is
-// none; absent where it is not a quantity of the controller (the harmonics of a linear loop).
+// A metric's value: a number, a verdict (a string, or a bool for a flag: null when it was not
+// checked), or null where there is none; absent where it is not a quantity of the controller (the
+// harmonics of a linear loop).
 void writeMetric(json& o, const MetricDescriptor& m, const MetricValue& v) {
   switch (v.state) {
     case MetricValue::State::Number:
       at(o, m.id) = number(v.number);
       return;
     case MetricValue::State::Verdict:
-      at(o, m.id) = m.kind == MetricKind::Flag ? json(v.holds()) : json(v.text);
+      if (m.kind != MetricKind::Flag)
+        at(o, m.id) = v.text;
+      else if (v.tone == VerdictTone::Neutral)
+        at(o, m.id) = nullptr;
+      else
+        at(o, m.id) = v.holds();
       return;
     case MetricValue::State::NotApplicable:
       return;

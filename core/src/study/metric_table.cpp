@@ -129,8 +129,8 @@ MetricValue resetsPerPeriod(const ControllerResult& c, const StudyResult&) {
 MetricValue baseLinear(const ControllerResult& c, const StudyResult&) {
   const StabilityReport& s = c.stability;
   const std::string poles = poleList(s.rightmostPoles);
-  return MetricValue::verdict(s.baseLinearStable ? "stable" : "unstable",
-                              s.baseLinearStable ? VerdictTone::Good : VerdictTone::Bad,
+  if (!s.baseLinearChecked) return MetricValue::verdict(baseLinearVerdict(s), VerdictTone::Neutral, s.reason);
+  return MetricValue::verdict(baseLinearVerdict(s), s.baseLinearStable ? VerdictTone::Good : VerdictTone::Bad,
                               poles.empty() ? std::string() : "Rightmost closed-loop poles (rad/s): " + poles);
 }
 

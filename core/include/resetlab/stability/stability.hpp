@@ -23,8 +23,15 @@ enum class HBetaVerdict { Certified, NotCertified, NotChecked };
 
 const char* toString(HBetaVerdict v);  ///< "certified" | "not certified" | "not checked"
 
+struct StabilityReport;
+/// The base linear loop's verdict: "stable" | "unstable" | "not checked".
+const char* baseLinearVerdict(const StabilityReport& report);
+
 struct StabilityReport {
   bool baseLinearStable = false;                     ///< base linear closed loop Hurwitz
+  /// False when no test could decide (a measured loop with more integrators than the test from
+  /// data covers): baseLinearStable is then false and says nothing; `reason` says why.
+  bool baseLinearChecked = true;
   std::vector<std::complex<double>> rightmostPoles;  ///< of the base linear closed loop, rad/s
   HBetaVerdict hBeta = HBetaVerdict::NotChecked;
   std::optional<std::pair<double, double>> betaInterval;  ///< open interval (lo, hi) when certified
