@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // File → Open Example on the offscreen platform: the menu holds one entry per example of the
 // index (resources/examples/examples.json), and each opens from it unmodified, equal to its file
-// in the source tree, and is computed without an error.
+// in the source tree, and is computed without an error. Its metrics show no Δ: they are not a
+// change from the example opened before it.
 #include <QAction>
 #include <QDir>
 #include <QElapsedTimer>
@@ -20,6 +21,8 @@
 #include "window/example_menu.hpp"
 #include "window/live_result.hpp"
 #include "window/main_window.hpp"
+#include "window/metrics_model.hpp"
+#include "window/metrics_panel.hpp"
 #include "window/recompute_engine.hpp"
 
 using namespace resetlab;
@@ -112,6 +115,11 @@ void ExamplesTest::eachOpensFromTheMenuUnmodifiedAndComputes() {
       QVERIFY2(c.ok(), (where + ": " + c.spec.name + ": " + c.error.value_or("")).c_str());
       QVERIFY2(!c.timeDomainError, (where + ": " + c.spec.name + ": " + c.timeDomainError.value_or("")).c_str());
     }
+    const MetricsModel* metrics = w.metricsPanel()->model();
+    for (int column = 2; column < metrics->columnCount(); column += 2)  // metric, then value and Δ
+      for (int row = 0; row < metrics->rowCount(); ++row)
+        QVERIFY2(metrics->data(metrics->index(row, column), Qt::DisplayRole).toString().isEmpty(),
+                 qPrintable(QStringLiteral("%1: a Δ in row %2, column %3").arg(file).arg(row).arg(column)));
   }
 }
 

@@ -77,6 +77,7 @@ private Q_SLOTS:
   void openLoopMagnitudeMatchesTheHandWrittenLoop();
   void shownFilterDrawsOnlyTheChosenControllers();
   void failedControllerIsExplainedInThePlot();
+  void manyControllersShareOneNoiseAxis();
   void noStudyGivesAMessage();
   void paperFiguresAreTheListedOnes();
   void paperFigureTwoFollowsTheClosedForm();
@@ -225,10 +226,47 @@ void FiguresTest::shownFilterDrawsOnlyTheChosenControllers() {
   QVERIFY(!graphNamed(plot, QStringLiteral("Reset PID B")));
 }
 
+// Fig. 10 has one strip per controller; five strips would be too low to read, so five controllers
+// share one axis, each named in the legend with its errors.
+void FiguresTest::manyControllersShareOneNoiseAxis() {
+  QCustomPlot three;
+  buildNoise(three, data_);
+  QCOMPARE(three.axisRectCount(), 3);
+  QVERIFY(!three.legend->visible());
+
+  Design d = paperDesign();
+  for (const char* copy : {"reset_a", "reset_b"}) {
+    ControllerSpec c = *d.find(copy);
+    c.name += "_copy";
+    c.label = c.labelOrName() + " (copy)";
+    d.controllers.push_back(c);
+  }
+  StudyRequest request;
+  request.timeDomain = true;
+  const auto study = runStudy(d, request);
+  FigureData five;
+  five.study = study.get();
+  QCustomPlot plot;
+  buildNoise(plot, five);
+  QCOMPARE(plot.axisRectCount(), 1);
+  QVERIFY(plot.legend->visible());
+  QCOMPARE(plot.graphCount(), 5);
+  for (const ControllerResult& c : study->controllers) {
+    QVERIFY(c.noise);
+    const QCPGraph* g = graphNamed(plot, QString::fromStdString(c.spec.labelOrName()) + QStringLiteral(": max "));
+    QVERIFY2(g, c.spec.name.c_str());
+    QVERIFY(g->name().contains(QStringLiteral("RMS ") + displayFixed(c.noise->rms * 1e9, 2) + QStringLiteral(" nm")));
+  }
+  QVERIFY(allFinite(plot));
+}
+
 void FiguresTest::failedControllerIsExplainedInThePlot() {
   Design d = paperDesign();
   for (ControllerSpec& c : d.controllers)
-    if (c.name == "reset_b") c.phaseMarginDeg = 89.0;  // beyond what γ ∈ (−1, 1) can reach
+    if (c.name == "reset_b") {
+      c.phaseMarginDeg = 89.0;  // beyond what γ ∈ (−1, 1) can reach
+      c.label = "Reset PID B, with a label as long as a structure's";
+    }
   const auto s = runStudy(d);
   QVERIFY(!s->find("reset_b")->ok());
   FigureData fd;
@@ -238,6 +276,28 @@ void FiguresTest::failedControllerIsExplainedInThePlot() {
     buildFigure(kind, plot, fd);
     QVERIFY2(hasText(plot, QStringLiteral("could not be computed")), qPrintable(figureTitle(kind)));
     QVERIFY(allFinite(plot));
+  }
+  // In a window's narrow plot the short note ("… not computed") is whole within its axis rect.
+  fd.compact = true;
+  for (FigureKind kind : kPlotGridFigures) {
+    QCustomPlot narrow;
+    narrow.resize(240, 220);
+    buildFigure(kind, narrow, fd);
+    narrow.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&narrow));
+    narrow.replot();
+    bool found = false;
+    for (int i = 0; i < narrow.itemCount(); ++i) {
+      auto* t = qobject_cast<QCPItemText*>(narrow.item(i));
+      if (!t || !QString(t->text()).replace(QLatin1Char('\n'), QLatin1Char(' ')).contains(QStringLiteral("not computed"))) continue;
+      found = true;
+      const int width = QFontMetrics(t->font()).size(0, t->text()).width() + t->padding().left() + t->padding().right();
+      QVERIFY2(width <= t->clipAxisRect()->width(),
+               qPrintable(figureTitle(kind) + QStringLiteral(": %1 px in %2").arg(width).arg(t->clipAxisRect()->width())));
+      QVERIFY2(t->text().remove(QLatin1Char('\n')).remove(QLatin1Char(' ')).contains(QStringLiteral("structure's:notcomputed")),
+               qPrintable(t->text()));
+    }
+    QVERIFY2(found, qPrintable(figureTitle(kind)));
   }
 }
 

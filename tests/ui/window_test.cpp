@@ -161,7 +161,7 @@ void WindowTest::anEditSignalsOnlyTheMetricsItChanged() {
   MetricsModel model;
   Design design = paperDesign();
   const StudyResult before = *runStudy(design);
-  model.setStudy(before, true);
+  model.setStudy(before, MetricsModel::Baseline::ShownSoFar);
   const int columns = model.columnCount();
   QCOMPARE(columns, 7);  // metric, then value and Δ of PID, A, B
   std::vector<QString> shown;
@@ -175,7 +175,7 @@ void WindowTest::anEditSignalsOnlyTheMetricsItChanged() {
   const StudyResult after = *runStudy(design, reuse);
   QSignalSpy resets(&model, &QAbstractItemModel::modelReset);
   QSignalSpy changes(&model, &QAbstractItemModel::dataChanged);
-  model.setStudy(after, true);
+  model.setStudy(after, MetricsModel::Baseline::ShownSoFar);
   QCOMPARE(resets.count(), 0);
   QVERIFY(changes.count() > 0);
   const auto signalled = [&](int r, int c) {

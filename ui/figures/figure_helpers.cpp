@@ -136,6 +136,7 @@ void noteFailures(QCPAxisRect* rect, const std::vector<ShownController>& shown, 
                               : addNote(rect, 0.01, 0.98, lines.join(QLatin1Char('\n')), Qt::AlignLeft | Qt::AlignBottom,
                                         QColor(150, 30, 30));
   note->setPen(QPen(QColor(150, 30, 30), 1));
+  wrapWithinRect(note, lines.join(QLatin1Char('\n')));
 }
 
 void drawBode(const std::vector<QCPAxisRect*>& rects, const std::vector<BodeCurve>& curves, double fromHz,

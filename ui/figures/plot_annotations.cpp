@@ -130,25 +130,39 @@ void addBand(QCPAxisRect* rect, double x0, double x1, const QColor& fill) {
 namespace {
 
 // `text` broken at spaces into lines no wider than `width` pixels in `font` (a word wider than
-// that stands on a line of its own).
+// that stands on a line of its own); its own line breaks stay.
 QString wrapped(const QString& text, const QFont& font, int width) {
   const QFontMetrics metrics(font);
   QStringList lines;
-  QString line;
-  for (const QString& word : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
-    const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
-    if (!line.isEmpty() && metrics.horizontalAdvance(longer) > width) {
-      lines << line;
-      line = word;
-    } else {
-      line = longer;
+  for (const QString& paragraph : text.split(QLatin1Char('\n'))) {
+    QString line;
+    for (const QString& word : paragraph.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+      const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
+      if (!line.isEmpty() && metrics.horizontalAdvance(longer) > width) {
+        lines << line;
+        line = word;
+      } else {
+        line = longer;
+      }
     }
+    lines << line;
   }
-  if (!line.isEmpty()) lines << line;
   return lines.join(QLatin1Char('\n'));
 }
 
 }  // namespace
+
+void wrapWithinRect(QCPItemText* note, const QString& text) {
+  // The note is clipped to its rect, whose width is known once the layout has sized it. The
+  // connection ends with the note.
+  QObject::connect(note->parentPlot(), &QCustomPlot::afterLayout, note, [note, text] {
+    const QCPAxisRect* area = note->clipAxisRect();  // null once the rect is gone
+    if (!area) return;
+    const QMargins padding = note->padding();
+    const int width = area->width() - padding.left() - padding.right() - 8;
+    note->setText(width > 0 ? wrapped(text, note->font(), width) : text);
+  });
+}
 
 void showPlotMessage(QCustomPlot& plot, const QString& message) {
   QCPAxisRect* rect = plot.axisRect();
@@ -159,16 +173,8 @@ void showPlotMessage(QCustomPlot& plot, const QString& message) {
   note->setFont(f);
   note->setTextAlignment(Qt::AlignCenter);
   note->setPen(QPen(QColor(150, 30, 30), 1));
-  const QMargins padding(8, 6, 8, 6);
-  note->setPadding(padding);
-  // Whole in a narrow plot too: once the layout has sized the axis rect, the message is broken
-  // into lines that fit it (the note is clipped to the rect). The connection ends with the note.
-  QObject::connect(&plot, &QCustomPlot::afterLayout, note, [note, message, padding] {
-    const QCPAxisRect* area = note->clipAxisRect();  // null once the rect is gone
-    if (!area) return;
-    const int width = area->width() - padding.left() - padding.right() - 8;
-    note->setText(width > 0 ? wrapped(message, note->font(), width) : message);
-  });
+  note->setPadding(QMargins(8, 6, 8, 6));
+  wrapWithinRect(note, message);  // whole in a narrow plot too
 }
 
 }  // namespace resetlab::ui

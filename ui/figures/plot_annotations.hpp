@@ -37,6 +37,9 @@ void addPointMarker(QCPAxisRect* rect, double x, double y, const QColor& color, 
 /// A text note at a position given as fractions of `rect` (0,0 top left), aligned by `alignment`.
 QCPItemText* addNote(QCPAxisRect* rect, double fx, double fy, const QString& text,
                      Qt::Alignment alignment = Qt::AlignLeft | Qt::AlignTop, const QColor& color = Qt::black);
+/// Keeps `note` whole within its axis rect: once the layout has sized the rect, `text` is broken
+/// into lines that fit it.
+void wrapWithinRect(QCPItemText* note, const QString& text);
 /// A shaded band between x0 and x1 over the full height of `rect`.
 void addBand(QCPAxisRect* rect, double x0, double x1, const QColor& fill);
 

@@ -117,8 +117,13 @@ void buildNoise(QCustomPlot& plot, const FigureData& data) {
     if (r) runs.push_back({s, r, curvesOf(data, *s.result)});
     else if (s.result->ok() && s.result->timeDomainError) notes << missingRunNote(s, data.compact);
   }
-  const std::vector<QCPAxisRect*> rects = resetPlot(plot, std::max<int>(1, static_cast<int>(runs.size())));
-  plot.legend->setVisible(false);
+  // One strip per controller, as Fig. 10; more than a few strips would be too low to read, so
+  // beyond them the errors share one axis with a legend, as the tracking figure has them.
+  constexpr std::size_t kMostStrips = 4;
+  const bool overlaid = runs.size() > kMostStrips;
+  const int strips = overlaid ? 1 : std::max<int>(1, static_cast<int>(runs.size()));
+  const std::vector<QCPAxisRect*> rects = resetPlot(plot, strips);
+  plot.legend->setVisible(overlaid && !runs.empty());
   if (runs.empty()) {
     setupLinearAxis(rects[0]->axis(QCPAxis::atBottom), QStringLiteral("Time [s]"));
     setupLinearAxis(rects[0]->axis(QCPAxis::atLeft), QStringLiteral("Error r − y [nm]"));
@@ -138,23 +143,32 @@ void buildNoise(QCustomPlot& plot, const FigureData& data) {
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const ShownController& s = runs[i].controller;
     const SimulationResult* r = runs[i].run;
-    QCPAxisRect* rect = rects[i];
-    const bool last = i + 1 == runs.size();
+    QCPAxisRect* rect = rects[overlaid ? 0 : i];
+    QString text = s.label;
+    if (s.result->noise)
+      text += QStringLiteral(": max %1 nm, RMS %2 nm").arg(displayFixed(s.result->noise->max * 1e9, 1),
+                                                          displayFixed(s.result->noise->rms * 1e9, 2));
+    if (r->diverged) text += QStringLiteral(" — diverged");
+    if (overlaid && i > 0) {
+      addCurve(rect, runs[i].points->noiseErrorNm, curvePen(s.color, 0.9), text);
+      continue;
+    }
+    const bool last = overlaid || i + 1 == runs.size();
     setupLinearAxis(rect->axis(QCPAxis::atBottom), last ? QStringLiteral("Time [s]") : QString());
     setupLinearAxis(rect->axis(QCPAxis::atLeft), QStringLiteral("r − y [nm]"));
     rect->axis(QCPAxis::atBottom)->setRange(0.0, tEnd);
     rect->axis(QCPAxis::atLeft)->setRange(-lim, lim);
     addBand(rect, std::max(0.0, r->t.back() - window), r->t.back(), QColor(235, 235, 235));
-    addCurve(rect, runs[i].points->noiseErrorNm, curvePen(s.color, 0.9), s.label);
+    addCurve(rect, runs[i].points->noiseErrorNm, curvePen(s.color, 0.9), overlaid ? text : s.label);
     addHorizontalLine(rect, 0.0, referenceLineColor());
-    QString text = s.label;
-    if (s.result->noise)
-      text += QStringLiteral(": max %1 nm, RMS %2 nm over the last %3 s (shaded)")
-                  .arg(displayFixed(s.result->noise->max * 1e9, 1), displayFixed(s.result->noise->rms * 1e9, 2),
-                       displayFixed(window, 2));
-    if (r->diverged) text += QStringLiteral(" — diverged");
-    addNote(rect, 0.01, 0.04, text, Qt::AlignLeft | Qt::AlignTop, s.color);
+    if (overlaid)
+      addNote(rect, 0.01, 0.04, QStringLiteral("RMS over the last %1 s (shaded)").arg(displayFixed(window, 2)),
+              Qt::AlignLeft | Qt::AlignTop, QColor(90, 90, 90));
+    else
+      addNote(rect, 0.01, 0.04, text + QStringLiteral(" over the last %1 s (shaded)").arg(displayFixed(window, 2)),
+              Qt::AlignLeft | Qt::AlignTop, s.color);
   }
+  if (overlaid) placeLegendBelow(plot, 2, legendWidth(plot, data));
   const double amp = study.design.scenario.noise.amplitude * 1e9;
   QString noiseNote = QStringLiteral("measurement noise: uniform in ±%1 nm, seed %2")
                           .arg(displayFixed(amp, 0), QString::number(study.design.scenario.noise.seed));

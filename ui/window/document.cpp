@@ -47,6 +47,7 @@ void Document::reset(const Design& design, const QString& filePath, bool modifie
   undoStack_.clear();
   ++mergeEpoch_;
   ++editSerial_;
+  openedSerial_ = editSerial_;
   design_ = design;
   if (modified) undoStack_.resetClean();
   else undoStack_.setClean();

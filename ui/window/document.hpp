@@ -31,6 +31,8 @@ public:
   /// Counts edit steps: a new command, an undo, a redo, new or open. Consecutive merged slider
   /// moves of one control are one step.
   quint64 editSerial() const { return editSerial_; }
+  /// The edit step of the last New, Open or restore (reset): the first of the design now open.
+  quint64 openedSerial() const { return openedSerial_; }
 
   /// Pushes an edit of one parameter. Consecutive edits of the same control merge into one undo
   /// step until endEditGroup() (slider released, spin box done). Throws InputError as applyEdit.
@@ -69,6 +71,7 @@ private:
   QUndoStack undoStack_;
   QString filePath_;
   quint64 editSerial_ = 0;
+  quint64 openedSerial_ = 0;
   int mergeEpoch_ = 0;
   bool pushing_ = false;
 };

@@ -50,7 +50,11 @@ MetricsModel::Column MetricsModel::columnOf(const ControllerResult& c, const Stu
   return col;
 }
 
-void MetricsModel::setStudy(const StudyResult& study, bool newStep) {
+void MetricsModel::setStudy(const StudyResult& study, Baseline baseline) {
+  const auto updateBaseline = [&] {
+    if (baseline == Baseline::ShownSoFar) baseline_ = current_;
+    if (baseline == Baseline::None) baseline_.clear();
+  };
   std::vector<std::string> order;
   std::map<std::string, QString> labels;
   std::map<std::string, Column> current;
@@ -63,7 +67,7 @@ void MetricsModel::setStudy(const StudyResult& study, bool newStep) {
   if (order == order_ && labels == labels_ && headings == headings_ && !current_.empty()) {
     // The same rows and columns (a slider moved): only the cells whose text changed repaint.
     const std::vector<QString> before = shownTexts();
-    if (newStep) baseline_ = current_;
+    updateBaseline();
     current_ = std::move(current);
     const std::vector<QString> after = shownTexts();
     const int columns = columnCount();
@@ -81,7 +85,7 @@ void MetricsModel::setStudy(const StudyResult& study, bool newStep) {
     return;
   }
   beginResetModel();
-  if (newStep) baseline_ = current_;
+  updateBaseline();
   headings_ = std::move(headings);
   order_ = std::move(order);
   labels_ = std::move(labels);

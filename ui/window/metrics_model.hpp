@@ -28,8 +28,14 @@ public:
   /// The row of the metric with this id ("phase_margin_deg"); −1 if there is none.
   static int rowOf(std::string_view id);
 
-  /// Shows a new study. With `newStep` the values shown so far become the Δ baseline.
-  void setStudy(const StudyResult& study, bool newStep);
+  /// What the Δ columns compare a new study with.
+  enum class Baseline {
+    Keep,        ///< the same edit step: the baseline stays
+    ShownSoFar,  ///< a new edit step: the values shown so far
+    None,        ///< a design just opened: nothing (no Δ against another design)
+  };
+  /// Shows a new study, and sets the Δ baseline as `baseline` says.
+  void setStudy(const StudyResult& study, Baseline baseline);
   /// Nothing to show (the design cannot be computed): values become "—".
   void clear();
   void setShown(const std::vector<std::string>& names);

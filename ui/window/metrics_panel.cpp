@@ -12,6 +12,7 @@
 #include <algorithm>
 
 #include "figures/figure_helpers.hpp"
+#include "window/document.hpp"
 #include "window/metrics_model.hpp"
 #include "window/session.hpp"
 
@@ -82,7 +83,11 @@ void MetricsPanel::onResultShown() {
   if (result.error) {
     model_->clear();
   } else {
-    model_->setStudy(*result.study, newStep);
+    using Baseline = MetricsModel::Baseline;
+    // A design just opened (New, Open, an example) has nothing to compare with: its first values
+    // are not a change from those of the design before it.
+    const bool opened = result.editSerial == session_->document()->openedSerial();
+    model_->setStudy(*result.study, opened ? Baseline::None : newStep ? Baseline::ShownSoFar : Baseline::Keep);
     for (const ControllerResult& c : result.study->controllers)
       if (c.ok() && c.controller.resetElement) mostResetsShown_[c.spec.name] = 0;
   }
