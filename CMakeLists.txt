@@ -22,6 +22,7 @@ option(RESETLAB_WERROR "Treat compiler warnings as errors" OFF)
 option(RESETLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RESETLAB_BUILD_UI "Build the Qt window, the report renderer and the GUI tests" ON)
 option(RESETLAB_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(RESETLAB_PYTHON "Build the resetlab Python module where pybind11 and Python are found" ON)
 
 # Flags every ResetLab target gets (third-party code is not compiled here).
 add_library(resetlab_warnings INTERFACE)
@@ -67,6 +68,21 @@ if(RESETLAB_BUILD_UI)
 endif()
 
 add_subdirectory(app)
+
+if(RESETLAB_PYTHON)
+  # Debian's Python, where python3-numpy and python3-pytest are (not another python3 on PATH).
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "The Python module is not built: install pybind11-dev and python3-dev (packaging/debian-deps.sh)")
+  endif()
+endif()
 
 if(BUILD_TESTING)
   find_package(GTest 1.10 REQUIRED)

@@ -134,7 +134,9 @@ set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION TRUE)
 # wayland), the Mesa drivers for on-screen OpenGL, and the fonts the reports are set in.
 # libosmesa6 is opened at run time (dlopen), so dpkg-shlibdeps cannot see it.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins, libosmesa6")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, fonts-dejavu-core")
+# The Python module (lib/python3/dist-packages/resetlab*.so) is loaded by python3, which
+# dpkg-shlibdeps does not see; NumPy is imported when it first returns an array.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri, fonts-dejavu-core, python3, python3-numpy")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
 "ResetLab designs and tunes reset controllers for precision motion. It places
 a Reset PID, whose constant-in-gain, lead-in-phase reset element takes over

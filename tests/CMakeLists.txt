@@ -28,6 +28,10 @@ endif()
 
 add_subdirectory(cli)
 
+if(TARGET resetlab_python)
+  add_subdirectory(python)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/e2e/CMakeLists.txt)
   add_subdirectory(e2e)
 endif()
