@@ -14,7 +14,7 @@ packages=(
   # Tests, benchmarks, JSON and command line
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
   # The Python module, its tests and examples
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib jupyter-nbconvert python3-ipykernel
   # Headless runs and report checks
   xvfb xauth imagemagick poppler-utils
   # Fuzzing and sanitizers

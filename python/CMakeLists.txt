@@ -7,6 +7,7 @@ pybind11_add_module(resetlab_python MODULE
   cancellable.cpp
   design_binding.cpp
   study_binding.cpp
+  tune_binding.cpp
   python_values.cpp)
 target_include_directories(resetlab_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(resetlab_python PRIVATE ResetLab::core resetlab_warnings)

@@ -12,5 +12,7 @@ namespace py = pybind11;
 void bindDesign(py::module_& m);
 /// study, Study: metrics, stability, frequency responses, runs (study_binding.cpp).
 void bindStudy(py::module_& m);
+/// tune, TuneResult, export (tune_binding.cpp).
+void bindTuning(py::module_& m);
 
 }  // namespace resetlab::python

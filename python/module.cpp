@@ -18,4 +18,5 @@ PYBIND11_MODULE(resetlab, m) {
   py::register_exception<resetlab::DesignError>(m, "DesignError", PyExc_ValueError);
   resetlab::python::bindDesign(m);
   resetlab::python::bindStudy(m);
+  resetlab::python::bindTuning(m);
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // study(design, parts, controllers) and its result: the pipeline of every front end (runStudy),
 // the metrics from the one metric table, and the frequency responses and runs as NumPy arrays.
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <set>
 #include <string>
@@ -14,6 +16,8 @@
 #include "cancellable.hpp"
 #include "python_values.hpp"
 #include "resetlab/base/errors.hpp"
+#include "resetlab/base/format.hpp"
+#include "resetlab/base/parallel.hpp"
 #include "resetlab/base/units.hpp"
 #include "resetlab/harmonics/closed_loop_harmonics.hpp"
 #include "resetlab/reset/loop.hpp"
@@ -100,20 +104,52 @@ py::dict stabilityOf(const ControllerResult& c) {
   return out;
 }
 
-py::array_t<std::complex<double>> frf(const StudyResult& s, const std::string& controller, const std::string& kind,
-                                      const py::array_t<double, py::array::c_style | py::array::forcecast>& hz,
-                                      int order) {
+using Frequencies = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+// The response of `kind` of a controller at `hz`, into `values` (hz.size() of them), without the GIL.
+void responseAt(const StudyResult& s, const std::string& controller, const std::string& kind, const Frequencies& hz,
+                int order, std::complex<double>* values) {
   const ControllerResult& c = computed(s, controller);
   const ResponseKind k = parseResponseKind(kind);
   const py::ssize_t n = hz.size();
-  py::array_t<std::complex<double>> out(n);
   const double* in = hz.data();
-  std::complex<double>* values = out.mutable_data();
   for (py::ssize_t i = 0; i < n; ++i)
-    if (!(in[i] > 0.0)) throw InputError("hz must hold frequencies > 0 Hz, got " + std::to_string(in[i]));
+    if (!(in[i] > 0.0) || !std::isfinite(in[i]))
+      throw InputError("hz must hold finite frequencies > 0 Hz, got " + formatNumber(in[i]));
   py::gil_scoped_release unlocked;
-  for (py::ssize_t i = 0; i < n; ++i) values[i] = response(k, c.controller, s.plant, hzToRadPerSec(in[i]), order);
+  // In blocks, so that a point costs what the core's loop costs and not a task of its own.
+  constexpr std::size_t kBlock = 2048;
+  const auto count = static_cast<std::size_t>(n);
+  parallelFor((count + kBlock - 1) / kBlock, [&](std::size_t b) {
+    for (std::size_t i = b * kBlock; i < std::min(count, (b + 1) * kBlock); ++i)
+      values[i] = response(k, c.controller, s.plant, hzToRadPerSec(in[i]), order);
+  });
+}
+
+py::array_t<std::complex<double>> frf(const StudyResult& s, const std::string& controller, const std::string& kind,
+                                      const Frequencies& hz, int order) {
+  py::array_t<std::complex<double>> out(hz.size());
+  responseAt(s, controller, kind, hz, order, out.mutable_data());
   return out;
+}
+
+// A frequency response with the data members of python-control's FrequencyResponseData: `omega`
+// (rad/s, increasing) and `fresp` (outputs × inputs × frequencies), so that
+// control.frd(r.fresp, r.omega) takes it as it is.
+struct FrequencyResponse {
+  std::string name;
+  py::array_t<double> hz;
+  py::array_t<std::complex<double>> values;
+};
+
+FrequencyResponse frd(const StudyResult& s, const std::string& controller, const std::string& kind,
+                      const Frequencies& hz, int order) {
+  const double* in = hz.data();
+  for (py::ssize_t i = 1; i < hz.size(); ++i)
+    if (!(in[i] > in[i - 1])) throw InputError("hz must increase for a frequency response, as python-control's omega");
+  FrequencyResponse r{controller + ": " + kind, py::array_t<double>(hz.size()), frf(s, controller, kind, hz, order)};
+  std::copy(in, in + hz.size(), r.hz.mutable_data());
+  return r;
 }
 
 py::dict run(const StudyResult& s, const std::string& controller, const std::string& which) {
@@ -181,6 +217,32 @@ py::dict harmonicsOf(const StudyResult& s, const std::string& controller) {
 }  // namespace
 
 void bindStudy(py::module_& m) {
+  py::class_<FrequencyResponse>(m, "FrequencyResponse",
+                                "A SISO frequency response with python-control's FRD data members.")
+      .def_readonly("name", &FrequencyResponse::name)
+      .def_readonly("hz", &FrequencyResponse::hz, "Frequencies in Hz.")
+      .def_property_readonly(
+          "omega",
+          [](const FrequencyResponse& r) {
+            py::array_t<double> w(r.hz.size());
+            for (py::ssize_t i = 0; i < r.hz.size(); ++i) w.mutable_data()[i] = hzToRadPerSec(r.hz.data()[i]);
+            return w;
+          },
+          "Frequencies in rad/s (python-control's omega).")
+      .def_property_readonly(
+          "fresp",
+          [](const FrequencyResponse& r) {
+            py::array_t<std::complex<double>> view = r.values;  // the same data
+            return view.reshape({py::ssize_t{1}, py::ssize_t{1}, r.values.size()});
+          },
+          "The response as a 1 × 1 × n complex array (python-control's fresp).")
+      .def_readonly("response", &FrequencyResponse::values, "The response as a 1-D complex array.")
+      .def("__array__", [](const FrequencyResponse& r, const py::args&, const py::kwargs&) { return r.values; })
+      .def("__len__", [](const FrequencyResponse& r) { return r.values.size(); })
+      .def("__repr__", [](const FrequencyResponse& r) {
+        return "<resetlab.FrequencyResponse " + r.name + " at " + std::to_string(r.values.size()) + " frequencies>";
+      });
+
   py::class_<StudyResult, std::shared_ptr<StudyResult>>(
       m, "Study",
       "What study() found: every controller tuned and analysed, and the parts asked for. Read-only.")
@@ -228,6 +290,10 @@ void bindStudy(py::module_& m) {
            "'controller' C, 'loop' L = CP, 'sensitivity' S or 'complementary' T, each its describing\n"
            "function (order 1) or, for C and L, the higher-order SIDF of odd order n. The stage is the\n"
            "design's, delay included. The same numbers as `resetlab frf`.")
+      .def("frd", &frd, py::arg("controller"), py::arg("response") = "loop", py::kw_only(), py::arg("hz"),
+           py::arg("order") = 1,
+           "As frf, as a FrequencyResponse with python-control's data members omega and fresp:\n"
+           "control.frd(r.fresp, r.omega) is the same response in python-control. `hz` must increase.")
       .def("simulate", &run, py::arg("controller"), py::arg("case") = "tracking",
            "The sampled loop's run ('tracking' or 'noise') as arrays t, r, y, e, u (SI units) and reset\n"
            "(True where R reset), and whether it diverged. Needs parts=[..., 'time'].")

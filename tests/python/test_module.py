@@ -4,6 +4,7 @@ the same responses as `resetlab frf` and runs as `resetlab simulate`; the design
 as ValueErrors; the round trip of a design; Ctrl-C, threads and memory."""
 import _thread
 import csv
+import hashlib
 import io
 import json
 import math
@@ -135,7 +136,7 @@ def test_bad_input_is_a_value_error_naming_the_key():
         resetlab.load_design("/nonexistent/design.json")
     with pytest.raises(ValueError, match="'frequency', 'harmonics', 'time', 'identification'"):
         resetlab.study(design, parts=["frequency", "bode"])
-    with pytest.raises(ValueError, match="hz must hold frequencies > 0"):
+    with pytest.raises(ValueError, match="hz must hold finite frequencies > 0 Hz, got 0"):
         resetlab.study(design, parts=["frequency"]).frf("pid", hz=[0.0])
 
 
@@ -155,10 +156,18 @@ def test_progress_is_reported_up_to_the_total():
     assert [k for k, _ in seen] == sorted(k for k, _ in seen)
 
 
-def test_ctrl_c_stops_an_identification():
+def long_identification():
     d = resetlab.paper_design().to_dict()
     d["scenario"]["identification"].update(points=2000, settle_s=4.0)  # seconds of work, not tenths
-    design = resetlab.Design.from_dict(d)
+    return resetlab.study(resetlab.Design.from_dict(d), parts=["frequency", "identification"])
+
+
+def long_tune():
+    return resetlab.tune(resetlab.paper_design(), "reset_b", budget=100000)
+
+
+@pytest.mark.parametrize("work", [long_identification, long_tune], ids=["identification", "tune"])
+def test_ctrl_c_stops_long_work(work):
     limit = 1.0 if SANITIZED else 0.1
     interrupted = []
 
@@ -170,7 +179,7 @@ def test_ctrl_c_stops_an_identification():
     interrupter = threading.Thread(target=interrupt)
     interrupter.start()
     with pytest.raises(KeyboardInterrupt):
-        resetlab.study(design, parts=["frequency", "identification"])
+        work()
     interrupter.join()
     latency = time.monotonic() - interrupted[0]
     assert latency < limit, f"KeyboardInterrupt {latency * 1e3:.0f} ms after Ctrl-C"
@@ -209,3 +218,51 @@ def test_a_thousand_studies_keep_the_memory_bounded():
         resetlab.study(design, parts=["frequency"]).metrics
     grown = rss_mb() - start
     assert grown < 32.0, f"RSS grew {grown:.1f} MB over 900 studies"
+
+
+def test_frd_has_the_data_members_of_python_control(paper):
+    # python-control's FrequencyResponseData keeps omega (rad/s, increasing) and fresp (outputs x
+    # inputs x frequencies); control.frd(r.fresp, r.omega) reads just those.
+    hz = np.geomspace(1.0, 1e4, 50)
+    r = paper.frd("reset_b", "loop", hz=hz)
+    assert r.fresp.shape == (1, 1, 50) and r.fresp.dtype == np.complex128
+    np.testing.assert_allclose(r.omega, 2 * np.pi * hz, rtol=1e-15)
+    assert np.all(np.diff(r.omega) > 0)
+    np.testing.assert_array_equal(r.fresp[0, 0], paper.frf("reset_b", "loop", hz=hz))
+    np.testing.assert_array_equal(np.asarray(r), r.response)
+    with pytest.raises(ValueError, match="must increase"):
+        paper.frd("reset_b", hz=[100.0, 10.0])
+
+
+def test_tune_is_that_of_the_command_line(tmp_path):
+    args = ["--controller", "reset_b", "--budget", "30", "--seed", "1", "--constraint", "pm>=40"]
+    expected = json.loads(command("tune", *args, "--json", "-o", str(tmp_path / "tuned.json")))
+    got = resetlab.tune(resetlab.paper_design(), "reset_b", budget=30, seed=1, constraints=["pm>=40"])
+    assert got.found == expected["found"]
+    assert got.best["values"] == expected["best"]["values"]
+    assert [p["values"] for p in got.pareto] == [p["values"] for p in expected["pareto"]]
+    assert got.design == resetlab.load_design(tmp_path / "tuned.json")
+    tuned = got.design.controller("reset_b")
+    assert tuned["gamma"] == pytest.approx(got.best["values"]["gamma"], rel=1e-15)
+    with pytest.raises(ValueError, match="pm>=40|constraint"):
+        resetlab.tune(resetlab.paper_design(), "reset_b", budget=30, constraints=["pm>>40"])
+
+
+def test_export_is_that_of_the_command_line(tmp_path):
+    design = resetlab.paper_design()
+    paths = resetlab.export(design, "reset_a", path=tmp_path / "py")
+    assert sorted(p.name for p in paths) == ["resetlab_reset_a.c", "resetlab_reset_a.h"]
+    command("export", "--controller", "reset_a", "-o", str(tmp_path / "cli"))
+    sha = hashlib.sha256(design.to_json().encode()).hexdigest()
+    for name in ("resetlab_reset_a.h", "resetlab_reset_a.c"):
+        ours = (tmp_path / "py" / name).read_text().splitlines()
+        theirs = (tmp_path / "cli" / name).read_text().splitlines()
+        assert len(ours) == len(theirs)
+        for a, b in zip(ours, theirs):
+            if "SHA-256" in a or "SHA256" in a:
+                assert sha in a  # the design as ResetLab writes it; the command line names its file's text
+            else:
+                assert a == b
+    assert json.loads(resetlab.export(design, "reset_a", format="json", path=tmp_path / "j")[0].read_text())["schema"]
+    with pytest.raises(ValueError, match="format"):
+        resetlab.export(design, "reset_a", format="cpp", path=tmp_path / "x")
