@@ -33,9 +33,11 @@ TEST(Examples, TheIndexListsEveryDesignOfTheFolderOnce) {
       data.insert(d.get<std::string>());
     }
   }
-  // Every file of the folder is an example, a data file of one, or the index itself.
+  // Every file of the folder is an example, a data file of one, or the index itself; the folder
+  // python/ holds the Python examples (tests/python runs them).
   for (const auto& entry : std::filesystem::directory_iterator(kExamples)) {
     const std::string name = entry.path().filename().string();
+    if (name == "python" && entry.is_directory()) continue;
     EXPECT_TRUE(listed.count(name) || data.count(name) || name == "examples.json") << name << " is in no example";
   }
 }
