@@ -14,7 +14,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-set(CMAKE_INSTALL_DOCDIR "${CMAKE_INSTALL_DATAROOTDIR}/doc/resetlab" CACHE PATH "Documentation folder")
+# Relative, so that it lands under the install prefix (/usr/share/doc/resetlab in the package);
+# set before GNUInstallDirs, whose default would be share/doc/ResetLab.
+set(CMAKE_INSTALL_DOCDIR "share/doc/resetlab" CACHE PATH "Documentation folder")
 include(GNUInstallDirs)
 include(CTest)
 

@@ -102,6 +102,15 @@ if(BUILD_TESTING)
                    -DMETAINFO=${RESETLAB_METAINFO_FILE}
                    -DMAN_PAGE=${RESETLAB_MAN_PAGE}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check-version.cmake)
+
+  # What the package holds, where the README says: installed into a scratch prefix.
+  add_test(NAME packaging.install_layout
+           COMMAND ${CMAKE_COMMAND}
+                   -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                   -DPREFIX=${CMAKE_BINARY_DIR}/install-layout-test
+                   -DDOCDIR=${CMAKE_INSTALL_DOCDIR}
+                   -DPYTHON_DIR=$<$<TARGET_EXISTS:resetlab_python>:${RESETLAB_PYTHON_INSTALL_DIR}>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check-install.cmake)
 endif()
 
 # --- Debian package ---------------------------------------------------------------------------------
