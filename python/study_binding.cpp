@@ -168,6 +168,10 @@ py::dict run(const StudyResult& s, const std::string& controller, const std::str
   out["e"] = toArray(r->e);
   out["u"] = toArray(r->u);
   out["reset"] = toBoolArray(r->reset);
+  std::vector<double> resetTimes;
+  for (std::size_t k = 0; k < r->reset.size(); ++k)
+    if (r->reset[k]) resetTimes.push_back(r->t[k]);
+  out["reset_times"] = toArray(resetTimes);
   out["diverged"] = r->diverged;
   return out;
 }
@@ -295,8 +299,9 @@ void bindStudy(py::module_& m) {
            "As frf, as a FrequencyResponse with python-control's data members omega and fresp:\n"
            "control.frd(r.fresp, r.omega) is the same response in python-control. `hz` must increase.")
       .def("simulate", &run, py::arg("controller"), py::arg("case") = "tracking",
-           "The sampled loop's run ('tracking' or 'noise') as arrays t, r, y, e, u (SI units) and reset\n"
-           "(True where R reset), and whether it diverged. Needs parts=[..., 'time'].")
+           "The sampled loop's run ('tracking' or 'noise') as arrays t, r, y, e, u (SI units), reset\n"
+           "(True where R reset) and reset_times (the instants, s), and whether it diverged. Needs\n"
+           "parts=[..., 'time'].")
       .def("identified", &identified, py::arg("controller"),
            "The simulated identification sweep: hz, the identified and DF S and T, the peak |y + n|/a\n"
            "and the resets counted per period. Needs parts=[..., 'identification'].")

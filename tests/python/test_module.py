@@ -91,6 +91,9 @@ def test_simulate_is_that_of_the_command_line(paper):
             assert run[key][i] == pytest.approx(float(rows[i][key]), rel=1e-9, abs=1e-300), (i, key)
         assert bool(run["reset"][i]) == (rows[i]["reset"] == "1")
     np.testing.assert_array_equal(run["e"], run["r"] - run["y"])
+    reset_rows = [float(row["t"]) for row in rows if row["reset"] == "1"]
+    assert len(run["reset_times"]) == len(reset_rows) > 0
+    np.testing.assert_allclose(run["reset_times"], reset_rows, rtol=1e-9)
     assert np.allclose(np.diff(run["t"]), 1.0 / 20000.0)
     assert not run["diverged"]
 
