@@ -2,6 +2,8 @@
 #include "python_values.hpp"
 
 #include <algorithm>
+#include <type_traits>
+#include <variant>
 
 #include "resetlab/base/errors.hpp"
 
@@ -18,17 +20,15 @@ std::string toJson(const py::handle& value, const std::string& what) {
   }
 }
 
-py::object metricObject(const MetricDescriptor& metric, const MetricValue& value) {
-  switch (value.state) {
-    case MetricValue::State::Number:
-      return py::float_(value.number);
-    case MetricValue::State::Verdict:
-      if (metric.kind != MetricKind::Flag) return py::str(value.text);
-      if (value.tone == VerdictTone::Neutral) return py::none();
-      return py::bool_(value.holds());
-    default:
-      return py::none();
-  }
+py::object toPython(const MetricScalar& value) {
+  return std::visit(
+      [](const auto& x) -> py::object {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::monostate>)
+          return py::none();
+        else
+          return py::cast(x);
+      },
+      value);
 }
 
 py::array_t<double> toArray(const std::vector<double>& values) {

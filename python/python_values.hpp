@@ -23,9 +23,9 @@ py::object fromJson(const std::string& text);
 /// json.dumps(value); raises InputError naming `what` if it is not JSON (a set, an object).
 std::string toJson(const py::handle& value, const std::string& what);
 
-/// A metric as `analyze --json` writes it: a float, a verdict's text (a flag: a bool, None when
-/// it was not checked), or None where there is none or it was not computed.
-py::object metricObject(const MetricDescriptor& metric, const MetricValue& value);
+/// A metric as `analyze --json` writes it (metricScalar): a float, a verdict's text, a flag's
+/// bool, or None.
+py::object toPython(const MetricScalar& value);
 
 py::array_t<double> toArray(const std::vector<double>& values);
 py::array_t<std::complex<double>> toArray(const std::vector<std::complex<double>>& values);

@@ -85,8 +85,7 @@ py::dict metricsOf(const StudyResult& s, const ControllerResult& c) {
       out[m.id] = py::none();
       continue;
     }
-    const MetricValue v = readMetric(m, c, s);
-    if (v.state != MetricValue::State::NotApplicable) out[m.id] = metricObject(m, v);
+    if (const std::optional<MetricScalar> v = metricScalar(m, readMetric(m, c, s))) out[m.id] = toPython(*v);
   }
   return out;
 }
@@ -152,27 +151,34 @@ FrequencyResponse frd(const StudyResult& s, const std::string& controller, const
   return r;
 }
 
+// A part of a controller's result, or why there is none: its computation failed (DesignError), or
+// the study was not asked for it (InputError: "the study has no " + `missing`).
+template <class Part>
+const Part& partOf(const std::shared_ptr<const Part>& part, const std::optional<std::string>& error,
+                   const std::string& missing) {
+  if (part) return *part;
+  if (error) throw DesignError(*error);
+  throw InputError("the study has no " + missing);
+}
+
 py::dict run(const StudyResult& s, const std::string& controller, const std::string& which) {
   const ControllerResult& c = computed(s, controller);
   if (which != "tracking" && which != "noise")
     throw InputError("case must be 'tracking' or 'noise', got '" + which + "'");
-  const std::shared_ptr<const SimulationResult>& r = which == "tracking" ? c.trackingRun : c.noiseRun;
-  if (!r) {
-    if (c.timeDomainError) throw DesignError(*c.timeDomainError);
-    throw InputError("the study has no runs of " + controller + ": ask for them with parts=[..., 'time']");
-  }
+  const SimulationResult& r = partOf(which == "tracking" ? c.trackingRun : c.noiseRun, c.timeDomainError,
+                                     "runs of " + controller + ": ask for them with parts=[..., 'time']");
   py::dict out;
-  out["t"] = toArray(r->t);
-  out["r"] = toArray(r->r);
-  out["y"] = toArray(r->y);
-  out["e"] = toArray(r->e);
-  out["u"] = toArray(r->u);
-  out["reset"] = toBoolArray(r->reset);
+  out["t"] = toArray(r.t);
+  out["r"] = toArray(r.r);
+  out["y"] = toArray(r.y);
+  out["e"] = toArray(r.e);
+  out["u"] = toArray(r.u);
+  out["reset"] = toBoolArray(r.reset);
   std::vector<double> resetTimes;
-  for (std::size_t k = 0; k < r->reset.size(); ++k)
-    if (r->reset[k]) resetTimes.push_back(r->t[k]);
+  for (std::size_t k = 0; k < r.reset.size(); ++k)
+    if (r.reset[k]) resetTimes.push_back(r.t[k]);
   out["reset_times"] = toArray(resetTimes);
-  out["diverged"] = r->diverged;
+  out["diverged"] = r.diverged;
   return out;
 }
 
@@ -186,11 +192,9 @@ py::array_t<double> hzOf(const std::vector<double>& omega) {
 
 py::dict identified(const StudyResult& s, const std::string& controller) {
   const ControllerResult& c = computed(s, controller);
-  if (!c.identification) {
-    if (c.identificationError) throw DesignError(*c.identificationError);
-    throw InputError("the study has no identification of " + controller + ": ask for it with parts=[..., 'identification']");
-  }
-  const IdentificationResult& id = *c.identification;
+  const IdentificationResult& id =
+      partOf(c.identification, c.identificationError,
+             "identification of " + controller + ": ask for it with parts=[..., 'identification']");
   py::dict out;
   out["hz"] = hzOf(id.omega);
   out["sensitivity"] = toArray(id.sensitivity);
@@ -205,11 +209,8 @@ py::dict identified(const StudyResult& s, const std::string& controller) {
 py::dict harmonicsOf(const StudyResult& s, const std::string& controller) {
   const ControllerResult& c = computed(s, controller);
   if (!c.controller.resetElement) throw InputError(controller + " is linear: it has no higher harmonics");
-  if (!c.harmonics) {
-    if (c.harmonicsError) throw DesignError(*c.harmonicsError);
-    throw InputError("the study has no harmonics of " + controller + ": ask for them with parts=[..., 'harmonics']");
-  }
-  const ClosedLoopHarmonics& h = *c.harmonics;
+  const ClosedLoopHarmonics& h = partOf(c.harmonics, c.harmonicsError,
+                                        "harmonics of " + controller + ": ask for them with parts=[..., 'harmonics']");
   py::dict out;
   out["hz"] = hzOf(h.omega);
   out["pseudo_sensitivity"] = toArray(h.pseudoSensitivity);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <type_traits>
+#include <variant>
 
 #include "resetlab/harmonics/closed_loop_harmonics.hpp"
 #include "resetlab/lti/state_space.hpp"
@@ -26,30 +28,18 @@ json& at(json& o, const std::string& id) {
   return at(o[id.substr(0, dot)], id.substr(dot + 1));
 }
 
-// A metric's value: a number, a verdict (a string, or a bool for a flag: null when it was not
-// checked), or null where there is none; absent where it is not a quantity of the controller (the
-// harmonics of a linear loop).
+// A metric's value as metricScalar gives it; absent where it is not a quantity of the controller.
 void writeMetric(json& o, const MetricDescriptor& m, const MetricValue& v) {
-  switch (v.state) {
-    case MetricValue::State::Number:
-      at(o, m.id) = number(v.number);
-      return;
-    case MetricValue::State::Verdict:
-      if (m.kind != MetricKind::Flag)
-        at(o, m.id) = v.text;
-      else if (v.tone == VerdictTone::Neutral)
-        at(o, m.id) = nullptr;
-      else
-        at(o, m.id) = v.holds();
-      return;
-    case MetricValue::State::NotApplicable:
-      return;
-    case MetricValue::State::None:
-    case MetricValue::State::NotComputed:
-    case MetricValue::State::Failed:
-      at(o, m.id) = nullptr;
-      return;
-  }
+  const std::optional<MetricScalar> value = metricScalar(m, v);
+  if (!value) return;
+  at(o, m.id) = std::visit(
+      [](const auto& x) -> json {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::monostate>)
+          return nullptr;
+        else
+          return x;
+      },
+      *value);
 }
 
 json poles(const std::vector<std::complex<double>>& p) {

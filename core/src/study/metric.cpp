@@ -69,4 +69,22 @@ std::string withUnit(const std::string& text, const char* unit) {
   return text + " " + unit;
 }
 
+std::optional<MetricScalar> metricScalar(const MetricDescriptor& metric, const MetricValue& value) {
+  switch (value.state) {
+    case MetricValue::State::Number:
+      return std::isfinite(value.number) ? MetricScalar(value.number) : MetricScalar();
+    case MetricValue::State::Verdict:
+      if (metric.kind != MetricKind::Flag) return MetricScalar(value.text);
+      if (value.tone == VerdictTone::Neutral) return MetricScalar();
+      return MetricScalar(value.holds());
+    case MetricValue::State::NotApplicable:
+      return std::nullopt;
+    case MetricValue::State::None:
+    case MetricValue::State::NotComputed:
+    case MetricValue::State::Failed:
+      return MetricScalar();
+  }
+  return MetricScalar();
+}
+
 }  // namespace resetlab

@@ -12,6 +12,7 @@
 /// was not asked for), or its computation failed (the controller, or the run it reads).
 #include <optional>
 #include <string>
+#include <variant>
 
 #include "resetlab/design/tuning_constraint.hpp"
 #include "resetlab/study/study.hpp"
@@ -88,6 +89,12 @@ std::string formatMetricNumber(const MetricDescriptor& metric, double number);
 /// A value as plain text, no unit: the number, the verdict, the metric's `none`, "—" where it is
 /// not applicable or not computed, the failure's word.
 std::string metricText(const MetricDescriptor& metric, const MetricValue& value);
+/// A metric's value as `analyze --json` and the Python module write it: a number, a verdict's
+/// text, a flag's truth (empty when it was not checked), or empty where there is none, it was not
+/// computed or it failed. Not a value at all (nullopt) where it is not a quantity of the controller
+/// (the harmonics of a linear loop): the key is left out.
+using MetricScalar = std::variant<std::monostate, double, bool, std::string>;
+std::optional<MetricScalar> metricScalar(const MetricDescriptor& metric, const MetricValue& value);
 /// A text with a unit: "150.0 Hz", "45.00°" (no space before a degree sign), the text alone for "".
 std::string withUnit(const std::string& text, const char* unit);
 
