@@ -149,26 +149,26 @@ void buildNoise(QCustomPlot& plot, const FigureData& data) {
       text += QStringLiteral(": max %1 nm, RMS %2 nm").arg(displayFixed(s.result->noise->max * 1e9, 1),
                                                           displayFixed(s.result->noise->rms * 1e9, 2));
     if (r->diverged) text += QStringLiteral(" — diverged");
-    if (overlaid && i > 0) {
-      addCurve(rect, runs[i].points->noiseErrorNm, curvePen(s.color, 0.9), text);
-      continue;
+    const bool first = !overlaid || i == 0;  // the rect's first run: its axes, window and zero line
+    if (first) {
+      const bool last = overlaid || i + 1 == runs.size();
+      setupLinearAxis(rect->axis(QCPAxis::atBottom), last ? QStringLiteral("Time [s]") : QString());
+      setupLinearAxis(rect->axis(QCPAxis::atLeft), QStringLiteral("r − y [nm]"));
+      rect->axis(QCPAxis::atBottom)->setRange(0.0, tEnd);
+      rect->axis(QCPAxis::atLeft)->setRange(-lim, lim);
+      addBand(rect, std::max(0.0, r->t.back() - window), r->t.back(), QColor(235, 235, 235));
     }
-    const bool last = overlaid || i + 1 == runs.size();
-    setupLinearAxis(rect->axis(QCPAxis::atBottom), last ? QStringLiteral("Time [s]") : QString());
-    setupLinearAxis(rect->axis(QCPAxis::atLeft), QStringLiteral("r − y [nm]"));
-    rect->axis(QCPAxis::atBottom)->setRange(0.0, tEnd);
-    rect->axis(QCPAxis::atLeft)->setRange(-lim, lim);
-    addBand(rect, std::max(0.0, r->t.back() - window), r->t.back(), QColor(235, 235, 235));
     addCurve(rect, runs[i].points->noiseErrorNm, curvePen(s.color, 0.9), overlaid ? text : s.label);
-    addHorizontalLine(rect, 0.0, referenceLineColor());
-    if (overlaid)
-      addNote(rect, 0.01, 0.04, QStringLiteral("RMS over the last %1 s (shaded)").arg(displayFixed(window, 2)),
-              Qt::AlignLeft | Qt::AlignTop, QColor(90, 90, 90));
-    else
-      addNote(rect, 0.01, 0.04, text + QStringLiteral(" over the last %1 s (shaded)").arg(displayFixed(window, 2)),
-              Qt::AlignLeft | Qt::AlignTop, s.color);
+    if (first) addHorizontalLine(rect, 0.0, referenceLineColor());
+    if (overlaid) continue;
+    addNote(rect, 0.01, 0.04, text + QStringLiteral(" over the last %1 s (shaded)").arg(displayFixed(window, 2)),
+            Qt::AlignLeft | Qt::AlignTop, s.color);
   }
-  if (overlaid) placeLegendBelow(plot, 2, legendWidth(plot, data));
+  if (overlaid) {
+    addNote(rects[0], 0.01, 0.04, QStringLiteral("RMS over the last %1 s (shaded)").arg(displayFixed(window, 2)),
+            Qt::AlignLeft | Qt::AlignTop, QColor(90, 90, 90));
+    placeLegendBelow(plot, 2, legendWidth(plot, data));
+  }
   const double amp = study.design.scenario.noise.amplitude * 1e9;
   QString noiseNote = QStringLiteral("measurement noise: uniform in ±%1 nm, seed %2")
                           .arg(displayFixed(amp, 0), QString::number(study.design.scenario.noise.seed));
