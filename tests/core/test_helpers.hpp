@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <complex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 
@@ -35,6 +36,17 @@ inline ::testing::AssertionResult matricesNear(const Eigen::MatrixXd& a, const E
         return ::testing::AssertionFailure() << "entry (" << i << "," << j << "): " << a(i, j) << " vs " << b(i, j)
                                              << " (tolerance " << tol << ")";
   return ::testing::AssertionSuccess();
+}
+
+/// `f` throws an InputError (or another std::exception) whose message names `key`.
+template <class F>
+void expectInputErrorNaming(F f, const std::string& key) {
+  try {
+    f();
+    ADD_FAILURE() << "no error naming " << key;
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+  }
 }
 
 /// A GoogleTest name from free text: letters and digits are kept, every other run of characters

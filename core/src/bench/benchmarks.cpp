@@ -58,11 +58,13 @@ double median(std::vector<double> values) {
   return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
 }
 
-double measureSimulationSamplesPerSecond(int repeats, std::size_t samples) {
+namespace {
+
+// The rate of simulateClosedLoop of `controller` with `options` on the input of the file comment.
+double simulationRate(int repeats, std::size_t samples, const Controller& controller, const SimulationOptions& options) {
   requireRepeats(repeats);
   if (samples < 1) throw InputError("benchmark samples must be >= 1");
   const Design design = paperDesign();
-  const ControllerResult a = paperResetA();
   SimulationInput in;
   in.reference.resize(samples);
   for (std::size_t k = 0; k < samples; ++k)
@@ -70,12 +72,26 @@ double measureSimulationSamplesPerSecond(int repeats, std::size_t samples) {
   in.noise = uniformWhiteNoise(samples, 50e-9, 1);
   // One untimed run sizes (and touches) the recording buffers that the timed runs reuse.
   SimulationResult r;
-  simulateClosedLoop(a.controller, design.plant.model, design.samplingHz, in, {}, r);
+  simulateClosedLoop(controller, design.plant.model, design.samplingHz, in, options, r);
   volatile double sink = 0.0;
   return medianRate(repeats, static_cast<double>(samples), [&] {
-    simulateClosedLoop(a.controller, design.plant.model, design.samplingHz, in, {}, r);
+    simulateClosedLoop(controller, design.plant.model, design.samplingHz, in, options, r);
     sink = sink + (r.y.empty() ? 0.0 : r.y.back());
   });
+}
+
+}  // namespace
+
+double measureSimulationSamplesPerSecond(int repeats, std::size_t samples) {
+  return simulationRate(repeats, samples, paperResetA().controller, {});
+}
+
+double measureRigSimulationSamplesPerSecond(int repeats, std::size_t samples) {
+  Controller a = paperResetA().controller;
+  a.resetLaw.band = 10e-9;
+  SimulationOptions options;
+  options.rig = Rig{1e-9, 10.0, 16, 1};
+  return simulationRate(repeats, samples, a, options);
 }
 
 double measureDescribingFunctionPointsPerSecond(int repeats, std::size_t points) {

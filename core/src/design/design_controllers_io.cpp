@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// @file design_controllers_io.cpp
-/// The controller entries of a design file: the keys every entry has (name, label, kind and the
-/// optional shaping_filter {"num", "den"} of a reset element's trigger), then the keys of its
-/// structure, read and written by the structure itself (structure.hpp).
+/// The controller entries of a design file: the keys every entry has (name, label, kind, the
+/// optional shaping_filter {"num", "den"} of a reset element's trigger and its optional reset_law
+/// {"band", "dwell_s"}), then the keys of its structure, read and written by the structure itself
+/// (structure.hpp).
 #include "design_controllers_io.hpp"
 
 #include <string>
@@ -24,6 +25,12 @@ ControllerSpec readController(ObjectReader& r) {
     c.shapingFilter = readTransferFunction(f);
     f.finish();
   }
+  if (r.has("reset_law")) {  // validation refuses it for a structure without a reset element
+    ObjectReader law(r.raw("reset_law"), r.key("reset_law"), r.source());
+    c.resetLaw.band = law.number("band", 0.0);
+    c.resetLaw.dwell = law.number("dwell_s", 0.0);
+    law.finish();
+  }
   structure.read(r, c);
   r.finish();
   return c;
@@ -33,6 +40,7 @@ nlohmann::ordered_json controllerJson(const ControllerSpec& c) {
   nlohmann::ordered_json o = {{"name", c.name}, {"label", c.label}, {"kind", c.kind}};
   structureOf(c).write(c, o);
   if (c.shapingFilter) o["shaping_filter"] = transferFunctionJson(*c.shapingFilter);
+  if (!c.resetLaw.isZeroCrossing()) o["reset_law"] = {{"band", c.resetLaw.band}, {"dwell_s", c.resetLaw.dwell}};
   return o;
 }
 

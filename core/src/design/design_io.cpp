@@ -134,6 +134,20 @@ Design parseDesign(const std::string& text, const std::string& source, const std
       i.finish();
     }
     d.scenario.settleBand = s.number("settle_band_nm", d.scenario.settleBand * 1e9) * 1e-9;
+    Rig& rig = d.scenario.rig;
+    if (s.has("sensor")) {
+      ObjectReader x = s.child("sensor");
+      rig.sensorResolution = x.number("resolution_m", rig.sensorResolution);
+      x.finish();
+    }
+    if (s.has("actuator")) {
+      ObjectReader a = s.child("actuator");
+      rig.forceLimit = a.number("force_limit_n", rig.forceLimit);
+      rig.dacBits = static_cast<int>(std::clamp<long long>(a.integer("dac_bits", rig.dacBits), -1, 1000000));
+      a.finish();
+    }
+    rig.computationDelay = static_cast<int>(
+        std::clamp<long long>(s.integer("computation_delay_samples", rig.computationDelay), -1, 1000000));
     s.finish();
   }
   {
@@ -240,6 +254,11 @@ std::string serializeDesign(const Design& d, const std::filesystem::path& relati
         {"settle_periods", s.identification.settlePeriods},
         {"measure_periods", s.identification.measurePeriods}}},
       {"settle_band_nm", nanometres(s.settleBand)}};
+  // The rig's keys only when set, so that a design without them saves as it did.
+  if (s.rig.sensorResolution != 0.0) j["scenario"]["sensor"] = {{"resolution_m", s.rig.sensorResolution}};
+  if (s.rig.forceLimit != 0.0 || s.rig.dacBits != 0)
+    j["scenario"]["actuator"] = {{"force_limit_n", s.rig.forceLimit}, {"dac_bits", s.rig.dacBits}};
+  if (s.rig.computationDelay != 0) j["scenario"]["computation_delay_samples"] = s.rig.computationDelay;
   j["probes"] = {{"low_hz", d.probes.lowHz}, {"high_hz", d.probes.highHz}};
   if (d.tuning) j["tuning"] = detail::tuningJson(*d.tuning);
   return j.dump(2) + "\n";

@@ -50,6 +50,15 @@ void validateController(const Design& d, const ControllerSpec& c, const std::str
       fail(key + ".shaping_filter", "absent for a " + c.kind + " (it has no reset element to trigger)", "a filter");
     detail::checkBlock(key + ".shaping_filter", *c.shapingFilter, false);
   }
+  if (!c.resetLaw.isZeroCrossing()) {
+    const std::string law = key + ".reset_law";
+    if (!structure->info().hasResetElement)
+      fail(law, "absent for a " + c.kind + " (it has no reset element to trigger)", "a reset law");
+    validateResetLaw(c.resetLaw, law);
+    if (c.resetLaw.dwell >= d.scenario.noise.duration)
+      fail(law + ".dwell_s", "shorter than the noise run (scenario.noise.duration_s = " +
+                                 formatNumber(d.scenario.noise.duration) + " s)", c.resetLaw.dwell);
+  }
   structure->validate(c, key, [&d](const std::string& name) { return d.find(name); });
 }
 
@@ -121,6 +130,12 @@ void validate(const Design& d) {
   if (id.settlePeriods < 0) fail("scenario.identification.settle_periods", ">= 0", id.settlePeriods);
   if (id.measurePeriods < 1) fail("scenario.identification.measure_periods", ">= 1", id.measurePeriods);
   positive("scenario.settle_band_nm", d.scenario.settleBand * 1e9);
+  validateRig(d.scenario.rig, "scenario");
+  if (d.scenario.rig.sensorResolution >= d.scenario.trajectory.amplitude)
+    fail("scenario.sensor.resolution_m",
+         "smaller than the trajectory's amplitude (scenario.trajectory.amplitude_nm = " +
+             formatNumber(d.scenario.trajectory.amplitude * 1e9) + " nm), or the sensor cannot see the move",
+         d.scenario.rig.sensorResolution);
   positive("probes.low_hz", d.probes.lowHz);
   positive("probes.high_hz", d.probes.highHz);
   if (d.tuning) validateTuningSettings(*d.tuning, d, "tuning");

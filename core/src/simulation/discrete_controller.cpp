@@ -4,7 +4,7 @@
 /// R as its sampled element.
 #include "resetlab/simulation/discrete_controller.hpp"
 
-#include "resetlab/simulation/zero_crossing_reset.hpp"
+#include "resetlab/simulation/reset_law_element.hpp"
 #include "simulation_loop.hpp"
 
 namespace resetlab {
@@ -22,7 +22,7 @@ DiscreteController discreteController(const Controller& controller, double sampl
   c.samplingHz = samplingHz;
   c.pre = detail::tustinBlock(controller.pre, h);
   if (controller.shapingFilter) c.shaping = detail::tustinBlock(*controller.shapingFilter, h);
-  if (controller.resetElement) c.element = zeroCrossingReset(*controller.resetElement, samplingHz);
+  if (controller.resetElement) c.element = sampledResetElement(*controller.resetElement, controller.resetLaw, samplingHz);
   c.parallel = detail::tustinBlock(controller.parallel, h);
   c.post = detail::tustinBlock(controller.linearPart, h);
   return c;

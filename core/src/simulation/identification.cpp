@@ -162,6 +162,7 @@ IdentificationResult identifyClosedLoop(const Controller& controller, const Mass
   SimulationOptions loop;
   loop.divergenceBound = options.divergenceBound;
   loop.plantDelay = options.plantDelay;
+  loop.rig = options.rig;
   const ClosedLoopSimulator prototype(controller, plant, samplingHz, loop);
   validateFrequencies(omega, samplingHz);
   for (double w : omega) (void)planFor(w, samplingHz, spec);  // throws before any point runs

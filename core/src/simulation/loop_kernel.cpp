@@ -8,6 +8,7 @@ void LoopKernel::restart() {
   diverged = false;
   divergenceTime.reset();
   resets = 0;
+  rig.rest();
   zeroStates();
 }
 

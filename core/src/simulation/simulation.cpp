@@ -26,23 +26,26 @@ void requireBound(double divergenceBound) {
     throw InputError("simulation divergence bound must be > 0, got " + formatNumber(divergenceBound));
 }
 
-std::unique_ptr<detail::LoopKernel> build(const detail::DiscreteLoop& loop, double divergenceBound) {
+std::unique_ptr<detail::LoopKernel> build(const detail::DiscreteLoop& loop, const SimulationOptions& options) {
   std::unique_ptr<detail::LoopKernel> kernel = detail::makeKernel(loop);
   kernel->samplingHz = loop.controller.samplingHz;
-  kernel->bound = divergenceBound;
+  kernel->bound = options.divergenceBound;
+  kernel->rig = detail::RigPath(options.rig);
   return kernel;
 }
 
 std::unique_ptr<detail::LoopKernel> build(const Controller& controller, const MassSpringDamper& plant,
                                           double samplingHz, const SimulationOptions& options) {
   requireBound(options.divergenceBound);
-  return build(detail::discretise(controller, plant, options.plantDelay, samplingHz), options.divergenceBound);
+  validateRig(options.rig, "scenario");
+  return build(detail::discretise(controller, plant, options.plantDelay, samplingHz), options);
 }
 
 std::unique_ptr<detail::LoopKernel> build(const DiscreteController& controller, const MassSpringDamper& plant,
                                           const SimulationOptions& options) {
   requireBound(options.divergenceBound);
-  return build(detail::discretise(controller, plant, options.plantDelay), options.divergenceBound);
+  validateRig(options.rig, "scenario");
+  return build(detail::discretise(controller, plant, options.plantDelay), options);
 }
 
 void requireFinite(std::span<const double> v, const char* what) {

@@ -76,7 +76,7 @@ bool TimeDomainInputs::builtFor(const Design& design, const SimulatedStage& simu
   const ScenarioSpec& b = design.scenario;
   return stage == simulated && source.samplingHz == design.samplingHz && a.trajectory == b.trajectory &&
          a.feedforward == b.feedforward && a.noise.amplitude == b.noise.amplitude && a.noise.seed == b.noise.seed &&
-         a.noise.duration == b.noise.duration;
+         a.noise.duration == b.noise.duration && a.rig == b.rig;
 }
 
 TimeDomainInputs timeDomainInputs(const Design& design, const SimulatedStage& stage) {
@@ -101,6 +101,7 @@ SimulationResult simulate(const Controller& controller, const Design& design, Si
     throw InputError("the simulation inputs were built for another sampling rate or scenario");
   SimulationOptions options;
   options.plantDelay = inputs.stage.delay;
+  options.rig = design.scenario.rig;
   return simulateClosedLoop(controller, inputs.stage.model, design.samplingHz,
                             which == SimulationCase::Tracking ? inputs.tracking : inputs.noise, options);
 }

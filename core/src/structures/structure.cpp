@@ -68,6 +68,7 @@ ControllerSpec Structure::convert(const ControllerSpec& spec) const {
   out.crossoverHz = spec.crossoverHz;
   out.phaseMarginDeg = spec.phaseMarginDeg;
   if (info().hasResetElement) out.shapingFilter = spec.shapingFilter;
+  if (info().hasResetElement) out.resetLaw = spec.resetLaw;
   for (const ParameterDescriptor& d : parameters()) {
     if (!spec.parameters.has(d.key)) continue;
     const ParameterValue& v = spec.parameters.at(d.key);
@@ -151,6 +152,7 @@ void Structure::validate(const ControllerSpec& spec, const std::string& key, con
 TunedController Structure::tune(const ControllerSpec& spec, const TuningContext& context) const {
   TunedController t = tuneChain(spec, context);
   if (info().hasResetElement && spec.shapingFilter) t.controller.shapingFilter = spec.shapingFilter;
+  if (info().hasResetElement && t.controller.resetElement) t.controller.resetLaw = spec.resetLaw;
   return t;
 }
 

@@ -107,6 +107,18 @@ MetricValue settleTime(const ControllerResult& c, const StudyResult& study) {
   return v;
 }
 
+// DESIGN §3.18: the resets of the noise run per second of it (the chattering a quantised, noisy
+// error causes, which a reset band and a dwell tame).
+MetricValue noiseResetsPerSecond(const ControllerResult& c, const StudyResult& study) {
+  if (!c.controller.resetElement) return MetricValue::notApplicable();
+  if (!c.noiseRun || c.noiseRun->diverged || c.noiseRun->y.empty()) return runFailure(c);
+  const double seconds = static_cast<double>(c.noiseRun->y.size()) / study.design.samplingHz;
+  MetricValue v = MetricValue::of(static_cast<double>(c.noiseRun->resetCount) / seconds);
+  v.detail = std::to_string(c.noiseRun->resetCount) + " resets in " + formatNumber(seconds, 4) + " s (" +
+             lawName(c.controller.resetLaw) + ").";
+  return v;
+}
+
 MetricValue runsBounded(const ControllerResult& c, const StudyResult&) {
   if (c.tracking && c.noise) return MetricValue::verdict("bounded", VerdictTone::Good);
   MetricValue v = runFailure(c);
@@ -214,6 +226,11 @@ const MetricDescriptor kMetrics[] = {
      "max |r − y| with r = 0 and uniform sensor noise, over the last scenario.noise.window_s: the precision. Paper: "
      "Fig. 10, Table 1 (max. steady-state error).",
      P::TimeDomain, "none", Q::PrecisionMax, true, noiseMax},
+    {"noise.resets_per_s", "Resets per second under noise", "1/s", K::Number, 0, false,
+     "The resets of the noise run (r = 0, uniform sensor noise, with the rig's sensor and actuator) per second of the "
+     "run; reset controllers only. A quantised, noisy error that dithers around zero resets at almost every sample; a "
+     "reset band and a dwell time bound it. DESIGN §3.18.",
+     P::TimeDomain, "none", std::nullopt, false, noiseResetsPerSecond},
     {"runs_bounded", "Sampled runs", "", K::Flag, 0, false,
      "Whether the tracking and the noise run of the sampled loop stay bounded (bounded, or diverged): the evidence of "
      "stability for these inputs where H_β cannot certify, not a proof. DESIGN §3.7, §3.8.",

@@ -59,6 +59,9 @@ std::vector<std::string> describeStage(const StudyResult& study) {
   }
   if (study.simulated && study.simulated->delay > 0.0)
     lines.push_back("Sampled loop: " + describeDelayRealisation(study.simulated->delay, study.design.samplingHz));
+  if (!study.design.scenario.rig.isIdeal())
+    lines.push_back("Rig (DESIGN §3.17): " + describeRig(study.design.scenario.rig) +
+                    "; the errors reported are the true r − y");
   return lines;
 }
 

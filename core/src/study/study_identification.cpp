@@ -19,7 +19,8 @@ bool sameSetup(const StudyResult& a, const StudyResult& b) {
   const IdentificationSpec& x = a.design.scenario.identification;
   const IdentificationSpec& y = b.design.scenario.identification;
   return a.simulated == b.simulated && a.design.samplingHz == b.design.samplingHz && x.amplitude == y.amplitude &&
-         x.settleTime == y.settleTime && x.settlePeriods == y.settlePeriods && x.measurePeriods == y.measurePeriods;
+         x.settleTime == y.settleTime && x.settlePeriods == y.settlePeriods && x.measurePeriods == y.measurePeriods &&
+         a.design.scenario.rig == b.design.scenario.rig;
 }
 
 // Hands the points of an identification taken from an earlier result to the listener, as if
@@ -73,6 +74,7 @@ void addIdentification(StudyResult& study, const StudyRequest& request) {
     IdentificationOptions options;
     options.cancel = request.cancel;
     options.plantDelay = study.simulated->delay;
+    options.rig = d.scenario.rig;
     if (request.identificationPoint)
       options.progress = [&request, &c](const IdentificationPoint& p) { request.identificationPoint(c.spec.name, p); };
     try {

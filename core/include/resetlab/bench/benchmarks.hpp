@@ -21,6 +21,11 @@ double median(std::vector<double> values);
 /// Throws InputError if repeats < 1 or samples < 1.
 double measureSimulationSamplesPerSecond(int repeats = 7, std::size_t samples = 1'000'000);
 
+/// sim_rig_samples_per_s: the same run with the rig and a reset band (DESIGN §7: ≥ 90 % of
+/// sim_samples_per_s): Reset PID A with a 10 nm band, a 1 nm sensor resolution, a ±10 N force
+/// limit with a 16-bit DAC and one sample of computation delay. Throws as above.
+double measureRigSimulationSamplesPerSecond(int repeats = 7, std::size_t samples = 1'000'000);
+
 /// df_points_per_s: the batch sidf() (order 1) of a one-state GFORE (ω_r = 2π·100 rad/s,
 /// γ = 0.5) over `points` log-spaced frequencies from 2π·0.1 to 2π·10⁵ rad/s.
 /// Throws InputError if repeats < 1 or points < 2.

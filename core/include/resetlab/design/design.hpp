@@ -10,6 +10,7 @@
 
 #include "resetlab/design/tuning_settings.hpp"
 #include "resetlab/plant/plant.hpp"
+#include "resetlab/simulation/rig.hpp"
 #include "resetlab/structures/controller_spec.hpp"
 
 namespace resetlab {
@@ -64,6 +65,10 @@ struct ScenarioSpec {
   IdentificationSpec identification;
   /// m: a move has settled once |e| stays within ±settleBand (the move-and-settle time, DESIGN §4)
   double settleBand = 10e-9;
+  /// The sensor, actuator and computation delay of the rig (DESIGN §3.17; rig.hpp): the keys
+  /// sensor.resolution_m, actuator.force_limit_n, actuator.dac_bits, computation_delay_samples,
+  /// all off by default.
+  Rig rig{};
 
   bool operator==(const ScenarioSpec&) const = default;
 };

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "resetlab/reset/reset_element.hpp"
+#include "resetlab/reset/reset_law.hpp"
 #include "resetlab/lti/transfer_function.hpp"
 
 namespace resetlab {
@@ -59,6 +60,7 @@ struct Controller {
   TransferFunction pre;                      ///< C_pre (1 unless set)
   TransferFunction parallel{{0.0}, {1.0}};   ///< C_par (0 unless set; must be 0 without R)
   std::optional<TransferFunction> shapingFilter;  ///< C_s; empty: R resets on v itself
+  ResetLaw resetLaw{};  ///< when R's trigger fires (reset_law.hpp); the zero crossing unless set
 
   bool operator==(const Controller&) const = default;
   /// True for the paper's series form: C_pre = 1, C_par = 0 and no shaping filter (R, if any,

@@ -58,6 +58,13 @@ class ChainKernel final : public LoopKernel {
 
   std::size_t run(std::size_t count, const double* r, const double* ff, const double* n, const Outputs& out) override {
     if (diverged) return 0;
+    return rig.ideal ? runSamples<false>(count, r, ff, n, out) : runSamples<true>(count, r, ff, n, out);
+  }
+
+ private:
+  // The sample loop; with kRig the sensor, the actuator and the computation delay of rig.hpp.
+  template <bool kRig>
+  std::size_t runSamples(std::size_t count, const double* r, const double* ff, const double* n, const Outputs& out) {
     const double b = bound;
     std::size_t i = 0;
     for (; i < count; ++i) {
@@ -68,7 +75,9 @@ class ChainKernel final : public LoopKernel {
         break;
       }
       const double ri = r ? r[i] : 0.0;
-      const double e = ri - (n ? y + n[i] : y);
+      double measured = n ? y + n[i] : y;
+      if constexpr (kRig) measured = rig.measure(measured);
+      const double e = ri - measured;
       const double v = pre_.step(e);
       double trigger = v;
       if constexpr (E::kReadsTrigger) {
@@ -85,14 +94,17 @@ class ChainKernel final : public LoopKernel {
       }
       out.write(i, k + i, samplingHz, ri, y, u, step.fired);
       tp_.noalias() = ap_ * xp_;
-      tp_.noalias() += bp_ * u;
+      if constexpr (kRig) {
+        tp_.noalias() += bp_ * rig.actuate(u);
+      } else {
+        tp_.noalias() += bp_ * u;
+      }
       xp_.swap(tp_);
     }
     if (!diverged) k += i;
     return i;
   }
 
- private:
   void markAt(std::size_t i) {
     k += i;
     markDiverged();

@@ -57,8 +57,9 @@ struct DiscreteController {
   Eigen::Index stateCount() const;
 };
 
-/// The controller as simulateClosedLoop discretises it, R the zero-crossing reset element of its
-/// ResetElement (zero_crossing_reset.hpp). Throws InputError for f_s not finite and > 0 or an
+/// The controller as simulateClosedLoop discretises it, R the reset element of its ResetElement
+/// with its reset law (reset_law_element.hpp; the zero crossing of zero_crossing_reset.hpp unless
+/// the controller sets another). Throws InputError for f_s not finite and > 0 or an
 /// invalid controller (validate(Controller)).
 DiscreteController discreteController(const Controller& controller, double samplingHz);
 

@@ -57,6 +57,7 @@ struct IdentificationOptions {
   const CancelFlag* cancel = nullptr;
   double divergenceBound = 1.0;  ///< m, as SimulationOptions::divergenceBound
   double plantDelay = 0.0;       ///< s, as SimulationOptions::plantDelay
+  Rig rig{};                     ///< the sensor, actuator and computation, as SimulationOptions::rig
 };
 
 struct IdentificationResult {

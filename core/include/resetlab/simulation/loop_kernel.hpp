@@ -9,10 +9,12 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <Eigen/Dense>
 
 #include "resetlab/simulation/discrete_controller.hpp"
+#include "resetlab/simulation/rig.hpp"
 
 namespace resetlab::detail {
 
@@ -84,6 +86,44 @@ struct DiscreteLoop {
   Eigen::Index boundedPlantStates = 0;
 };
 
+/// The sensor, actuator and computation of rig.hpp on the loop's samples, with the past commands
+/// of the computation delay. The kernels call it only when the rig is not ideal (a branch taken
+/// once per block), so the ideal loop runs the code it ran before.
+struct RigPath {
+  bool ideal = true;
+  double resolution = 0.0;  ///< q_s
+  double limit = 0.0;       ///< u_max
+  double dacStep = 0.0;     ///< Δ
+  std::vector<double> delayed;  ///< u_dac of the last d_c samples, oldest at `next`
+  std::size_t next = 0;
+
+  RigPath() = default;
+  explicit RigPath(const Rig& rig)
+      : ideal(rig.isIdeal()),
+        resolution(rig.sensorResolution),
+        limit(rig.forceLimit),
+        dacStep(rig.dacStep()),
+        delayed(static_cast<std::size_t>(rig.computationDelay), 0.0) {}
+
+  /// y_meas = Q_s(v).
+  double measure(double v) const { return resolution > 0.0 ? resolution * std::round(v / resolution) : v; }
+  /// The force the plant receives at this sample: Q_u(sat(u_cmd)) of d_c samples earlier.
+  double actuate(double u) {
+    if (limit > 0.0) u = u > limit ? limit : (u < -limit ? -limit : u);
+    if (dacStep > 0.0) u = dacStep * std::round(u / dacStep);
+    if (delayed.empty()) return u;
+    const double out = delayed[next];
+    delayed[next] = u;
+    if (++next == delayed.size()) next = 0;
+    return out;
+  }
+  /// No command before sample 0.
+  void rest() {
+    for (double& u : delayed) u = 0.0;
+    next = 0;
+  }
+};
+
 /// The state of a simulator and the kernel that advances it (ClosedLoopSimulator's).
 struct LoopKernel {
   double samplingHz = 0.0;
@@ -92,6 +132,7 @@ struct LoopKernel {
   bool diverged = false;
   std::optional<double> divergenceTime;
   std::size_t resets = 0;
+  RigPath rig;  ///< ideal unless set (rig.hpp)
 
   LoopKernel() = default;
   LoopKernel(const LoopKernel&) = default;

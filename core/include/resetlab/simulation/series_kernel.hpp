@@ -68,6 +68,13 @@ class SeriesKernel final : public LoopKernel {
 
   std::size_t run(std::size_t count, const double* r, const double* ff, const double* n, const Outputs& out) override {
     if (diverged) return 0;
+    return rig.ideal ? runSamples<false>(count, r, ff, n, out) : runSamples<true>(count, r, ff, n, out);
+  }
+
+ private:
+  // The sample loop; with kRig the sensor, the actuator and the computation delay of rig.hpp.
+  template <bool kRig>
+  std::size_t runSamples(std::size_t count, const double* r, const double* ff, const double* n, const Outputs& out) {
     // Work on local copies (kept in registers for the fixed sizes; one allocation per block for
     // the dynamic ones), written back at the end.
     Vec<NP> xp = xp_, tp = xp_;
@@ -85,7 +92,9 @@ class SeriesKernel final : public LoopKernel {
         break;
       }
       const double ri = r ? r[i] : 0.0;
-      const double e = ri - (n ? y + n[i] : y);
+      double measured = n ? y + n[i] : y;
+      if constexpr (kRig) measured = rig.measure(measured);
+      const double e = ri - measured;
       double trigger = e;
       if constexpr (E::kReadsTrigger && NS != 0) {
         trigger = cs_.dot(xs) + ds_ * e;
@@ -110,7 +119,11 @@ class SeriesKernel final : public LoopKernel {
       }
       out.write(i, k + i, samplingHz, ri, y, u, step.fired);
       tp.noalias() = ap_ * xp;
-      tp.noalias() += bp_ * u;
+      if constexpr (kRig) {
+        tp.noalias() += bp_ * rig.actuate(u);
+      } else {
+        tp.noalias() += bp_ * u;
+      }
       xp = tp;
     }
     if (!diverged) k += i;
@@ -122,7 +135,6 @@ class SeriesKernel final : public LoopKernel {
     return i;
   }
 
- private:
   void markAt(std::size_t i) {
     k += i;
     markDiverged();

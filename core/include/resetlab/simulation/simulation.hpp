@@ -25,6 +25,9 @@
 /// controller (no reset element) is the same loop without R. Every element starts at rest, its
 /// trigger as if s_{−1} = 0, so no reset fires at k = 0.
 ///
+/// With a rig (rig.hpp, SimulationOptions::rig) the measured position is quantised, and the force
+/// saturated, quantised by the DAC and delayed by whole samples before the plant delay.
+///
 /// Divergence: the run stops as soon as |y|, any state (plant in m and m/s, controller states in
 /// the units of its input) exceeds the bound or any value is not finite. The recorded vectors then
 /// hold the samples before that one only; no NaN or infinity is ever stored.
@@ -37,6 +40,7 @@
 #include "resetlab/plant/plant.hpp"
 #include "resetlab/reset/controller.hpp"
 #include "resetlab/simulation/discrete_controller.hpp"
+#include "resetlab/simulation/rig.hpp"
 #include "resetlab/simulation/zero_crossing.hpp"  // resetCondition
 
 namespace resetlab {
@@ -52,6 +56,10 @@ struct SimulationOptions {
   double divergenceBound = 1.0;  ///< |y| (m) or any state beyond this stops the run as diverged
   double plantDelay = 0.0;       ///< s: the force reaches the stage this much later (DESIGN §3.12)
   bool record = true;            ///< store t, r, y, e, u, reset; otherwise only y
+  /// The sensor, actuator and computation delay of rig.hpp (ideal by default): y_meas = Q_s(y + n),
+  /// the plant receives Q_u(sat(u)) d_c samples later. The recorded u is the command u_cmd, the
+  /// controller's output plus the feedforward, before the actuator.
+  Rig rig{};
 };
 
 struct SimulationResult {

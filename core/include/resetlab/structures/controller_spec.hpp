@@ -9,6 +9,7 @@
 #include <string>
 
 #include "resetlab/lti/transfer_function.hpp"
+#include "resetlab/reset/reset_law.hpp"
 #include "resetlab/structures/parameters.hpp"
 
 namespace resetlab {
@@ -21,6 +22,9 @@ struct ControllerSpec {
   double phaseMarginDeg = 45.0; ///< the target phase margin of its tuning rule
   /// C_s in R's trigger (structures with a reset element only); empty: R resets on its input.
   std::optional<TransferFunction> shapingFilter;
+  /// When R's trigger fires (structures with a reset element only; reset_law.hpp): the design
+  /// file's `reset_law` {"band": δ, "dwell_s": Δ}; the zero crossing when absent.
+  ResetLaw resetLaw{};
   /// The structure's own parameters (γ, α, the ratios …), by the design file's key.
   Parameters parameters;
 
