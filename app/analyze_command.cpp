@@ -44,7 +44,7 @@ void printHuman(const StudyResult& study, std::ostream& out) {
     out << "  " << c.spec.name << ": " << c.stability.reason << "\n";
     if (c.timeDomainError) out << "  " << *c.timeDomainError << "\n";
     if (c.identificationError) out << "  " << *c.identificationError << "\n";
-    if (c.identification && c.controller.resetElement) {
+    if (c.identification && hasElement(c.controller)) {
       for (const DfUnreliableBand& b : dfUnreliableBands(*c.identification))
         out << "  " << c.spec.name << ": the sampled loop resets up to " << b.maxResetsPerPeriod
             << " times per period from " << formatNumber(b.lowHz, 3) << " to " << formatNumber(b.highHz, 3)

@@ -43,6 +43,7 @@ constexpr Target kTargets[] = {
     {"analyze_ms", "ms", 150.0, false},            {"pseudo_sensitivity_ms", "ms", 2.0, false},
     {"analyze_frf_ms", "ms", 50.0, false},         {"tune_evals_per_s", "evals/s", 2000.0, true},
     {"export_step_ns", "ns", 50.0, false},
+    {"higs_pid_sim_ratio", "of reset", 0.8, true}, {"higs_lead_sim_ratio", "of reset", 0.8, true},
     {"report_paper_ms", "ms", 2000.0, false},
     {"ui_update_p50_ms", "ms", 16.0, false},       {"ui_update_p95_ms", "ms", 16.0, false},
     {"ui_sweep_ms", "ms", 500.0, false},           {"ui_landscape_ms", "ms", 500.0, false},
@@ -68,6 +69,11 @@ void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv) {
       nlohmann::ordered_json j;
       j["df_points_per_s"] = measureDescribingFunctionPointsPerSecond(o->repeats);
       j["sim_samples_per_s"] = measureSimulationSamplesPerSecond(o->repeats);
+      for (const char* kind : {"higs_pid", "higs_lead"}) {
+        const double rate = measureHigsSimulationSamplesPerSecond(kind, o->repeats);
+        j[std::string(kind) + "_sim_samples_per_s"] = rate;
+        j[std::string(kind) + "_sim_ratio"] = rate / j["sim_samples_per_s"].get<double>();
+      }
       j["analyze_ms"] = measureAnalyzeMs(o->repeats);
       j["pseudo_sensitivity_ms"] = measurePseudoSensitivityMs(o->repeats);
       j["analyze_frf_ms"] = measureAnalyzeFrfMs(o->repeats);

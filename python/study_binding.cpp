@@ -208,7 +208,7 @@ py::dict identified(const StudyResult& s, const std::string& controller) {
 
 py::dict harmonicsOf(const StudyResult& s, const std::string& controller) {
   const ControllerResult& c = computed(s, controller);
-  if (!c.controller.resetElement) throw InputError(controller + " is linear: it has no higher harmonics");
+  if (!hasElement(c.controller)) throw InputError(controller + " is linear: it has no higher harmonics");
   const ClosedLoopHarmonics& h = partOf(c.harmonics, c.harmonicsError,
                                         "harmonics of " + controller + ": ask for them with parts=[..., 'harmonics']");
   py::dict out;

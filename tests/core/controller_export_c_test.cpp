@@ -210,7 +210,8 @@ INSTANTIATE_TEST_SUITE_P(
                       ExportCase{"structures_design.json", "pci"}, ExportCase{"structures_design.json", "blocks"},
                       ExportCase{"remedy_design.json", "reset_a_shaped"},
                       ExportCase{"export_design.json", "partial"},
-                      ExportCase{"export_design.json", "partial_gamma"}),
+                      ExportCase{"export_design.json", "partial_gamma"},
+                      ExportCase{"higs_design.json", "higs_pid"}, ExportCase{"higs_design.json", "higs_lead"}),
     testing::CaseNames());
 
 }  // namespace

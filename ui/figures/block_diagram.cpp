@@ -31,6 +31,11 @@ QString rCaption(const ResetElement& r) {
   return QStringLiteral("%1 of %2 reset").arg(r.resetStateCount()).arg(n);
 }
 
+// A HIGS's caption: its two gains.
+QString higsCaption(const Higs& h) {
+  return QStringLiteral("k_h = %1, ω_h = %2").arg(displayCompact(h.sectorGain, 3), displayCompact(h.integratorGain, 3));
+}
+
 // What each block is in the structure the chain was built as (its labels), else what it is.
 QString captionOf(const Controller& c, const ChainLabels& labels, Role role) {
   const std::string* named = role == Role::Pre ? &labels.pre
@@ -40,9 +45,10 @@ QString captionOf(const Controller& c, const ChainLabels& labels, Role role) {
   if (named && !named->empty()) return QString::fromStdString(*named);
   if (role == Role::Shaping) return QStringLiteral("trigger");
   if (role == Role::Reset) {
-    if (!c.resetElement) return {};
-    if (labels.reset.empty()) return rCaption(*c.resetElement);
-    return QString::fromStdString(labels.reset) + QStringLiteral(", ") + rCaption(*c.resetElement);
+    if (!hasElement(c)) return {};
+    const QString own = c.higs ? higsCaption(*c.higs) : rCaption(*c.resetElement);
+    if (labels.reset.empty()) return c.higs ? QStringLiteral("HIGS, ") + own : own;
+    return QString::fromStdString(labels.reset) + QStringLiteral(", ") + own;
   }
   return QStringLiteral("order %1");
 }
@@ -61,7 +67,7 @@ struct Layout {
 
 Layout layoutOf(const Controller& c) {
   Layout l;
-  const bool hasR = c.resetElement.has_value();
+  const bool hasR = hasElement(c);
   const bool hasPar = hasR && !isZero(c.parallel);
   const bool hasS = hasR && c.shapingFilter.has_value();
   const bool hasPre = !isUnity(c.pre);
@@ -165,7 +171,7 @@ std::vector<ChainBlock> chainBlocks(const Controller& c, const ChainLabels& labe
   };
   if (l.pre) add(Role::Pre, "C_pre", c.pre);
   if (l.shaping) add(Role::Shaping, "C_s", *c.shapingFilter);
-  if (l.reset) add(Role::Reset, "R", baseLinearOf(*c.resetElement));
+  if (l.reset) add(Role::Reset, "R", baseLinearOf(elementBaseLinear(c)));
   if (l.parallel) add(Role::Parallel, "C_par", c.parallel);
   if (l.post) add(Role::Post, "C_pos", c.linearPart);
   return out;
@@ -292,6 +298,13 @@ QStringList chainEquations(const Controller& c) {
     const QString name = b.symbol;
     switch (b.role) {
       case Role::Reset:
+        if (c.higs) {
+          lines << QStringLiteral("R: HIGS (1 state, no jump): integrator mode u̇ = ω_h v (R_bl(s) = %1) while u stays in the "
+                                  "sector [0, k_h v], gain mode u = k_h v otherwise; ω_h = %2 rad/s, k_h = %3")
+                       .arg(displayTransferFunction(b.transferFunction), displayCompact(c.higs->integratorGain, 6),
+                            displayCompact(c.higs->sectorGain, 4));
+          break;
+        }
         lines << QStringLiteral("R: %1 %2, base linear R_bl(s) = %3, reset x⁺ = A_ρ x with A_ρ = %4")
                      .arg(QString::number(c.resetElement->order()),
                           c.resetElement->order() == 1 ? QStringLiteral("state") : QStringLiteral("states"),

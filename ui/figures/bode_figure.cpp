@@ -29,7 +29,7 @@ void buildOpenLoopBode(QCustomPlot& plot, const FigureData& data) {
     curve.phase = points->openLoopDeg;
     curve.pen = curvePen(s.color);
     const LoopMetrics& m = s.result->metrics;
-    QString name = s.label + (c.resetElement ? QStringLiteral(" (DF)") : QString());
+    QString name = s.label + (hasElement(c) ? QStringLiteral(" (DF)") : QString());
     if (data.compact) {
       curve.name = name;
       curves.push_back(std::move(curve));

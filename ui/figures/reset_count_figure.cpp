@@ -21,7 +21,7 @@ int drawResetCountPanel(QCPAxisRect* rect, const FigureData& data, bool legend, 
   int drawn = 0;
   int most = 2;
   for (const ShownController& s : shownControllers(data)) {
-    if (!s.result->ok() || !s.result->controller.resetElement) continue;
+    if (!s.result->ok() || !hasElement(s.result->controller)) continue;
     const auto it = data.identified.find(s.result->spec.name);
     if (it == data.identified.end() || it->second.hz.empty()) continue;
     const IdentifiedPoints& id = it->second;

@@ -83,7 +83,7 @@ ClosedLoopDrawn drawClosedLoopPanel(QCPAxisRect* rect, const FigureData& data, C
     for (std::size_t i = 0; i < id.hz.size() && i < values.size(); ++i) idDb[i] = toDb(std::abs(values[i]));
     addPoints(rect, id.hz, idDb, s.color, QCPScatterStyle::ssCircle, s.label + QStringLiteral(" identified"), false);
     drawn.identified = true;
-    if (!isS || !s.result->controller.resetElement) continue;
+    if (!isS || !hasElement(s.result->controller)) continue;
     std::vector<double> peakDb(id.peak.size());
     for (std::size_t i = 0; i < id.peak.size(); ++i) peakDb[i] = toDb(id.peak[i]);
     QCPGraph* peaks = addPoints(rect, id.hz, peakDb, s.color, QCPScatterStyle::ssTriangle,

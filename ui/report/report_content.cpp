@@ -125,8 +125,7 @@ QString figureCaption(FigureKind kind, const ReportData& data) {
       for (const ControllerResult& c : study.controllers) {
         if (!c.ok() || !c.lead.reset) continue;
         const Controller& lead = *c.lead.reset;
-        Controller linear = lead;
-        linear.resetElement->aRho.setIdentity();
+        const Controller linear = baseLinearTwin(lead);
         const double wc = c.crossover;
         items << QStringLiteral("%1: %2° at f_c with reset, %3° without")
                      .arg(esc(controllerLabel(c)), displayFixed(radToDeg(std::arg(controllerResponse(lead, wc))), 2),

@@ -168,7 +168,7 @@ QString conclusions(const StudyResult& study) {
   }
   QStringList items;
   for (const ControllerResult& c : study.controllers) {
-    if (!c.ok() || !c.controller.resetElement || !c.tracking || !c.noise || !c.identification) continue;
+    if (!c.ok() || !hasElement(c.controller) || !c.tracking || !c.noise || !c.identification) continue;
     const std::vector<DfUnreliableBand> bands = dfUnreliableBands(*c.identification);
     const double lf = c.metrics.lowFrequencyGainDb - pid->metrics.lowFrequencyGainDb;
     const double hf = c.metrics.highFrequencyGainDb - pid->metrics.highFrequencyGainDb;
@@ -203,7 +203,7 @@ void harmonics(std::vector<ReportBlock>& out, const ReportData& data, int& figur
   const StudyResult& study = *data.study;
   std::vector<const ControllerResult*> reset;
   for (const ControllerResult& c : study.controllers)
-    if (c.ok() && c.controller.resetElement) reset.push_back(&c);
+    if (c.ok() && hasElement(c.controller)) reset.push_back(&c);
   if (reset.empty()) return;
   out.push_back(html::pageBreak());
   out.push_back(html::heading(QStringLiteral("Closed-loop harmonics: where the describing function holds"), 1));

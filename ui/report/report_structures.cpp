@@ -72,7 +72,7 @@ std::vector<QStringList> parameterRows(const ControllerResult& c) {
 QString equations(const ControllerResult& c) {
   QString items;
   for (const QString& line : chainEquations(c.controller)) items += QStringLiteral("<li>%1</li>").arg(esc(line));
-  if (c.controller.resetElement)
+  if (hasElement(c.controller))
     items += QStringLiteral("<li>Base linear controller (A_ρ = I): C_bl(s) = %1</li>")
                  .arg(esc(displayTransferFunction(baseLinearTransferFunction(c.controller))));
   return QStringLiteral("<ul style=\"font-size:8pt\">%1</ul>").arg(items);

@@ -221,14 +221,18 @@ void summary(std::vector<ReportBlock>& out, const ReportData& data) {
                             poles(s.rightmostPoles), esc(QString::fromLatin1(toString(s.hBeta))));
     if (s.betaInterval)
       line += QStringLiteral(" for β ∈ (%1, %2)").arg(displayFixed(s.betaInterval->first, 4), displayFixed(s.betaInterval->second, 4));
+    if (s.circleCriterion)
+      line += QStringLiteral("; circle criterion (HIGS) %1")
+                  .arg(html::colored(QString::fromLatin1(toString(s.circleCriterion->verdict)),
+                                     s.circleCriterion->verdict == CircleVerdict::Certified ? kGood : kBad));
     line += QStringLiteral(" — %1.</p>").arg(esc(s.reason));
     text += line;
-    if (c.controller.resetElement.has_value() && s.hBeta != HBetaVerdict::Certified) uncertified << label;
+    if (c.controller.resetElement && s.hBeta != HBetaVerdict::Certified) uncertified << label;
   }
   if (!uncertified.isEmpty()) {
     QStringList evidence;
     for (const ControllerResult& c : study.controllers) {
-      if (!c.ok() || !c.controller.resetElement.has_value() || c.stability.hBeta == HBetaVerdict::Certified) continue;
+      if (!c.ok() || !c.controller.resetElement || c.stability.hBeta == HBetaVerdict::Certified) continue;
       const SimulationResult* t = runOf(c, SimulationCase::Tracking);
       const SimulationResult* n = runOf(c, SimulationCase::Noise);
       QString e = QStringLiteral("%1: ").arg(esc(controllerLabel(c)));

@@ -89,7 +89,7 @@ void MetricsPanel::onResultShown() {
     const bool opened = result.editSerial == session_->document()->openedSerial();
     model_->setStudy(*result.study, opened ? Baseline::None : newStep ? Baseline::ShownSoFar : Baseline::Keep);
     for (const ControllerResult& c : result.study->controllers)
-      if (c.ok() && c.controller.resetElement) mostResetsShown_[c.spec.name] = 0;
+      if (c.ok() && hasElement(c.controller)) mostResetsShown_[c.spec.name] = 0;
   }
   showProblems();
 }
@@ -137,6 +137,8 @@ void MetricsPanel::showProblems() {
         problems << tr("%1: the base linear loop (γ = 1) is unstable, so H_β cannot certify it; the sampled "
                        "simulations are the evidence of stability.")
                         .arg(controllerLabel(c));
+      if (c.ok() && c.stability.circleCriterion && c.stability.circleCriterion->verdict != CircleVerdict::Certified)
+        problems << tr("%1: %2.").arg(controllerLabel(c), QString::fromStdString(c.stability.circleCriterion->reason));
     }
   }
   problems_->setText(problems.join(QLatin1Char('\n')));

@@ -17,6 +17,7 @@
 #include "resetlab/simulation/measurement_noise.hpp"
 #include "resetlab/reset/reset_element.hpp"
 #include "resetlab/simulation/simulation.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/study/study.hpp"
 
 namespace resetlab {
@@ -50,6 +51,38 @@ ControllerResult paperResetA() {
   return *a;
 }
 
+// A controller of a structure with every default, tuned on the default stage.
+ControllerResult paperStageController(const std::string& kind) {
+  Design design = paperDesign();
+  design.controllers = {structureOf(kind).defaults(kind, kind)};
+  StudyRequest request;
+  request.only = {kind};
+  const std::shared_ptr<const StudyResult> study = runStudy(design, request);
+  const ControllerResult* c = study->find(kind);
+  if (!c || !c->ok()) throw DesignError("a " + kind + " with its defaults could not be tuned on the default stage");
+  return *c;
+}
+
+// The sampled-loop rate of `controller` on the default stage (see measureSimulationSamplesPerSecond).
+double simulationRate(const Controller& controller, int repeats, std::size_t samples) {
+  requireRepeats(repeats);
+  if (samples < 1) throw InputError("benchmark samples must be >= 1");
+  const Design design = paperDesign();
+  SimulationInput in;
+  in.reference.resize(samples);
+  for (std::size_t k = 0; k < samples; ++k)
+    in.reference[k] = 400e-9 * std::sin(hzToRadPerSec(50.0) * static_cast<double>(k) / design.samplingHz);
+  in.noise = uniformWhiteNoise(samples, 50e-9, 1);
+  // One untimed run sizes (and touches) the recording buffers that the timed runs reuse.
+  SimulationResult r;
+  simulateClosedLoop(controller, design.plant.model, design.samplingHz, in, {}, r);
+  volatile double sink = 0.0;
+  return medianRate(repeats, static_cast<double>(samples), [&] {
+    simulateClosedLoop(controller, design.plant.model, design.samplingHz, in, {}, r);
+    sink = sink + (r.y.empty() ? 0.0 : r.y.back());
+  });
+}
+
 }  // namespace
 
 double median(std::vector<double> values) {
@@ -60,22 +93,14 @@ double median(std::vector<double> values) {
 
 double measureSimulationSamplesPerSecond(int repeats, std::size_t samples) {
   requireRepeats(repeats);
-  if (samples < 1) throw InputError("benchmark samples must be >= 1");
-  const Design design = paperDesign();
-  const ControllerResult a = paperResetA();
-  SimulationInput in;
-  in.reference.resize(samples);
-  for (std::size_t k = 0; k < samples; ++k)
-    in.reference[k] = 400e-9 * std::sin(hzToRadPerSec(50.0) * static_cast<double>(k) / design.samplingHz);
-  in.noise = uniformWhiteNoise(samples, 50e-9, 1);
-  // One untimed run sizes (and touches) the recording buffers that the timed runs reuse.
-  SimulationResult r;
-  simulateClosedLoop(a.controller, design.plant.model, design.samplingHz, in, {}, r);
-  volatile double sink = 0.0;
-  return medianRate(repeats, static_cast<double>(samples), [&] {
-    simulateClosedLoop(a.controller, design.plant.model, design.samplingHz, in, {}, r);
-    sink = sink + (r.y.empty() ? 0.0 : r.y.back());
-  });
+  return simulationRate(paperResetA().controller, repeats, samples);
+}
+
+double measureHigsSimulationSamplesPerSecond(const std::string& kind, int repeats, std::size_t samples) {
+  requireRepeats(repeats);
+  const ControllerResult c = paperStageController(kind);
+  if (!c.controller.higs) throw InputError("benchmark: the structure '" + kind + "' has no HIGS");
+  return simulationRate(c.controller, repeats, samples);
 }
 
 double measureDescribingFunctionPointsPerSecond(int repeats, std::size_t points) {

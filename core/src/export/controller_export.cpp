@@ -4,7 +4,10 @@
 /// writing its files all or none.
 #include "resetlab/export/controller_export.hpp"
 
+#include <cmath>
+
 #include "resetlab/base/errors.hpp"
+#include "resetlab/base/format.hpp"
 #include "resetlab/base/sha256.hpp"
 #include "resetlab/base/text_file.hpp"
 #include "resetlab/base/units.hpp"
@@ -18,6 +21,20 @@ bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 // The gains a rig engineer checks against the design (its structure's tuned values by their
 // analyze --json keys), frequencies in Hz.
+// The verdicts in ASCII (the line goes into a C comment).
+std::string stabilityLine(const StabilityReport& s) {
+  std::string line = std::string("base linear loop ") + baseLinearVerdict(s) + "; H_beta " + toString(s.hBeta);
+  if (s.betaInterval)
+    line += " for beta in (" + formatNumber(s.betaInterval->first, 4) + ", " + formatNumber(s.betaInterval->second, 4) + ")";
+  if (const std::optional<CircleCriterionReport>& r = s.circleCriterion) {
+    line += std::string("; circle criterion (HIGS, k_h = ") + formatNumber(r->sectorGain, 4) + ") " + toString(r->verdict);
+    if (std::isfinite(r->margin))
+      line += ", min Re(1 + k_h G) = " + formatNumber(r->margin, 4) +
+              (std::isinf(r->worstHz) ? std::string(" as w -> inf") : " at " + formatNumber(r->worstHz, 4) + " Hz");
+  }
+  return line;
+}
+
 std::vector<ExportParameter> parametersOf(const ControllerResult& c) {
   std::vector<ExportParameter> p{{"Kp", c.kp}, {"f_c (Hz)", radPerSecToHz(c.crossover)}};
   if (c.gamma) p.push_back({"gamma", *c.gamma});
@@ -87,6 +104,7 @@ ControllerExport controllerExport(const StudyResult& study, const std::string& n
   e.parameters = parametersOf(*c);
   e.controller = discreteController(c->controller, study.design.samplingHz);
   e.feedforward = feedforwardOf(study);
+  e.stability = stabilityLine(c->stability);
   return e;
 }
 

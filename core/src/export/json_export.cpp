@@ -106,6 +106,7 @@ std::string exportJson(const ControllerExport& e) {
                     : json(nullptr)},
       {"order_of_operations", steps},
       {"feedforward", feedforwardJson(e.feedforward)},
+      {"stability", e.stability},
   };
   return j.dump(2) + "\n";
 }

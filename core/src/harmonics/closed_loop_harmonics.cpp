@@ -190,13 +190,15 @@ class OddHarmonicSampler {
 }  // namespace
 
 LureLoop lureForm(const Controller& controller, const PlantResponse& plant) {
-  if (!controller.resetElement)
+  if (!hasElement(controller))
     throw InputError("lureForm: the controller is linear (it has no reset element), so it has no higher harmonics");
-  ResetElement r = *controller.resetElement;
+  ResetElement r = elementBaseLinear(controller);
+  if (!controller.higs) r = *controller.resetElement;
   const double feedThrough = r.D_R(0, 0);
   r.D_R.setZero();
   LureLoop loop;
   loop.reset = std::move(r);
+  loop.higs = controller.higs;
   loop.post = [linear = controller.linearPart](double w) { return linear.at(w); };
   loop.plant = [plant](double w) { return plant.at(w); };
   if (isUnity(controller.pre)) {
@@ -262,7 +264,10 @@ ClosedLoopHarmonics closedLoopHarmonics(const LureLoop& loop, std::span<const do
 
     const LinearMaps g1 = linearMaps(loop, w);
     const double phi = loop.shaping ? -std::arg(loop.shaping(w)) : 0.0;
-    const auto harmonic = [&](int n) { return loop.shaping ? shapedSidf(loop.reset, w, n, phi) : sidf(loop.reset, w, n); };
+    const auto harmonic = [&](int n) {
+      if (loop.higs) return higsSidf(*loop.higs, w, n);
+      return loop.shaping ? shapedSidf(loop.reset, w, n, phi) : sidf(loop.reset, w, n);
+    };
     const Complex h1 = harmonic(1);
     const Complex s1wy = g1.wy / (1.0 - g1.uy * h1);
     sz[0] = g1.wz + g1.uz * h1 * s1wy;

@@ -29,13 +29,30 @@ void validateBlock(const TransferFunction& g, const char* name) {
     throw InputError(std::string("controller: ") + name + " must be proper (degree of num <= degree of den)");
 }
 
-// H_n of R at ω, in its shaping-filter form when the controller has one.
-Complex resetHarmonic(const Controller& c, double omega, int order) {
+}  // namespace
+
+bool hasElement(const Controller& c) { return c.resetElement.has_value() || c.higs.has_value(); }
+
+Complex elementHarmonic(const Controller& c, double omega, int order) {
+  if (c.higs) return higsSidf(*c.higs, omega, order);
   if (!c.shapingFilter) return sidf(*c.resetElement, omega, order);
   return shapedSidf(*c.resetElement, omega, order, shapingPhase(*c.shapingFilter, omega));
 }
 
-}  // namespace
+ResetElement elementBaseLinear(const Controller& c) {
+  if (c.higs) return higsIntegrator(*c.higs);
+  ResetElement r = *c.resetElement;
+  r.aRho.setIdentity();
+  return r;
+}
+
+Controller baseLinearTwin(const Controller& c) {
+  if (!hasElement(c)) return c;
+  Controller twin = c;
+  twin.resetElement = elementBaseLinear(c);
+  twin.higs.reset();
+  return twin;
+}
 
 bool Controller::isSeries() const { return isUnity(pre) && isZero(parallel) && !shapingFilter; }
 
@@ -44,6 +61,12 @@ void validate(const Controller& c) {
   validateBlock(c.linearPart, "C_pos");
   validateBlock(c.parallel, "C_par");
   if (c.shapingFilter) validateBlock(*c.shapingFilter, "the shaping filter C_s");
+  if (c.higs) {
+    if (c.resetElement) throw InputError("controller: R is either a reset element or a HIGS, not both");
+    if (c.shapingFilter) throw InputError("controller: a HIGS has no trigger, so it takes no shaping filter");
+    (void)higs(c.higs->integratorGain, c.higs->sectorGain);  // throws naming omega_h or k_h
+    return;
+  }
   if (!c.resetElement) {
     if (!isZero(c.parallel)) throw InputError("controller: C_par must be 0 without a reset element R");
     if (c.shapingFilter) throw InputError("controller: a shaping filter needs a reset element R to trigger");
@@ -101,12 +124,12 @@ double controllerPhase(const ResetPidParameters& p, double omega, const std::opt
 
 Complex controllerResponse(const Controller& c, double omega, int order) {
   if (order < 1) throw InputError("response order must be >= 1, got " + std::to_string(order));
-  if (!c.resetElement) {
+  if (!hasElement(c)) {
     if (order != 1) return Complex(0.0);
     return isUnity(c.pre) ? c.linearPart.at(omega) : c.linearPart.at(omega) * c.pre.at(omega);
   }
-  if (c.isSeries()) return sidf(*c.resetElement, omega, order) * c.linearPart.at(order * omega);
-  const Complex h = resetHarmonic(c, omega, order);
+  if (c.isSeries() && c.resetElement) return sidf(*c.resetElement, omega, order) * c.linearPart.at(order * omega);
+  const Complex h = elementHarmonic(c, omega, order);
   const Complex pre = c.pre.at(omega);
   if (order == 1) return c.linearPart.at(omega) * (h + c.parallel.at(omega)) * pre;
   if (order % 2 == 0) return Complex(0.0);
@@ -114,8 +137,8 @@ Complex controllerResponse(const Controller& c, double omega, int order) {
 }
 
 TransferFunction baseLinearTransferFunction(const Controller& c) {
-  if (!c.resetElement) return isUnity(c.pre) ? c.linearPart : c.linearPart * c.pre;
-  const StateSpace base = c.resetElement->baseLinear();
+  if (!hasElement(c)) return isUnity(c.pre) ? c.linearPart : c.linearPart * c.pre;
+  const StateSpace base = elementBaseLinear(c).baseLinear();
   if (c.isSeries() && base.order() == 1) {
     // c(s − a)⁻¹ b + d = (d s + (cb − d a))/(s − a)
     const double a = base.A(0, 0), b = base.B(0, 0), cc = base.C(0, 0), d = base.D(0, 0);

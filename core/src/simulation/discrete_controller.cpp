@@ -4,6 +4,7 @@
 /// R as its sampled element.
 #include "resetlab/simulation/discrete_controller.hpp"
 
+#include "resetlab/simulation/higs_element.hpp"
 #include "resetlab/simulation/zero_crossing_reset.hpp"
 #include "simulation_loop.hpp"
 
@@ -23,6 +24,7 @@ DiscreteController discreteController(const Controller& controller, double sampl
   c.pre = detail::tustinBlock(controller.pre, h);
   if (controller.shapingFilter) c.shaping = detail::tustinBlock(*controller.shapingFilter, h);
   if (controller.resetElement) c.element = zeroCrossingReset(*controller.resetElement, samplingHz);
+  if (controller.higs) c.element = sampledHigs(*controller.higs, samplingHz);
   c.parallel = detail::tustinBlock(controller.parallel, h);
   c.post = detail::tustinBlock(controller.linearPart, h);
   return c;

@@ -249,6 +249,12 @@ StabilityReport chainStability(const Controller& controller, const TransferFunct
 }  // namespace
 
 StabilityReport analyseStability(const Controller& controller, const TransferFunction& plant) {
+  if (controller.higs) {
+    StabilityReport r = baseLinearReport(ss(baseLinearTransferFunction(controller) * plant));
+    r.circleCriterion = circleCriterion(controller, plant);
+    r.reason = "a HIGS does not reset, so H_β does not apply; " + r.circleCriterion->reason;
+    return r;
+  }
   if (!controller.resetElement) {
     StabilityReport r = baseLinearReport(ss(baseLinearTransferFunction(controller) * plant));
     r.reason = r.baseLinearStable ? "linear controller: the closed loop is stable (no reset to certify)"

@@ -23,6 +23,35 @@ std::string withSource(const std::string& reason, const PlantResponse& plant) {
   return reason + (plant.isMeasured() ? " (from the measured FRF)" : " (from the frequency response: the delay has no state space)");
 }
 
+// The circle criterion of a HIGS from the stage's frequency response: G = L/(1 + L C_par) at the
+// grid's frequencies, and the zero-output loop: with C_par = 0 it is open, so stable iff L is
+// (open-loop stable apart from its integrators, the assumption of frf_stability.hpp); else the
+// Nyquist count of L C_par.
+CircleCriterionReport higsCircleCriterion(const Controller& c, const PlantResponse& plant,
+                                          const std::vector<double>& omega) {
+  const TransferFunction linear = c.pre * c.linearPart;
+  std::vector<Complex> g(omega.size()), loopPar(omega.size());
+  for (std::size_t i = 0; i < omega.size(); ++i) {
+    const Complex l = linear.at(omega[i]) * plant.at(omega[i]);
+    loopPar[i] = l * c.parallel.at(omega[i]);
+    g[i] = l / (1.0 + loopPar[i]);
+  }
+  const int integrators = polesAtOrigin(linear) + (plant.model() ? polesAtOrigin(*plant.model()) : 0);
+  NyquistReport zeroOutput;
+  if (isZero(c.parallel)) {
+    zeroOutput.verdict = integrators == 0 ? NyquistVerdict::Stable : NyquistVerdict::Unstable;
+    zeroOutput.reason = integrators == 0 ? "the open loop L, stable" : "the open loop L, with an integrator (a pole at 0)";
+  } else {
+    const int parIntegrators = integrators + polesAtOrigin(c.parallel);
+    if (parIntegrators > 1) {
+      zeroOutput.reason = "L C_par has more integrators than the test from data covers";
+    } else {
+      zeroOutput = nyquistFromFrf(omega, loopPar, parIntegrators);
+    }
+  }
+  return circleCriterionFromFrf(omega, g, c.higs->sectorGain, zeroOutput);
+}
+
 }  // namespace
 
 std::vector<double> stabilityGrid(const PlantResponse& plant) {
@@ -47,6 +76,13 @@ StabilityReport analyseStability(const Controller& controller, const PlantRespon
     return report;
   }
   const NyquistReport nyquist = nyquistFromFrf(omega, loop, integrators);
+  if (controller.higs) {
+    report.baseLinearStable = nyquist.verdict == NyquistVerdict::Stable;
+    report.baseLinearChecked = nyquist.verdict != NyquistVerdict::NotChecked;
+    report.circleCriterion = higsCircleCriterion(controller, plant, omega);
+    report.reason = withSource("a HIGS does not reset, so H_β does not apply; " + report.circleCriterion->reason, plant);
+    return report;
+  }
   if (!controller.resetElement || controller.resetElement->resetStateCount() == 0) {
     report.baseLinearStable = nyquist.verdict == NyquistVerdict::Stable;
     report.baseLinearChecked = nyquist.verdict != NyquistVerdict::NotChecked;

@@ -55,6 +55,32 @@ ParameterDescriptor crossoverParameter() {
   return d;
 }
 
+ParameterDescriptor ratioParameter(const std::string& key, const std::string& symbol, double value, double high,
+                                   const std::string& description) {
+  ParameterDescriptor d = integratorRatioParameter();
+  d.key = d.tuningName = key;
+  d.symbol = symbol;
+  d.defaultValue = value;
+  d.sliderHigh = high;
+  d.description = description;
+  return d;
+}
+
+ParameterDescriptor higsGainParameter(const std::string& description, double value, double sliderHigh) {
+  ParameterDescriptor d;
+  d.key = d.tuningName = "higs_gain";
+  d.symbol = "k_h";
+  d.description = description;
+  d.range = {0.0, kInf, false, false};
+  d.defaultValue = value;
+  d.logarithmic = true;
+  d.sliderLow = 0.1;
+  d.sliderHigh = sliderHigh;
+  d.decimals = 3;
+  d.tuningBounds = [](double x, double) { return std::pair{0.2 * x, 5.0 * x}; };
+  return d;
+}
+
 ParameterDescriptor phaseMarginParameter(const std::string& metBy) {
   ParameterDescriptor d;
   d.key = "phase_margin_deg";

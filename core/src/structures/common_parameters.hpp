@@ -23,6 +23,12 @@ ParameterDescriptor derivativeRatioParameter(const std::string& description);
 /// α, a corner correction of a GFORE (default 0.7).
 ParameterDescriptor alphaParameter(const std::string& description);
 
+/// A ratio of corner frequencies of a structure's own (a number > 0, edited like ω_c/ω_i).
+ParameterDescriptor ratioParameter(const std::string& key, const std::string& symbol, double value, double high,
+                                   const std::string& description);
+/// k_h (higs_gain), the sector and gain-mode gain of a HIGS (a number > 0, log slider).
+ParameterDescriptor higsGainParameter(const std::string& description, double value, double sliderHigh);
+
 /// How γ is given: a number or "auto" (default "auto", solved by the rule), or a number only.
 enum class GammaRule { AutoAllowed, NumberOnly };
 /// γ ∈ (−1, 1] of the structure's reset element; `solvedForPhaseMargin` when "auto" means the

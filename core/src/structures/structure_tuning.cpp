@@ -176,6 +176,18 @@ PidParameters tunePidAround(const PlantResponse& plant, double crossover, double
   return p;
 }
 
+PidParameters tunePidWithIntegralBlock(const PlantResponse& plant, double crossover, double phaseMarginDeg,
+                                       const TuningRatios& ratios,
+                                       const std::function<Controller(const PidParameters&)>& make,
+                                       const std::string& what) {
+  PidParameters p = pidShape(crossover, ratios);  // lead = 1 (ω_d = ω_t = ω_c), Kp = 1
+  const double otherDeg = continuousPhaseDeg(plant, crossover) + radToDeg(std::arg(controllerResponse(make(p), crossover)));
+  placeLead(p, crossover, phaseMarginDeg, otherDeg, what);
+  p.kp = 1.0;
+  p.kp = crossoverGain(make(p), plant, crossover);
+  return p;
+}
+
 CleggPidParameters tuneCleggPid(const PlantResponse& plant, double crossover, double phaseMarginDeg,
                                 const TuningRatios& ratios, double gamma, const std::optional<TransferFunction>& shaping) {
   requireGamma(gamma);

@@ -100,6 +100,10 @@ json structureJson(const Controller& c) {
     }
     o["reset"] = {{"states", r.order()}, {"reset_states", r.resetStateCount()},
                   {"base_linear", transferFunction(tf(r.baseLinear()))}, {"A_rho", rho}};
+  } else if (c.higs) {
+    o["reset"] = {{"higs", {{"omega_h", number(c.higs->integratorGain)}, {"k_h", number(c.higs->sectorGain)}}},
+                  {"states", 1}, {"reset_states", 0},
+                  {"base_linear", transferFunction(tf(higsIntegrator(*c.higs).baseLinear()))}};
   } else {
     o["reset"] = nullptr;
   }
@@ -143,7 +147,16 @@ json controllerJson(const ControllerResult& c, const StudyResult& study) {
   o["stability"]["base_linear_rightmost_poles"] = poles(s.rightmostPoles);
   o["stability"]["beta_interval"] = interval;
   o["stability"]["reason"] = s.reason;
-  if (c.controller.resetElement) harmonicsJson(o["harmonics"], c);
+  if (s.circleCriterion) {
+    const CircleCriterionReport& r = *s.circleCriterion;
+    o["stability"]["circle_criterion_detail"] = {{"k_h", number(r.sectorGain)},
+                                                 {"margin", number(r.margin)},
+                                                 {"worst_hz", number(r.worstHz)},
+                                                 {"largest_k_h", number(r.largestSectorGain)}};
+  } else {
+    o["stability"]["circle_criterion_detail"] = nullptr;
+  }
+  if (hasElement(c.controller)) harmonicsJson(o["harmonics"], c);
   o["time_domain_error"] = c.timeDomainError ? json(*c.timeDomainError) : json(nullptr);
   return o;
 }

@@ -21,8 +21,7 @@ namespace {
 // The lead of a block with a reset element: its DF, its base linear twin (A_ρ = I) and its third
 // harmonic, on r.leadOmega.
 void fillResetLead(const Controller& block, ControllerResponses& r) {
-  Controller linear = block;
-  linear.resetElement->aRho.setIdentity();
+  const Controller linear = baseLinearTwin(block);
   r.leadWithoutReset.resize(r.leadOmega.size());
   r.leadThirdHarmonic.resize(r.leadOmega.size());
   for (std::size_t i = 0; i < r.leadOmega.size(); ++i) {

@@ -65,7 +65,7 @@ MetricValue highFrequencyGain(const ControllerResult& c, const StudyResult&) {
 }
 
 MetricValue pseudoSensitivityPeak(const ControllerResult& c, const StudyResult&) {
-  if (!c.controller.resetElement) return MetricValue::notApplicable();
+  if (!hasElement(c.controller)) return MetricValue::notApplicable();
   if (c.harmonics && !c.harmonics->pseudoSensitivity.empty()) {
     const std::vector<double>& s = c.harmonics->pseudoSensitivity;
     return MetricValue::of(toDb(*std::max_element(s.begin(), s.end())));
@@ -116,7 +116,7 @@ MetricValue runsBounded(const ControllerResult& c, const StudyResult&) {
 }
 
 MetricValue resetsPerPeriod(const ControllerResult& c, const StudyResult&) {
-  if (!c.controller.resetElement) return MetricValue::notApplicable();
+  if (!hasElement(c.controller)) return MetricValue::notApplicable();
   if (c.identification) {
     std::vector<double> sweepHz;
     for (double omega : c.identification->omega) sweepHz.push_back(radPerSecToHz(omega));
@@ -143,6 +143,15 @@ MetricValue hBeta(const ControllerResult& c, const StudyResult&) {
                            : s.hBeta == HBetaVerdict::NotCertified ? VerdictTone::Bad
                                                                    : VerdictTone::Neutral;
   return MetricValue::verdict(toString(s.hBeta), tone, detail);
+}
+
+MetricValue circleCriterion(const ControllerResult& c, const StudyResult&) {
+  const std::optional<CircleCriterionReport>& r = c.stability.circleCriterion;
+  if (!r) return MetricValue::notApplicable();
+  const VerdictTone tone = r->verdict == CircleVerdict::Certified      ? VerdictTone::Good
+                           : r->verdict == CircleVerdict::NotCertified ? VerdictTone::Bad
+                                                                       : VerdictTone::Neutral;
+  return MetricValue::verdict(toString(r->verdict), tone, r->reason);
 }
 
 using Q = ConstraintQuantity;
@@ -231,6 +240,12 @@ const MetricDescriptor kMetrics[] = {
      "Hurwitz: certified, not certified (the value's note says why), or not checked. Paper: stability section (its "
      "“C₀” is A_cl); DESIGN §3.7.",
      P::Tuning, "none", Q::HBeta, false, hBeta},
+    {"stability.circle_criterion", "Circle criterion (HIGS)", "", K::Verdict, 0, false,
+     "For a HIGS, whose output lies in the sector [0, k_h] of its input: the loop with the HIGS's output set to zero "
+     "stable and Re(1 + k_h G(jω)) > 0 at every ω, G = L/(1 + L C_par) from its output to minus its input: certified "
+     "(globally asymptotically stable), not certified (sufficient only: the runs are then the evidence), or not "
+     "checked. HIGS controllers only. DESIGN §3.19.",
+     P::Tuning, "none", std::nullopt, false, circleCriterion},
 };
 // clang-format on
 

@@ -39,7 +39,7 @@ void addHarmonics(StudyResult& study, const StudyRequest& request) {
   if (study.plant.isMeasured() && !request.harmonicsHz && !request.harmonicsBand &&
       !(study.plant.highestOmega() / request.harmonicOrder > responseRange(study.design, study.plant).first)) {
     for (ControllerResult& c : study.controllers)
-      if (c.ok() && c.controller.resetElement && isRequested(request, c.spec.name))
+      if (c.ok() && hasElement(c.controller) && isRequested(request, c.spec.name))
         c.harmonicsError = c.spec.name + ": the measured FRF ends too low for " + std::to_string(request.harmonicOrder) +
                            " harmonics of any frequency of the figures";
     return;
@@ -48,7 +48,7 @@ void addHarmonics(StudyResult& study, const StudyRequest& request) {
   std::vector<std::vector<double>> omegas(study.controllers.size());
   for (std::size_t i = 0; i < study.controllers.size(); ++i) {
     ControllerResult& c = study.controllers[i];
-    if (!c.ok() || !c.controller.resetElement || !isRequested(request, c.spec.name)) continue;
+    if (!c.ok() || !hasElement(c.controller) || !isRequested(request, c.spec.name)) continue;
     omegas[i] = frequencies(study, request, c);
     const ControllerResult* old = sameSetup ? previous->find(c.spec.name) : nullptr;
     if (old && old->harmonics && old->sameTuning(c) && old->harmonics->omega == omegas[i] &&

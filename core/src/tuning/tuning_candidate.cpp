@@ -73,7 +73,7 @@ std::vector<ConstraintValue> checkConstraints(const std::vector<TuningConstraint
 }
 
 std::optional<double> peakPseudoSensitivityDb(const ControllerResult& c, const StudyResult& study) {
-  if (!c.controller.resetElement) return c.metrics.peakSensitivityDb;
+  if (!hasElement(c.controller)) return c.metrics.peakSensitivityDb;
   return numberAt(ConstraintQuantity::PeakPseudoSensitivity, c, study);
 }
 

@@ -5,6 +5,7 @@
 /// Each returns the median over `repeats` runs of the rate on the calling thread (one core),
 /// measured with std::chrono::steady_clock. These are measurements, not checks.
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace resetlab {
@@ -20,6 +21,13 @@ double median(std::vector<double> values);
 /// depends on the operating system rather than on the simulation, is not counted.
 /// Throws InputError if repeats < 1 or samples < 1.
 double measureSimulationSamplesPerSecond(int repeats = 7, std::size_t samples = 1'000'000);
+
+/// higs_pid_sim_samples_per_s, higs_lead_sim_samples_per_s: the same run (DESIGN §7: ≥ 80 % of the
+/// Reset PID's) of a structure with a HIGS, `kind` ("higs_pid": the chain kernel, C_par = 1;
+/// "higs_lead": the series kernel), with its defaults tuned on the default stage. Throws
+/// InputError if repeats < 1, samples < 1 or the structure has no HIGS.
+double measureHigsSimulationSamplesPerSecond(const std::string& kind, int repeats = 7,
+                                             std::size_t samples = 1'000'000);
 
 /// df_points_per_s: the batch sidf() (order 1) of a one-state GFORE (ω_r = 2π·100 rad/s,
 /// γ = 0.5) over `points` log-spaced frequencies from 2π·0.1 to 2π·10⁵ rad/s.

@@ -55,6 +55,9 @@ struct ControllerExport {
   std::vector<ExportParameter> parameters;
   DiscreteController controller;
   ExportedFeedforward feedforward;
+  /// The stability verdicts of the study, one ASCII line for the header: the base linear loop,
+  /// H_beta and, for a HIGS, the circle criterion with its margin and worst frequency.
+  std::string stability;
 };
 
 /// True for a C identifier: a letter or _, then letters, digits or _ (ASCII).

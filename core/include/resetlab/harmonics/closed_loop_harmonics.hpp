@@ -32,7 +32,8 @@ namespace resetlab {
 /// `[g](double w) { return g.at(w); }` (its call operator takes s, not ω).
 struct LureLoop {
   FrequencyFunction pre;       ///< C_pre(jω)
-  ResetElement reset;          ///< R, strictly proper
+  ResetElement reset;          ///< R, strictly proper (for a HIGS: its integrator mode, R_bl)
+  std::optional<Higs> higs;    ///< R is this HIGS: its H_n (higsSidf) replace the reset element's
   FrequencyFunction parallel;  ///< C_par(jω)
   FrequencyFunction post;      ///< C_pos(jω)
   FrequencyFunction plant;     ///< P(jω)

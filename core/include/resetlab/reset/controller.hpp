@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "resetlab/reset/higs.hpp"
 #include "resetlab/reset/reset_element.hpp"
 #include "resetlab/lti/transfer_function.hpp"
 
@@ -55,6 +56,9 @@ struct ResetPidParameters {
 /// comment. The blocks are SISO and proper (validate).
 struct Controller {
   std::optional<ResetElement> resetElement;  ///< R; empty for a linear controller
+  /// R as a HIGS (higs.hpp, DESIGN §3.19) instead of a reset element: at most one of the two is
+  /// set. It has no trigger, so no shaping filter.
+  std::optional<Higs> higs;
   TransferFunction linearPart;               ///< C_pos (Σ_nr of the Reset PID; the whole PID)
   TransferFunction pre;                      ///< C_pre (1 unless set)
   TransferFunction parallel{{0.0}, {1.0}};   ///< C_par (0 unless set; must be 0 without R)
@@ -65,6 +69,20 @@ struct Controller {
   /// directly on e and followed by C_pos alone).
   bool isSeries() const;
 };
+
+/// True when the chain has an element R at all: a reset element or a HIGS. What every reader that
+/// asks "is this controller nonlinear" (harmonics, resets or mode switches per period, the DF
+/// label) reads; the readers of R's matrices ask for `resetElement` itself.
+bool hasElement(const Controller& c);
+/// H_n of R at ω (rad/s): the reset element's SIDF (its shaping-filter form when C_s is set) or
+/// the HIGS's (higsSidf). Precondition: hasElement(c).
+Complex elementHarmonic(const Controller& c, double omega, int order);
+/// R without its nonlinearity: the reset element with A_ρ = I, or the HIGS in integrator mode
+/// (ω_h/s). Precondition: hasElement(c).
+ResetElement elementBaseLinear(const Controller& c);
+/// The chain with R replaced by elementBaseLinear (a reset element that never resets): the
+/// "A_ρ = I twin" the figures draw next to the DF. A linear controller is returned as it is.
+Controller baseLinearTwin(const Controller& c);
 
 /// Checks the chain: blocks proper with finite coefficients, R consistent, C_par = 0 and no
 /// shaping filter without R. Throws InputError naming the block.
@@ -93,7 +111,7 @@ double controllerPhase(const ResetPidParameters& p, double omega);
 double controllerPhase(const ResetPidParameters& p, double omega, const std::optional<TransferFunction>& shaping);
 
 /// Controller response at ω (rad/s), with H_n the SIDF of R (reset_element.hpp; its shaping-filter
-/// form with φ = −∠C_s(jω) when C_s is set):
+/// form with φ = −∠C_s(jω) when C_s is set; higsSidf for a HIGS):
 ///   order 1:      C_pos(jω) (H₁(ω) + C_par(jω)) C_pre(jω)  (the DF);
 ///   odd n ≥ 3:    C_pos(jnω) H_n(ω) |C_pre(jω)| e^{jn∠C_pre(jω)}  (R's input is the sinusoid
 ///                 C_pre e, so its nth harmonic turns by n times C_pre's phase);
@@ -102,7 +120,7 @@ double controllerPhase(const ResetPidParameters& p, double omega, const std::opt
 /// Throws InputError for an order < 1.
 Complex controllerResponse(const Controller& c, double omega, int order = 1);
 /// The base linear controller (A_ρ = I): C_pos (R_bl + C_par) C_pre, with R_bl = C_R(sI − A_R)⁻¹B_R
-/// + D_R. The paper's series form with one state in R is the product R_bl·C_pos as it stands; any
+/// + D_R (ω_h/s for a HIGS). The paper's series form with one state in R is the product R_bl·C_pos as it stands; any
 /// other chain has its common poles and zeros cancelled (minreal), e.g. the s/s of a PCI's two
 /// integrators.
 TransferFunction baseLinearTransferFunction(const Controller& c);

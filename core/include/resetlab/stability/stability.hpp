@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "resetlab/reset/controller.hpp"
+#include "resetlab/stability/circle_criterion.hpp"
 
 namespace resetlab {
 
@@ -36,6 +37,8 @@ struct StabilityReport {
   HBetaVerdict hBeta = HBetaVerdict::NotChecked;
   std::optional<std::pair<double, double>> betaInterval;  ///< open interval (lo, hi) when certified
   std::string reason;  ///< one sentence for the user: why certified / not / not checked
+  /// The circle criterion (circle_criterion.hpp) when R is a HIGS; empty otherwise.
+  std::optional<CircleCriterionReport> circleCriterion;
 };
 
 /// The closed-loop matrices used by the H_β test.
@@ -67,7 +70,8 @@ HBetaSystem hBetaSystem(const Controller& controller, const TransferFunction& pl
 /// that of the input–output loop baseLinearTransferFunction(controller)·P (common poles and zeros
 /// of the chain's blocks cancelled, as for a PCI, whose two integrators of the same signal give
 /// its realisation a mode at s = 0 that no feedback moves). H_β: as above for one reset state
-/// (the shaping filter included), "not checked" with the reason for more reset states.
+/// (the shaping filter included), "not checked" with the reason for more reset states. For a HIGS:
+/// the base linear loop in integrator mode, H_β "not checked" (no reset) and the circle criterion.
 StabilityReport analyseStability(const Controller& controller, const TransferFunction& plant);
 /// The H_β test alone on a prepared system.
 StabilityReport hBetaTest(const HBetaSystem& system);

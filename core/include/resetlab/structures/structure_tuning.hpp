@@ -71,6 +71,16 @@ CglpPidTuning tuneCglpPid(const PlantResponse& plant, double crossover, double p
 PidParameters tunePidAround(const PlantResponse& plant, double crossover, double phaseMarginDeg,
                             const TuningRatios& ratios, const Controller& block, const std::string& what);
 
+/// The series PID of eq. pid1 whose integral action (1 + ω_i/s) is a nonlinear block: `make(pid)`
+/// builds the chain from the PID's corners and Kp (e.g. Kp(1 + HIGS)·lead·LPF). ω_i = ω_c/ratio,
+/// ω_l = ratio·ω_c, a lead centred on ω_c for the rest of the phase margin,
+///   φ = −180° + PM − (∠P + ∠C_DF with the lead left out)  at ω_c,
+/// and Kp for |L_DF(jω_c)| = 1. Throws DesignError, naming `what`, if φ ∉ (0°, 90°).
+PidParameters tunePidWithIntegralBlock(const PlantResponse& plant, double crossover, double phaseMarginDeg,
+                                       const TuningRatios& ratios,
+                                       const std::function<Controller(const PidParameters&)>& make,
+                                       const std::string& what);
+
 /// PID with a Clegg integrator (kind clegg) or a PCI (kind pci): the PID rule of tunePid with the
 /// DF phase of (1 + ω_i·I_R) in place of the lag's, Kp for |L_DF(jω_c)| = 1. Throws DesignError
 /// if the lead needed is not in (0°, 90°).

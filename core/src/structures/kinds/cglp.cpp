@@ -14,17 +14,6 @@ namespace resetlab {
 
 namespace {
 
-ParameterDescriptor ratio(const std::string& key, const std::string& symbol, double value, double high,
-                          const std::string& description) {
-  ParameterDescriptor d = detail::integratorRatioParameter();
-  d.key = d.tuningName = key;
-  d.symbol = symbol;
-  d.defaultValue = value;
-  d.sliderHigh = high;
-  d.description = description;
-  return d;
-}
-
 class CglpStructure final : public Structure {
 public:
   const StructureInfo& info() const override {
@@ -65,9 +54,9 @@ public:
                                  "Reset factor γ of the CgLp's GFORE. \"auto\": solved for the CgLp's phase at ω_c.",
                                  false),
           phase,
-          ratio("reset_ratio", "ω_c/ω_r", 5.0, 50.0,
+          detail::ratioParameter("reset_ratio", "ω_c/ω_r", 5.0, 50.0,
                 "CgLp: ω_r = ω_c / ratio is the corner of its lead (s/ω_r + 1); the GFORE's corner is αω_r."),
-          ratio("taming_ratio", "ω_t/ω_c", 10.0, 100.0,
+          detail::ratioParameter("taming_ratio", "ω_t/ω_c", 10.0, 100.0,
                 "CgLp: the taming pole ω_t = ratio · ω_c of its lead (s/ω_r + 1)/(s/ω_t + 1)."),
       };
     }();
