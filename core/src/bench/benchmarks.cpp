@@ -17,6 +17,7 @@
 #include "resetlab/simulation/measurement_noise.hpp"
 #include "resetlab/reset/reset_element.hpp"
 #include "resetlab/simulation/simulation.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/study/study.hpp"
 
 namespace resetlab {
@@ -50,18 +51,22 @@ ControllerResult paperResetA() {
   return *a;
 }
 
-}  // namespace
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t mid = values.size() / 2;
-  return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+// A controller of a structure with every default, tuned on the default stage.
+ControllerResult paperStageController(const std::string& kind) {
+  Design design = paperDesign();
+  design.controllers = {structureOf(kind).defaults(kind, kind)};
+  StudyRequest request;
+  request.only = {kind};
+  const std::shared_ptr<const StudyResult> study = runStudy(design, request);
+  const ControllerResult* c = study->find(kind);
+  if (!c || !c->ok()) throw DesignError("a " + kind + " with its defaults could not be tuned on the default stage");
+  return *c;
 }
 
-namespace {
-
-// The rate of simulateClosedLoop of `controller` with `options` on the input of the file comment.
-double simulationRate(int repeats, std::size_t samples, const Controller& controller, const SimulationOptions& options) {
+// The sampled-loop rate of `controller` with `options` on the default stage (see
+// measureSimulationSamplesPerSecond).
+double simulationRate(const Controller& controller, int repeats, std::size_t samples,
+                      const SimulationOptions& options = {}) {
   requireRepeats(repeats);
   if (samples < 1) throw InputError("benchmark samples must be >= 1");
   const Design design = paperDesign();
@@ -82,8 +87,21 @@ double simulationRate(int repeats, std::size_t samples, const Controller& contro
 
 }  // namespace
 
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t mid = values.size() / 2;
+  return values.size() % 2 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+}
+
+double measureHigsSimulationSamplesPerSecond(const std::string& kind, int repeats, std::size_t samples) {
+  requireRepeats(repeats);
+  const ControllerResult c = paperStageController(kind);
+  if (!c.controller.higs) throw InputError("benchmark: the structure '" + kind + "' has no HIGS");
+  return simulationRate(c.controller, repeats, samples);
+}
+
 double measureSimulationSamplesPerSecond(int repeats, std::size_t samples) {
-  return simulationRate(repeats, samples, paperResetA().controller, {});
+  return simulationRate(paperResetA().controller, repeats, samples);
 }
 
 double measureRigSimulationSamplesPerSecond(int repeats, std::size_t samples) {
@@ -91,7 +109,7 @@ double measureRigSimulationSamplesPerSecond(int repeats, std::size_t samples) {
   a.resetLaw.band = 10e-9;
   SimulationOptions options;
   options.rig = Rig{1e-9, 10.0, 16, 1};
-  return simulationRate(repeats, samples, a, options);
+  return simulationRate(a, repeats, samples, options);
 }
 
 double measureDescribingFunctionPointsPerSecond(int repeats, std::size_t points) {
