@@ -31,9 +31,9 @@ QString rCaption(const ResetElement& r) {
   return QStringLiteral("%1 of %2 reset").arg(r.resetStateCount()).arg(n);
 }
 
-// A HIGS's caption: its two gains.
+// A HIGS's caption: its sector gain (ω_h is in the chain's equations).
 QString higsCaption(const Higs& h) {
-  return QStringLiteral("k_h = %1, ω_h = %2").arg(displayCompact(h.sectorGain, 3), displayCompact(h.integratorGain, 3));
+  return QStringLiteral("k_h = %1").arg(displayCompact(h.sectorGain, 3));
 }
 
 // What each block is in the structure the chain was built as (its labels), else what it is.

@@ -57,13 +57,13 @@ std::vector<QStringList> parameterRows(const ControllerResult& c) {
   for (const TunedValue& v : c.tunedValues) {
     if (!v.text.empty()) continue;  // a choice, listed above
     rows.push_back({esc(text(v.label)), v.unit == "Hz" ? displayScientific(v.value, 4) + QStringLiteral(" Hz")
-                                                         : displayCompact(v.value, 4)});
+                                                         : displayCompact(v.value, 4) + (v.unit.empty() ? QString() : QStringLiteral(" ") + esc(text(v.unit)))});
   }
   if (s.shapingFilter) {
     const double phi = radToDeg(shapingPhase(*s.shapingFilter, c.crossover));
     rows.push_back({QStringLiteral("Shaping filter C_s"), QStringLiteral("order %1; φ = −∠C_s(jω_c) = %2° at f_c")
                                                               .arg(QString::number(s.shapingFilter->order()), displayFixed(phi, 2))});
-  } else if (structure.info().hasResetElement) {
+  } else if (structure.info().hasResetElement && !c.controller.higs) {
     rows.push_back({QStringLiteral("Shaping filter C_s"), QStringLiteral("none: R resets on the zero crossings of v")});
   }
   return rows;

@@ -24,8 +24,14 @@ DiscreteController discreteController(const Controller& controller, double sampl
   c.pre = detail::tustinBlock(controller.pre, h);
   if (controller.shapingFilter) c.shaping = detail::tustinBlock(*controller.shapingFilter, h);
   if (controller.resetElement) c.element = zeroCrossingReset(*controller.resetElement, samplingHz);
-  if (controller.higs) c.element = sampledHigs(*controller.higs, samplingHz);
   c.parallel = detail::tustinBlock(controller.parallel, h);
+  if (controller.higs) {
+    // A static C_par beside a HIGS on v = e goes into the element's output: the series kernel.
+    const TransferFunction& par = controller.parallel;
+    const bool fold = isUnity(controller.pre) && par.num.size() == 1 && par.den.size() == 1;
+    c.element = sampledHigs(*controller.higs, samplingHz, fold ? par.num[0] / par.den[0] : 0.0);
+    if (fold) c.parallel = detail::tustinBlock(TransferFunction{{0.0}, {1.0}}, h);
+  }
   c.post = detail::tustinBlock(controller.linearPart, h);
   return c;
 }

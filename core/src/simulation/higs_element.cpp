@@ -3,6 +3,9 @@
 /// The HIGS's sampled form, its description and C, and with it the loop kernels instantiated for it.
 #include "resetlab/simulation/higs_element.hpp"
 
+#include <cmath>
+
+#include "resetlab/base/errors.hpp"
 #include "resetlab/simulation/element_model.hpp"
 #include "simulation_loop.hpp"
 
@@ -19,8 +22,9 @@ ElementCoefficient number(const std::string& name, double value) {
 ElementPart HigsFlow::describe() const {
   return {"higs_projection",
           "u <- clip(u + h_omega_h v) to the interval between 0 and k_h v; gain mode where it clips at k_h v",
-          "u_r = u <- clip(u + h_omega_h v, between 0 and k_h v)",
-          {number("h_omega_h", step), number("k_h", sector)}};
+          feedThrough == 0.0 ? "u_r = u <- clip(u + h_omega_h v, between 0 and k_h v)"
+                             : "u <- clip(u + h_omega_h v, between 0 and k_h v); u_r = u + d v (C_par = d folded in)",
+          {number("h_omega_h", step), number("k_h", sector), number("d", feedThrough)}};
 }
 
 void HigsFlow::writeCStep(std::ostream& o, const CCode& c, const std::string& v, const std::string& out) const {
@@ -43,7 +47,7 @@ void HigsFlow::writeCStep(std::ostream& o, const CCode& c, const std::string& v,
     << "        s->reset_fired = gain & !s->higs_gain_mode;\n"
     << "        s->higs_gain_mode = gain;\n"
     << "    }\n"
-    << "    const " << r << " " << out << " = s->higs[0];\n";
+    << "    const " << r << " " << out << " = " << c.sum({{1.0, "s->higs[0]"}, {feedThrough, v}}) << ";\n";
 }
 
 ElementDescription HigsElement::describe() const {
@@ -72,10 +76,11 @@ void HigsElement::writeCStep(std::ostream& o, const CCode& c, const std::string&
   flow.writeCStep(o, c, v, output);
 }
 
-std::shared_ptr<const SampledElement> sampledHigs(const Higs& h, double samplingHz) {
+std::shared_ptr<const SampledElement> sampledHigs(const Higs& h, double samplingHz, double feedThrough) {
   detail::requireSampling(samplingHz);
   const Higs valid = higs(h.integratorGain, h.sectorGain);
-  return makeSampledElement(HigsElement{{valid.integratorGain / samplingHz, valid.sectorGain}});
+  if (!std::isfinite(feedThrough)) throw InputError("HIGS: the feed-through d must be finite");
+  return makeSampledElement(HigsElement{{valid.integratorGain / samplingHz, valid.sectorGain, feedThrough}});
 }
 
 }  // namespace resetlab

@@ -147,7 +147,9 @@ MetricValue hBeta(const ControllerResult& c, const StudyResult&) {
 
 MetricValue circleCriterion(const ControllerResult& c, const StudyResult&) {
   const std::optional<CircleCriterionReport>& r = c.stability.circleCriterion;
-  if (!r) return MetricValue::notApplicable();
+  if (!r)
+    return MetricValue::verdict(toString(CircleVerdict::NotChecked), VerdictTone::Neutral,
+                                "the circle criterion certifies a HIGS: this controller has none");
   const VerdictTone tone = r->verdict == CircleVerdict::Certified      ? VerdictTone::Good
                            : r->verdict == CircleVerdict::NotCertified ? VerdictTone::Bad
                                                                        : VerdictTone::Neutral;
@@ -244,7 +246,7 @@ const MetricDescriptor kMetrics[] = {
      "For a HIGS, whose output lies in the sector [0, k_h] of its input: the loop with the HIGS's output set to zero "
      "stable and Re(1 + k_h G(jω)) > 0 at every ω, G = L/(1 + L C_par) from its output to minus its input: certified "
      "(globally asymptotically stable), not certified (sufficient only: the runs are then the evidence), or not "
-     "checked. HIGS controllers only. DESIGN §3.19.",
+     "checked (every controller without a HIGS). DESIGN §3.19.",
      P::Tuning, "none", std::nullopt, false, circleCriterion},
 };
 // clang-format on

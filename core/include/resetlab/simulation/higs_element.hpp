@@ -8,7 +8,10 @@
 /// mode otherwise (a clip to the 0 end is the integrator's start at a zero crossing of v). It has
 /// no jump, and its trigger is its mode: it "fires" at each entry into gain mode — the samples the
 /// loop counts as its resets, two per period of a sine as the DF assumes (one per half period).
-/// An element of element_model.hpp's kind; the C it exports computes the same arithmetic.
+/// A static C_par = d beside it (the PID's proportional path of a HIGS-PID) may be folded into its
+/// output, u_r,k = u_k + d v_k (discreteController does so when C_pre = 1), so that the loop runs
+/// in the series kernel. An element of element_model.hpp's kind; the C it exports computes the
+/// same arithmetic.
 #include <memory>
 #include <ostream>
 #include <string>
@@ -28,6 +31,7 @@ struct HigsFlow {
   };
   double step = 0.0;    ///< h ω_h
   double sector = 0.0;  ///< k_h
+  double feedThrough = 0.0;  ///< d: u_r = u + d v (a static C_par folded in; 0 without)
 
   State rest() const { return {}; }
   bool within(const State& x, double bound) const { return x.u <= bound && x.u >= -bound; }
@@ -48,7 +52,7 @@ struct HigsFlow {
     }
     entered = gain && !x.gainMode;
     x.gainMode = gain;
-    return x.u;
+    return x.u + feedThrough * v;
   }
   ElementPart describe() const;
   void writeCStep(std::ostream& o, const CCode& c, const std::string& v, const std::string& out) const;
@@ -77,8 +81,9 @@ struct HigsElement {
                   const std::string& output) const;
 };
 
-/// The HIGS sampled at f_s behind the SampledElement interface. Throws InputError for f_s not
-/// finite and > 0, or ω_h or k_h not finite and > 0 (naming omega_h or k_h).
-std::shared_ptr<const SampledElement> sampledHigs(const Higs& h, double samplingHz);
+/// The HIGS sampled at f_s behind the SampledElement interface, with the feed-through d. Throws
+/// InputError for f_s not finite and > 0, ω_h or k_h not finite and > 0 (naming omega_h or k_h),
+/// or d not finite.
+std::shared_ptr<const SampledElement> sampledHigs(const Higs& h, double samplingHz, double feedThrough = 0.0);
 
 }  // namespace resetlab
