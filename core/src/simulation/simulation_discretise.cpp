@@ -109,7 +109,8 @@ DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& pl
   DiscreteLoop d;
   d.controller = discreteController(controller, samplingHz);
   // From the transfer functions, as the frequency domain decides it: a C_pre of s/s is not 1.
-  d.series = isUnity(controller.pre) && isZero(controller.parallel);
+  // A HIGS takes a static C_par into its own output (discreteController), which leaves the series.
+  d.series = isUnity(controller.pre) && (isZero(controller.parallel) || (controller.higs && d.controller.parallel.isZero()));
   const double h = 1.0 / samplingHz;
   discretisePlant(plant, h, d);
   d.boundedPlantStates = d.ap.rows();
