@@ -22,5 +22,12 @@ TEST(Benchmarks, PseudoSensitivityTimeIsAPositiveFiniteNumberOfMilliseconds) {
   EXPECT_GT(ms, 0.0);
 }
 
+TEST(Benchmarks, VectorFitTimeIsAPositiveFiniteNumberOfMilliseconds) {
+  // measureVectorFitMs throws if the order-10 fit does not give back its own 10-state stage.
+  const double ms = measureVectorFitMs(1);
+  EXPECT_TRUE(std::isfinite(ms));
+  EXPECT_GT(ms, 0.0);
+}
+
 }  // namespace
 }  // namespace resetlab

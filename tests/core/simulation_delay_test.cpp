@@ -55,7 +55,7 @@ TEST_P(SimulationDelay, MatchesTheDelayedDifferenceEquation) {
   SimulationOptions o;
   o.divergenceBound = 1e6;
   o.plantDelay = (c.wholeSamples + c.fraction) * h;
-  const SimulationResult r = simulateClosedLoop(gain(K), {m, 0.0, 0.0}, fs, in, o);
+  const SimulationResult r = simulateClosedLoop(gain(K), MassSpringDamper{m, 0.0, 0.0}, fs, in, o);
   ASSERT_FALSE(r.diverged);
   ASSERT_EQ(r.y.size(), n);
 
@@ -99,7 +99,7 @@ TEST(SimulationDelay, ANegativeOrNonFiniteDelayIsAnInputError) {
     SimulationOptions o;
     o.plantDelay = bad;
     try {
-      simulateClosedLoop(gain(1.0), {1.0, 0.0, 1.0}, 1000.0, in, o);
+      simulateClosedLoop(gain(1.0), MassSpringDamper{1.0, 0.0, 1.0}, 1000.0, in, o);
       FAIL() << bad;
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("plant.delay_s"), std::string::npos) << e.what();

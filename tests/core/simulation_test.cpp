@@ -49,7 +49,7 @@ TEST(SimulationLinear, DoubleIntegratorWithGainMatchesDifferenceEquation) {
   }
   SimulationOptions o;
   o.divergenceBound = 1e6;  // the velocity state grows past 1 m/s; not what is tested here
-  const SimulationResult r = simulateClosedLoop(gain(K), {m, 0.0, 0.0}, fs, in, o);
+  const SimulationResult r = simulateClosedLoop(gain(K), MassSpringDamper{m, 0.0, 0.0}, fs, in, o);
   ASSERT_FALSE(r.diverged);
   ASSERT_EQ(r.y.size(), n);
   std::vector<double> y(n), u(n);
@@ -468,7 +468,7 @@ TEST(SimulationPaths, BadInputIsRejected) {
   EXPECT_THROW(simulateClosedLoop(c, defaultStage(), 20000.0, in), InputError);
   in.feedforward.clear();
   EXPECT_THROW(simulateClosedLoop(c, defaultStage(), 0.0, in), InputError);
-  EXPECT_THROW(simulateClosedLoop(c, {-1.0, 0.0, 0.0}, 20000.0, in), InputError);
+  EXPECT_THROW(simulateClosedLoop(c, MassSpringDamper{-1.0, 0.0, 0.0}, 20000.0, in), InputError);
   SimulationOptions o;
   o.divergenceBound = 0.0;
   EXPECT_THROW(simulateClosedLoop(c, defaultStage(), 20000.0, in, o), InputError);

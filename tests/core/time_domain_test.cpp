@@ -126,7 +126,7 @@ TEST(SummariseRuns, TheFirstFailureInRunOrderIsReported) {
 
 TEST(TimeDomainInputs, AreBuiltForTheStageRateAndScenarioOnly) {
   const Design d = paperDesign();
-  const SimulatedStage stage{d.plant.model, 0.0};
+  const SimulatedStage stage{d.plant.model, 0.0, nullptr};
   const TimeDomainInputs inputs = timeDomainInputs(d, stage);
   EXPECT_TRUE(inputs.source.controllers.empty());
   Design controllers = d;
@@ -135,7 +135,7 @@ TEST(TimeDomainInputs, AreBuiltForTheStageRateAndScenarioOnly) {
   controllers.scenario.identification.points = 7;
   controllers.probes.highHz = 1000.0;
   EXPECT_TRUE(inputs.builtFor(controllers, stage));
-  EXPECT_FALSE(inputs.builtFor(controllers, SimulatedStage{d.plant.model, 1e-4}));  // a delay is another stage
+  EXPECT_FALSE(inputs.builtFor(controllers, SimulatedStage{d.plant.model, 1e-4, nullptr}));  // a delay is another stage
   std::vector<Design> others(7, d);
   others[0].plant.model.damping *= 2.0;
   others[1].samplingHz = 10000.0;
@@ -144,7 +144,7 @@ TEST(TimeDomainInputs, AreBuiltForTheStageRateAndScenarioOnly) {
   others[4].scenario.noise.seed = 2;
   others[5].scenario.noise.duration = 0.5;
   others[6].scenario.trajectory.settle = 0.1;
-  for (const Design& o : others) EXPECT_FALSE(inputs.builtFor(o, SimulatedStage{o.plant.model, 0.0}));
+  for (const Design& o : others) EXPECT_FALSE(inputs.builtFor(o, SimulatedStage{o.plant.model, 0.0, nullptr}));
   EXPECT_THROW(simulate(makePid({1.0, 1.0, 1.0, 1.0, 1.0}), others[1], SimulationCase::Noise, inputs), InputError);
 }
 
@@ -152,7 +152,7 @@ TEST(TimeDomainInputs, AreBuiltForTheStageRateAndScenarioOnly) {
 // at 8650, and the 0.05 s settle adds 1000 samples: 9651 in all. The noise run is 1 s: 20001.
 TEST(TimeDomainInputs, HoldTheWaveTheWindowAndTheNoise) {
   const Design d = paperDesign();
-  const TimeDomainInputs in = timeDomainInputs(d, SimulatedStage{d.plant.model, 0.0});
+  const TimeDomainInputs in = timeDomainInputs(d, SimulatedStage{d.plant.model, 0.0, nullptr});
   EXPECT_EQ(in.firstMoveEnd, 1090u);
   EXPECT_EQ(in.lastMoveEnd, 8650u);
   EXPECT_EQ(in.moveStarts, (std::vector<std::size_t>{0, 1090, 2980, 4870, 6760}));

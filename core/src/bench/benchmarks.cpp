@@ -14,6 +14,7 @@
 #include "resetlab/base/errors.hpp"
 #include "resetlab/lti/loop_metrics.hpp"
 #include "resetlab/plant/measured_frf.hpp"
+#include "resetlab/plant/vector_fit.hpp"
 #include "resetlab/simulation/measurement_noise.hpp"
 #include "resetlab/reset/reset_element.hpp"
 #include "resetlab/simulation/simulation.hpp"
@@ -129,6 +130,35 @@ double measureAnalyzeFrfMs(int repeats) {
     const std::shared_ptr<const StudyResult> study = runStudy(design, request);
     const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
     if (study->stageError || !study->fit) throw DesignError("analyze_frf_ms: the 5000-point FRF did not fit");
+    times.push_back(elapsed.count());
+  }
+  return median(std::move(times));
+}
+
+double measureVectorFitMs(int repeats) {
+  requireRepeats(repeats);
+  PoleResidueModel stage;
+  const double modes[][3] = {{55.5, 0.02, 1.0 / 1.759}, {800.0, 0.01, -1.0 / 0.2}, {1600.0, 0.015, 1.0 / 0.6},
+                             {3100.0, 0.02, -1.0 / 0.9}, {6000.0, 0.02, 1.0 / 1.5}};
+  for (const auto& [hz, zeta, inverseMass] : modes) {
+    const double w = hzToRadPerSec(hz);
+    const Complex p(-zeta * w, w * std::sqrt(1.0 - zeta * zeta));
+    stage.poles.push_back(p);
+    stage.residues.push_back(inverseMass / Complex(0.0, 2.0 * p.imag()));
+  }
+  MeasuredFrf frf;
+  frf.source = "a 10-state stage, 4000 points";
+  frf.omega = logspace(hzToRadPerSec(1.0), hzToRadPerSec(1e4), 4000);
+  for (double w : frf.omega) frf.response.push_back(stage.at(w));
+  FullOrderFitOptions options;
+  options.order = 10;
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(repeats));
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const FullOrderFit fit = fitFullOrderModel(frf, 0.0, 75.0, 400.0, options);
+    const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+    if (!(fit.all.magnitudeDb < 1e-3)) throw DesignError("vector_fit_ms: the order-10 fit missed its own stage");
     times.push_back(elapsed.count());
   }
   return median(std::move(times));

@@ -13,6 +13,8 @@
 #include "design_tuning_io.hpp"
 #include "base/json_object_reader.hpp"
 #include "paper_design_json.hpp"
+#include "resetlab/plant/vector_fit.hpp"
+#include "structures/blocks.hpp"
 #include "resetlab/base/errors.hpp"
 
 namespace resetlab {
@@ -22,6 +24,38 @@ using detail::ObjectReader;
 using detail::typeName;
 
 namespace {
+
+/// A measured stage's time-domain model (DESIGN §3.17): plant.model_order (1–30, "auto" or
+/// "mass_spring_damper"), plant.model_error_db, or plant.model, a transfer function or state space
+/// of its own (with an optional delay_s).
+void readTimeDomainModel(ObjectReader& p, PlantSpec& plant) {
+  plant.modelErrorDb = p.number("model_error_db", plant.modelErrorDb);
+  if (p.has("model")) {
+    if (p.has("model_order")) p.error(p.key("model_order"), "left out when plant.model gives the model", "both");
+    nlohmann::json block = p.raw("model");
+    if (!block.is_object()) p.error(p.key("model"), "a transfer function {\"num\", \"den\"} or a state space {\"A\", \"B\", \"C\"}", typeName(block));
+    if (block.contains("delay_s")) {
+      const json& d = block["delay_s"];
+      if (!d.is_number()) p.error(p.key("model.delay_s"), "a number", typeName(d));
+      plant.givenModelDelay = d.get<double>();
+      block.erase("delay_s");
+    }
+    plant.givenModel = std::make_shared<const LinearBlock>(detail::readBlock(block, p.key("model"), p.source()));
+    plant.timeDomainModel = TimeDomainModel::Given;
+    return;
+  }
+  if (!p.has("model_order")) return;
+  const json& order = p.raw("model_order");
+  if (order.is_string() && order.get<std::string>() == "auto") return;
+  if (order.is_string() && order.get<std::string>() == "mass_spring_damper") {
+    plant.timeDomainModel = TimeDomainModel::MassSpringDamper;
+    return;
+  }
+  if (!order.is_number_integer() || order.get<long long>() < 1 || order.get<long long>() > kMaxModelOrder)
+    p.error(p.key("model_order"), "\"auto\", \"mass_spring_damper\" or an integer from 1 to " + std::to_string(kMaxModelOrder),
+            order.dump());
+  plant.modelOrder = static_cast<int>(order.get<long long>());
+}
 
 /// The plant object (DESIGN §6.3). A measured FRF's file is read here, relative to `baseDir`.
 PlantSpec readPlant(ObjectReader& p, const std::filesystem::path& baseDir) {
@@ -35,6 +69,7 @@ PlantSpec readPlant(ObjectReader& p, const std::filesystem::path& baseDir) {
     plant.model.stiffness = p.number("stiffness_n_per_m", plant.model.stiffness);
   } else {
     plant.fitDelay = p.boolean("fit_delay", plant.fitDelay);
+    readTimeDomainModel(p, plant);
   }
   plant.delay = p.number("delay_s", plant.delay);
   // A model may name the data it was fitted to (kept so that the window can switch back to them).
@@ -207,6 +242,16 @@ std::string serializeDesign(const Design& d, const std::filesystem::path& relati
     plant["stiffness_n_per_m"] = d.plant.model.stiffness;
   } else {
     plant["fit_delay"] = d.plant.fitDelay;
+    if (d.plant.timeDomainModel == TimeDomainModel::Given && d.plant.givenModel) {
+      ordered model = detail::blockJson(*d.plant.givenModel);
+      if (d.plant.givenModelDelay != 0.0) model["delay_s"] = d.plant.givenModelDelay;
+      plant["model"] = model;
+    } else if (d.plant.timeDomainModel == TimeDomainModel::MassSpringDamper) {
+      plant["model_order"] = "mass_spring_damper";
+    } else if (d.plant.modelOrder) {
+      plant["model_order"] = *d.plant.modelOrder;
+    }
+    if (d.plant.modelErrorDb != PlantSpec{}.modelErrorDb) plant["model_error_db"] = d.plant.modelErrorDb;
   }
   if (!d.plant.frfFile.empty()) plant["file"] = fileReference(d.plant.frfFile, relativeTo);
   plant["delay_s"] = d.plant.delay;

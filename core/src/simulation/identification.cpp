@@ -155,7 +155,7 @@ std::vector<double> identificationGrid(const IdentificationSpec& spec) {
   return logspace(hzToRadPerSec(spec.startHz), hzToRadPerSec(spec.stopHz), spec.points);
 }
 
-IdentificationResult identifyClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+IdentificationResult identifyClosedLoop(const Controller& controller, const StageDynamics& plant, double samplingHz,
                                         std::span<const double> omega, const IdentificationSpec& spec,
                                         const IdentificationOptions& options) {
   validateSpec(spec);
@@ -176,7 +176,7 @@ IdentificationResult identifyClosedLoop(const Controller& controller, const Mass
   result.computed.assign(count, 0);
   result.peak.assign(count, nan);
   result.resetsPerPeriod.assign(count, -1);
-  const PlantResponse p = plantResponse(SimulatedStage{plant, options.plantDelay});
+  const PlantResponse p(plant.transferFunction(), options.plantDelay);
   result.sensitivityDf.resize(count);
   result.complementaryDf.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -222,7 +222,7 @@ IdentificationResult identifyClosedLoop(const Controller& controller, const Mass
   return result;
 }
 
-IdentificationResult identifyClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+IdentificationResult identifyClosedLoop(const Controller& controller, const StageDynamics& plant, double samplingHz,
                                         const IdentificationSpec& spec, const IdentificationOptions& options) {
   const std::vector<double> grid = identificationGrid(spec);
   return identifyClosedLoop(controller, plant, samplingHz, grid, spec, options);

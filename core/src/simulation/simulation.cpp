@@ -33,13 +33,13 @@ std::unique_ptr<detail::LoopKernel> build(const detail::DiscreteLoop& loop, doub
   return kernel;
 }
 
-std::unique_ptr<detail::LoopKernel> build(const Controller& controller, const MassSpringDamper& plant,
+std::unique_ptr<detail::LoopKernel> build(const Controller& controller, const StageDynamics& plant,
                                           double samplingHz, const SimulationOptions& options) {
   requireBound(options.divergenceBound);
   return build(detail::discretise(controller, plant, options.plantDelay, samplingHz), options.divergenceBound);
 }
 
-std::unique_ptr<detail::LoopKernel> build(const DiscreteController& controller, const MassSpringDamper& plant,
+std::unique_ptr<detail::LoopKernel> build(const DiscreteController& controller, const StageDynamics& plant,
                                           const SimulationOptions& options) {
   requireBound(options.divergenceBound);
   return build(detail::discretise(controller, plant, options.plantDelay), options.divergenceBound);
@@ -65,11 +65,11 @@ const double* optionalInput(std::span<const double> v, std::size_t count, const 
 
 }  // namespace
 
-ClosedLoopSimulator::ClosedLoopSimulator(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+ClosedLoopSimulator::ClosedLoopSimulator(const Controller& controller, const StageDynamics& plant, double samplingHz,
                                          const SimulationOptions& options)
     : kernel_(build(controller, plant, samplingHz, options)) {}
 
-ClosedLoopSimulator::ClosedLoopSimulator(const DiscreteController& controller, const MassSpringDamper& plant,
+ClosedLoopSimulator::ClosedLoopSimulator(const DiscreteController& controller, const StageDynamics& plant,
                                          const SimulationOptions& options)
     : kernel_(build(controller, plant, options)) {}
 
@@ -148,19 +148,19 @@ void runInto(detail::LoopKernel& kernel, const SimulationInput& input, const Sim
 
 }  // namespace
 
-void simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+void simulateClosedLoop(const Controller& controller, const StageDynamics& plant, double samplingHz,
                         const SimulationInput& input, const SimulationOptions& options, SimulationResult& result) {
   runInto(*build(controller, plant, samplingHz, options), input, options, result);
 }
 
-SimulationResult simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+SimulationResult simulateClosedLoop(const Controller& controller, const StageDynamics& plant, double samplingHz,
                                     const SimulationInput& input, const SimulationOptions& options) {
   SimulationResult result;
   simulateClosedLoop(controller, plant, samplingHz, input, options, result);
   return result;
 }
 
-SimulationResult simulateClosedLoop(const DiscreteController& controller, const MassSpringDamper& plant,
+SimulationResult simulateClosedLoop(const DiscreteController& controller, const StageDynamics& plant,
                                     const SimulationInput& input, const SimulationOptions& options) {
   SimulationResult result;
   runInto(*build(controller, plant, options), input, options, result);

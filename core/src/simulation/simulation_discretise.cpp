@@ -46,6 +46,26 @@ void discretisePlant(const MassSpringDamper& plant, double h, DiscreteLoop& out)
   }
 }
 
+// A full-order stage (DESIGN §3.17): the exact ZOH of its state space, in its own coordinates (a
+// fitted model's are each mode's share of the position and a rate, rational_model.hpp).
+void discretisePlant(const StateSpace& ps, double h, DiscreteLoop& out) {
+  const Eigen::Index n = ps.A.rows();
+  if (n < 1 || ps.A.cols() != n || ps.B.rows() != n || ps.B.cols() != 1 || ps.C.rows() != 1 || ps.C.cols() != n)
+    throw InputError("the stage model must be SISO with a square A, a column B and a row C of its size");
+  if (!ps.A.allFinite() || !ps.B.allFinite() || !ps.C.allFinite())
+    throw InputError("the stage model must have finite coefficients");
+  if (ps.D.size() != 1 || ps.D(0, 0) != 0.0) throw InputError("the plant must be strictly proper");
+  const DiscreteStateSpace pd = c2dZoh(ps, h);
+  out.ap = pd.A;
+  out.bp = pd.B.col(0);
+  out.cp = pd.C.row(0).transpose();
+}
+
+void discretisePlant(const StageDynamics& plant, double h, DiscreteLoop& out) {
+  if (plant.stateSpace) discretisePlant(*plant.stateSpace, h, out);
+  else discretisePlant(plant.massSpringDamper, h, out);
+}
+
 // The plant delay τ = (D + f)h, D whole samples and 0 ≤ f < 1 (DESIGN §3.12): the force reaching
 // the stage at sample k is w_k = (1 − f)·u_{k−D} + f·u_{k−D−1}, the first-order (linear)
 // fractional-delay interpolation between the two samples around k − τ/h. The past forces
@@ -104,7 +124,7 @@ DiscreteLinearBlock tustinBlock(const TransferFunction& g, double h) {
   return b;
 }
 
-DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& plant, double plantDelay,
+DiscreteLoop discretise(const Controller& controller, const StageDynamics& plant, double plantDelay,
                         double samplingHz) {
   DiscreteLoop d;
   d.controller = discreteController(controller, samplingHz);
@@ -117,7 +137,7 @@ DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& pl
   return d;
 }
 
-DiscreteLoop discretise(const DiscreteController& controller, const MassSpringDamper& plant, double plantDelay) {
+DiscreteLoop discretise(const DiscreteController& controller, const StageDynamics& plant, double plantDelay) {
   requireSampling(controller.samplingHz);
   const auto check = [](const DiscreteLinearBlock& b, const char* name) {
     const Eigen::Index n = b.order();

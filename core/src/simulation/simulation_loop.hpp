@@ -20,10 +20,10 @@ void requireSampling(double samplingHz);
 
 /// Discretises the loop of `controller` on `plant` with its delay (s) (simulation.hpp's file
 /// comment). Throws InputError as simulateClosedLoop.
-DiscreteLoop discretise(const Controller& controller, const MassSpringDamper& plant, double plantDelay,
+DiscreteLoop discretise(const Controller& controller, const StageDynamics& plant, double plantDelay,
                         double samplingHz);
 /// The same around a controller already in discrete time. Throws InputError for inconsistent
 /// blocks, f_s not finite and > 0, and as above for the plant.
-DiscreteLoop discretise(const DiscreteController& controller, const MassSpringDamper& plant, double plantDelay);
+DiscreteLoop discretise(const DiscreteController& controller, const StageDynamics& plant, double plantDelay);
 
 }  // namespace resetlab::detail

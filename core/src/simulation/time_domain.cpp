@@ -101,7 +101,7 @@ SimulationResult simulate(const Controller& controller, const Design& design, Si
     throw InputError("the simulation inputs were built for another sampling rate or scenario");
   SimulationOptions options;
   options.plantDelay = inputs.stage.delay;
-  return simulateClosedLoop(controller, inputs.stage.model, design.samplingHz,
+  return simulateClosedLoop(controller, inputs.stage.dynamics(), design.samplingHz,
                             which == SimulationCase::Tracking ? inputs.tracking : inputs.noise, options);
 }
 

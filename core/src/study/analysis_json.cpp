@@ -148,6 +148,45 @@ json controllerJson(const ControllerResult& c, const StudyResult& study) {
   return o;
 }
 
+json errorsJson(const FrfFitErrors& e) {
+  return {{"worst_magnitude_error_db", number(e.magnitudeDb)},
+          {"worst_magnitude_error_hz", number(e.magnitudeHz)},
+          {"worst_phase_error_deg", number(e.phaseDeg)},
+          {"worst_phase_error_hz", number(e.phaseHz)},
+          {"points", e.points}};
+}
+
+// What a measured stage's time domain ran on (DESIGN §3.17): the full-order model with its order
+// and worst errors, the mass-spring-damper fit, or the design's own model; null if none.
+json timeDomainModelJson(const StudyResult& study) {
+  if (!study.simulated) return nullptr;
+  const PlantSpec& spec = study.design.plant;
+  json o;
+  o["delay_s"] = number(study.simulated->delay);
+  if (spec.timeDomainModel == TimeDomainModel::MassSpringDamper || !study.simulated->fullOrder) {
+    o["kind"] = "mass_spring_damper";
+    o["order"] = 2;
+    return o;
+  }
+  o["order"] = study.simulated->fullOrder->order();
+  if (spec.timeDomainModel == TimeDomainModel::Given || !study.fullOrderFit) {
+    o["kind"] = "given";
+    return o;
+  }
+  const FullOrderFit& f = *study.fullOrderFit;
+  o["kind"] = "full_order";
+  o["order_chosen"] = f.orderChosen;
+  o["target_db"] = number(f.targetDb);
+  o["target_deg"] = number(phaseTargetDeg(f.targetDb));
+  o["band_hz"] = {number(f.bandLowHz), number(f.bandHighHz)};
+  o["band"] = errorsJson(f.band);
+  o["all"] = errorsJson(f.all);
+  json poles = json::array();
+  for (const Complex& p : f.model.allPoles()) poles.push_back({number(p.real()), number(p.imag())});
+  o["poles_rad_per_s"] = poles;
+  return o;
+}
+
 // The stage: its kind and delay, the data's file and range for a measured FRF, and the model the
 // time domain simulates (for data: the fit, with its worst error over the crossover band).
 json plantJson(const StudyResult& study) {
@@ -188,6 +227,7 @@ json plantJson(const StudyResult& study) {
   } else if (spec.kind == PlantKind::MeasuredFrf) {
     o["fit"] = nullptr;
   }
+  if (spec.kind == PlantKind::MeasuredFrf) o["time_domain_model"] = timeDomainModelJson(study);
   o["stage_error"] = study.stageError ? json(*study.stageError) : json(nullptr);
   return o;
 }

@@ -34,6 +34,29 @@ std::string describeDelayRealisation(double delay, double samplingHz) {
   return text;
 }
 
+std::string describeTimeDomainModel(const StudyResult& study) {
+  const PlantSpec& spec = study.design.plant;
+  if (!study.simulated) return "Time domain: none, " + study.stageError.value_or("the stage has no model");
+  if (!study.simulated->fullOrder)
+    return "Time domain: on the mass-spring-damper " + describeModel(study.simulated->model) + ", delay " +
+           milliseconds(study.simulated->delay);
+  const int order = study.simulated->fullOrder->order();
+  if (spec.timeDomainModel == TimeDomainModel::Given || !study.fullOrderFit)
+    return "Time domain: on the design's own model (plant.model, order " + std::to_string(order) + "), delay " +
+           milliseconds(study.simulated->delay);
+  const FullOrderFit& f = *study.fullOrderFit;
+  const auto errors = [](const FrfFitErrors& e) {
+    return formatFixed(e.magnitudeDb, 2) + " dB at " + formatPlain(e.magnitudeHz) + " Hz, " + formatFixed(e.phaseDeg, 2) +
+           "° at " + formatPlain(e.phaseHz) + " Hz";
+  };
+  return "Time domain: on the full-order model (vector fit, order " + std::to_string(order) +
+         (f.orderChosen ? ", the lowest meeting " + formatPlain(f.targetDb, 3) + " dB / " +
+                              formatPlain(phaseTargetDeg(f.targetDb), 3) + "° over the band"
+                        : ", as the design sets it") +
+         "), delay " + milliseconds(study.simulated->delay) + "; worst error over " + formatPlain(f.bandLowHz) + "–" +
+         formatPlain(f.bandHighHz) + " Hz: " + errors(f.band) + "; over all the data: " + errors(f.all);
+}
+
 std::vector<std::string> describeStage(const StudyResult& study) {
   const PlantSpec& spec = study.design.plant;
   std::vector<std::string> lines;
@@ -46,7 +69,10 @@ std::vector<std::string> describeStage(const StudyResult& study) {
                     formatPlain(radPerSecToHz(data.omega.front())) + "–" + formatPlain(radPerSecToHz(data.omega.back())) +
                     " Hz" + (spec.delay > 0.0 ? ", plus a delay of " + milliseconds(spec.delay) : std::string()) +
                     "; the frequency analysis uses the data, interpolated between points");
-    if (study.fit) {
+    if (study.fit && study.simulated && study.simulated->fullOrder) {
+      lines.push_back(describeTimeDomainModel(study));
+      lines.push_back("Feedforward and labels: the fitted mass-spring-damper " + describeModel(study.fit->model));
+    } else if (study.fit && study.simulated) {
       const MassSpringDamperFit& f = *study.fit;
       lines.push_back("Time domain: on the fitted model " + describeModel(f.model) + ", delay " +
                       milliseconds(f.delay + spec.delay) + (f.delayFitted ? " (fitted)" : "") + "; worst error over " +

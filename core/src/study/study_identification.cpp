@@ -77,7 +77,7 @@ void addIdentification(StudyResult& study, const StudyRequest& request) {
       options.progress = [&request, &c](const IdentificationPoint& p) { request.identificationPoint(c.spec.name, p); };
     try {
       auto id = std::make_shared<IdentificationResult>(
-          identifyClosedLoop(c.controller, study.simulated->model, d.samplingHz, omega, d.scenario.identification, options));
+          identifyClosedLoop(c.controller, study.simulated->dynamics(), d.samplingHz, omega, d.scenario.identification, options));
       if (id->cancelled) return;
       c.identification = std::move(id);
     } catch (const std::exception& e) {

@@ -2,7 +2,8 @@
 /// @file study_stage.cpp
 /// The pipeline's first step: the stage (DESIGN §3.12). The frequency analysis designs on P(jω)
 /// of the model or of the measured data, the delay included; the time domain needs a model, so a
-/// measured stage gets a mass-spring-damper fitted to it, weighted towards the crossover band. A
+/// measured stage gets a mass-spring-damper fitted to it, weighted towards the crossover band, and
+/// (by default) the full-order model of DESIGN §3.17 that its time domain then runs on. A
 /// model that keeps the data it came from gets the fit too (to show beside it, and to switch back).
 #include "resetlab/base/errors.hpp"
 #include "study_steps.hpp"
@@ -20,7 +21,7 @@ void prepareStage(StudyResult& study, const StudyRequest& request) {
                       : PlantResponse(std::make_shared<const FrfInterpolant>(*spec.frf), spec.delay);
   } else {
     study.plant = PlantResponse(spec.model.transferFunction(), spec.delay);
-    study.simulated = SimulatedStage{spec.model, spec.delay};
+    study.simulated = SimulatedStage{spec.model, spec.delay, nullptr};
   }
   if (!spec.frf) return;
   const auto [lo, hi] = fitBandHz(study.design);
@@ -39,7 +40,38 @@ void prepareStage(StudyResult& study, const StudyRequest& request) {
                                        "domain: ") + e.what();
     }
   }
-  if (measured && study.fit) study.simulated = SimulatedStage{study.fit->model, study.fit->delay + spec.delay};
+  if (!measured || !study.fit) return;
+  // The time domain's model (DESIGN §3.17): the full-order fit by default, the mass-spring-damper
+  // fit, or the design's own model; the mass-spring-damper fit gives the feedforward's m̂, ĉ, k̂.
+  SimulatedStage simulated{study.fit->model, study.fit->delay + spec.delay, nullptr};
+  if (spec.timeDomainModel == TimeDomainModel::Given) {
+    simulated.delay = spec.givenModelDelay + spec.delay;
+    simulated.fullOrder = std::make_shared<const StateSpace>(stageStateSpace(*spec.givenModel));
+  } else if (spec.timeDomainModel == TimeDomainModel::FullOrder) {
+    const PlantSpec* before = previous ? &previous->design.plant : nullptr;
+    const bool sameModel = sameData && previous->fit && previous->fit->delay == study.fit->delay &&
+                           fitBandHz(previous->design) == std::pair{lo, hi} && before->modelOrder == spec.modelOrder &&
+                           before->modelErrorDb == spec.modelErrorDb && before->timeDomainModel == spec.timeDomainModel &&
+                           (previous->fullOrderFit || previous->stageError);
+    if (sameModel) {
+      study.fullOrderFit = previous->fullOrderFit;
+      study.stageError = previous->stageError;
+    } else {
+      FullOrderFitOptions options;
+      options.order = spec.modelOrder;
+      options.targetDb = spec.modelErrorDb;
+      options.refineDelay = spec.fitDelay;
+      try {
+        study.fullOrderFit = fitFullOrderModel(*spec.frf, study.fit->delay, lo, hi, options);
+      } catch (const std::exception& e) {
+        study.stageError = std::string("the measured FRF could not be modelled for the time domain: ") + e.what();
+      }
+    }
+    if (!study.fullOrderFit) return;
+    simulated.fullOrder = std::make_shared<const StateSpace>(study.fullOrderFit->model.stateSpace());
+    simulated.delay = study.fullOrderFit->delay + spec.delay;  // τ as the full-order fit refined it
+  }
+  study.simulated = std::move(simulated);
 }
 
 }  // namespace resetlab::steps

@@ -40,6 +40,13 @@ double measurePseudoSensitivityMs(int repeats = 7);
 /// model, are what analyze_ms measures. Throws InputError if repeats < 1.
 double measureAnalyzeFrfMs(int repeats = 7);
 
+/// vector_fit_ms: the median wall time, in milliseconds, of fitFullOrderModel (vector_fit.hpp) at
+/// order 10 on a 4000-point FRF (1 Hz–10 kHz, held in memory) of a 10-state stage: the default
+/// stage's suspension plus four lightly damped modes (800 Hz, 1.6, 3.1 and 6 kHz), weighted towards
+/// 75–400 Hz. Throws InputError if repeats < 1, DesignError if the fit misses the data by more
+/// than 10⁻³ dB.
+double measureVectorFitMs(int repeats = 7);
+
 /// tune_evals_per_s: candidate evaluations per second of autotune() on the built-in paper
 /// design: Reset PID B, the weighted objective, the default variables (γ, α, f_c), bounds and
 /// constraints, seed 1, `budget` evaluations; every candidate is tuned, analysed and simulated

@@ -51,7 +51,7 @@ private:
 
 /// The model the sampled loop simulates, as a response: G(s)·e^{−sτ} of the simulated stage.
 inline PlantResponse plantResponse(const SimulatedStage& stage) {
-  return PlantResponse(stage.model.transferFunction(), stage.delay);
+  return PlantResponse(stage.dynamics().transferFunction(), stage.delay);
 }
 
 }  // namespace resetlab

@@ -76,13 +76,13 @@ struct IdentificationResult {
 /// frequency π f_s), the points in parallel (parallelFor). Amplitude, settling and window come
 /// from `spec` (its grid is ignored).
 /// Throws InputError for a bad frequency or spec value, or as simulateClosedLoop.
-IdentificationResult identifyClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+IdentificationResult identifyClosedLoop(const Controller& controller, const StageDynamics& plant, double samplingHz,
                                         std::span<const double> omega, const IdentificationSpec& spec,
                                         const IdentificationOptions& options = {});
 
 /// The same on the spec's grid: `points` log-spaced frequencies from startHz to stopHz (one point:
 /// startHz).
-IdentificationResult identifyClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+IdentificationResult identifyClosedLoop(const Controller& controller, const StageDynamics& plant, double samplingHz,
                                         const IdentificationSpec& spec, const IdentificationOptions& options = {});
 
 /// The spec's frequency grid in rad/s. Throws InputError for a bad grid.

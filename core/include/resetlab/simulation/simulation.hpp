@@ -18,7 +18,8 @@
 /// u_k = Σ_nr(u_r) + feedforward_k.
 ///
 /// Discretisation: the plant is c2dZoh(ss(P)), expressed in the physical coordinates
-/// x_p = [y, ẏ] (m, m/s); C_pre, C_s, C_par and C_pos (Σ_nr) are c2dTustin(ss(·)) and may have
+/// x_p = [y, ẏ] (m, m/s) for the mass-spring-damper; a full-order stage (StageDynamics::stateSpace,
+/// DESIGN §3.17) is c2dZoh of its own state space, in its own coordinates; C_pre, C_s, C_par and C_pos (Σ_nr) are c2dTustin(ss(·)) and may have
 /// direct feed-through (their outputs at sample k use their inputs at sample k; there is no
 /// algebraic loop because y_k = C_p x_p has none);
 /// the reset element is c2dZoh of (A_R, B_R), so a reset acts on its physical state. A linear
@@ -66,18 +67,18 @@ struct SimulationResult {
 /// Throws InputError for an invalid plant (see validate), f_s not finite and > 0, a bound not
 /// > 0, an invalid controller (validate(Controller): e.g. an improper block), a feedforward / noise vector that is neither empty nor as long as the
 /// reference, or a non-finite input sample.
-SimulationResult simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+SimulationResult simulateClosedLoop(const Controller& controller, const StageDynamics& plant, double samplingHz,
                                     const SimulationInput& input, const SimulationOptions& options = {});
 
 /// The same into `result`, reusing the storage of its vectors: repeated runs of similar length
 /// (a slider being dragged, a benchmark) then allocate nothing. `result` is overwritten entirely.
-void simulateClosedLoop(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+void simulateClosedLoop(const Controller& controller, const StageDynamics& plant, double samplingHz,
                         const SimulationInput& input, const SimulationOptions& options, SimulationResult& result);
 
 /// The same loop around a controller already in discrete time (discrete_controller.hpp), at its
 /// f_s: the way in for an element other than the reset element of a Controller. Throws as
 /// simulateClosedLoop, and InputError for blocks of inconsistent sizes or non-finite entries.
-SimulationResult simulateClosedLoop(const DiscreteController& controller, const MassSpringDamper& plant,
+SimulationResult simulateClosedLoop(const DiscreteController& controller, const StageDynamics& plant,
                                     const SimulationInput& input, const SimulationOptions& options = {});
 
 namespace detail {
@@ -91,11 +92,11 @@ class ClosedLoopSimulator {
  public:
   /// Discretises the loop (see the file comment) with the bound and plant delay of `options`
   /// (`record` does not apply). Throws as simulateClosedLoop.
-  ClosedLoopSimulator(const Controller& controller, const MassSpringDamper& plant, double samplingHz,
+  ClosedLoopSimulator(const Controller& controller, const StageDynamics& plant, double samplingHz,
                       const SimulationOptions& options = {});
   /// The same around a controller already in discrete time, at its f_s. Throws as the
   /// simulateClosedLoop of a DiscreteController.
-  ClosedLoopSimulator(const DiscreteController& controller, const MassSpringDamper& plant,
+  ClosedLoopSimulator(const DiscreteController& controller, const StageDynamics& plant,
                       const SimulationOptions& options = {});
   ClosedLoopSimulator(const ClosedLoopSimulator& other);
   ClosedLoopSimulator& operator=(const ClosedLoopSimulator& other);

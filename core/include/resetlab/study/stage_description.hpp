@@ -21,6 +21,12 @@ std::string describeModel(const MassSpringDamper& model);
 ///     fit band, or why there is none.
 std::vector<std::string> describeStage(const StudyResult& study);
 
+/// Which model ran the time domain (DESIGN §3.17), one line: "Time domain: on the full-order
+/// model (vector fit, order 4, the lowest meeting 0.5 dB / 3.3° over the band), delay 0.1 ms;
+/// worst error over 75–400 Hz: … dB at … Hz, …° at … Hz; over all the data: …", or on the
+/// mass-spring-damper, or the design's own model, or "Time domain: none, <why>".
+std::string describeTimeDomainModel(const StudyResult& study);
+
 /// "a delay of 0.1 ms, realised in the sampled loop as 2 whole samples plus a first-order
 /// fractional-delay interpolation of 0 samples" (empty for no delay): how the sampled loop at
 /// f_s realises the delay τ (DESIGN §3.12).

@@ -25,6 +25,7 @@
 
 #include "resetlab/design/design.hpp"
 #include "resetlab/plant/frf_fit.hpp"
+#include "resetlab/plant/vector_fit.hpp"
 #include "resetlab/simulation/identification.hpp"
 #include "resetlab/study/landscape_grid.hpp"
 #include "resetlab/lti/loop_metrics.hpp"
@@ -92,6 +93,9 @@ struct StudyResult {
   /// the fit failed: see stageError).
   std::optional<SimulatedStage> simulated;
   std::optional<MassSpringDamperFit> fit;   ///< a measured stage's mass-spring-damper fit
+  /// A measured stage's full-order model (DESIGN §3.17), when the time domain runs on it (the
+  /// default; plant.model_order).
+  std::optional<FullOrderFit> fullOrderFit;
   std::optional<std::string> stageError;    ///< why there is no model to simulate
   std::vector<ControllerResult> controllers;  ///< in the design's order
   /// The inputs the runs were driven with (null when no run was asked for, or they could not be
