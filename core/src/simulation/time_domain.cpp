@@ -102,7 +102,7 @@ SimulationResult simulate(const Controller& controller, const Design& design, Si
   SimulationOptions options;
   options.plantDelay = inputs.stage.delay;
   options.rig = design.scenario.rig;
-  return simulateClosedLoop(controller, inputs.stage.model, design.samplingHz,
+  return simulateClosedLoop(controller, inputs.stage.dynamics(), design.samplingHz,
                             which == SimulationCase::Tracking ? inputs.tracking : inputs.noise, options);
 }
 
