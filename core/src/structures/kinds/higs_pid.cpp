@@ -50,10 +50,14 @@ public:
           "The HIGS's sector gain k_h: its output stays between 0 and k_h e, and is k_h e in gain mode. Large k_h: "
           "the Clegg integrator; small: the gain k_h. Its integrator gain is ω_h = ω_i.",
           2.0, 100.0);
+      ParameterDescriptor integrator = detail::integratorRatioParameter();
+      integrator.symbol = "ω_c/ω_h";
+      integrator.description = "The HIGS's integrator gain ω_h = ω_i = ω_c / ratio (the PID's integrator corner; the "
+                               "paper's PID uses 10).";
       return std::vector<ParameterDescriptor>{
           detail::crossoverParameter(),
           detail::phaseMarginParameter("the PID's linear lead, after the HIGS integrator's phase"),
-          detail::integratorRatioParameter(),
+          integrator,
           detail::lowPassRatioParameter(),
           k,
       };
