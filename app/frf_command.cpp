@@ -2,7 +2,8 @@
 // resetlab frf [DESIGN] --controller NAME --response KIND (--hz F,… | --range START:STOP:N)
 //              [--order N] [--identified]
 // CSV hz,re,im,mag_db,phase_deg (the phase unwrapped along the listed frequencies; --response
-// plant needs no controller and prints the stage, delay included), with
+// plant needs no controller and prints the stage, delay included; plant_model the model the time
+// domain runs, delay included), with
 // peak_db,resets_per_period appended for --identified; for --response pseudo_sensitivity CSV
 // hz,mag_db,sigma2,resets_per_period (DESIGN §6.1).
 #include <cmath>
@@ -116,8 +117,10 @@ void addFrfCommand(CLI::App& app, Action& action) {
   cmd->add_option("--controller", o->controller, "Controller name, e.g. pid, reset_a, reset_b (not for the plant)");
   cmd->add_option("--response", o->response,
                   "controller | loop | sensitivity | complementary | pseudo_sensitivity | plant (the stage, its delay "
-                  "included: reads back as a measured FRF)")
-      ->check(CLI::IsMember({"controller", "loop", "sensitivity", "complementary", "pseudo_sensitivity", "plant"}))
+                  "included: reads back as a measured FRF) | plant_model (the model the time domain runs, its delay "
+                  "included: for a measured stage its full-order fit)")
+      ->check(CLI::IsMember(
+          {"controller", "loop", "sensitivity", "complementary", "pseudo_sensitivity", "plant", "plant_model"}))
       ->capture_default_str();
   auto* hzOption = cmd->add_option("--hz", o->hz, "Comma-separated frequencies in Hz, e.g. 10,150,1000");
   auto* rangeOption = cmd->add_option("--range", o->range, "START:STOP:N — N log-spaced frequencies in Hz, ends included");
@@ -140,6 +143,17 @@ void addFrfCommand(CLI::App& app, Action& action) {
         const std::shared_ptr<const StudyResult> study = runStudy(designFromArgument(o->design));
         std::vector<Complex> values(hz.size());
         for (std::size_t i = 0; i < hz.size(); ++i) values[i] = study->plant.at(hzToRadPerSec(hz[i]));
+        std::printf("hz,re,im,mag_db,phase_deg\n");
+        printResponse(hz, values);
+        return kExitOk;
+      }
+      if (o->response == "plant_model") {
+        if (o->identified || o->order)
+          throw InputError("--response plant_model prints the time domain's stage model; drop --identified and --order");
+        const std::shared_ptr<const StudyResult> study = runStudy(designFromArgument(o->design));
+        if (!study->simulated) throw DesignError(study->stageError.value_or("the stage has no time-domain model"));
+        std::vector<Complex> values(hz.size());
+        for (std::size_t i = 0; i < hz.size(); ++i) values[i] = study->simulated->at(hzToRadPerSec(hz[i]));
         std::printf("hz,re,im,mag_db,phase_deg\n");
         printResponse(hz, values);
         return kExitOk;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <complex>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +93,82 @@ TEST_F(StageFolder, TheDefaultStageReadBackAsDataDesignsLikeTheModel) {
     EXPECT_EQ(b["stability"]["base_linear"], a["stability"]["base_linear"]) << name;
     EXPECT_EQ(b["stability"]["h_beta"], a["stability"]["h_beta"]) << name;
   }
+}
+
+// The two-mass stage of tests/core/synthetic_frf.hpp, closed form: a flexible mode near 800 Hz.
+std::complex<double> twoMass(double hz, double tau) {
+  const double m1 = 1.759, c1 = 24.52, k1 = 2.137e5, m2 = 0.2, c2 = 20.0, k2 = 4.5e6;
+  const std::complex<double> s(0.0, 2.0 * std::numbers::pi * hz);
+  const std::complex<double> second = m2 * s * s + c2 * s + k2, coupling = c2 * s + k2;
+  return std::exp(-s * tau) * second / ((m1 * s * s + (c1 + c2) * s + k1 + k2) * second - coupling * coupling);
+}
+
+// Written with `digits` significant digits: 17 read back exactly, 6 round each value by ~10⁻⁶.
+std::string twoMassCsv(int digits = 17) {
+  std::string csv = "hz,re,im\n";
+  char line[128];
+  for (int i = 0; i < 2000; ++i) {
+    const double hz = std::pow(10.0, 4.0 * i / 1999.0);
+    const std::complex<double> p = twoMass(hz, 1e-4);
+    std::snprintf(line, sizeof line, "%.17g,%.*g,%.*g\n", hz, digits, p.real(), digits, p.imag());
+    csv += line;
+  }
+  return csv;
+}
+
+TEST_F(StageFolder, AMeasuredStageRunsItsFullOrderModelAndPrintsIt) {
+  write("two_mass.csv", twoMassCsv());
+  const std::string design = frfDesign("two_mass.csv", true);
+  const CommandRun json = resetlab("analyze " + design + " --json");
+  ASSERT_EQ(json.exitCode, 0) << json.out;
+  const auto model = nlohmann::json::parse(json.out)["plant"]["time_domain_model"];
+  EXPECT_EQ(model["kind"], "full_order");
+  EXPECT_EQ(model["order"], 4);
+  EXPECT_EQ(model["order_chosen"], true);
+  EXPECT_LT(model["band"]["worst_magnitude_error_db"].get<double>(), 0.01);
+  EXPECT_LT(model["all"]["worst_phase_error_deg"].get<double>(), 0.1);
+  EXPECT_NEAR(model["delay_s"].get<double>(), 1e-4, 1e-6);
+  const CommandRun text = resetlab("analyze " + design);
+  ASSERT_EQ(text.exitCode, 0);
+  EXPECT_NE(text.out.find("Time domain: on the full-order model (vector fit, order 4"), std::string::npos) << text.out;
+  // The printed model is the closed form to the fit's accuracy, its delay included.
+  const CommandRun r = resetlab("frf " + design + " --response plant_model --hz 10,55,150,790,800,3000");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  std::string header;
+  const auto rows = parseCsv(r.out, &header);
+  EXPECT_EQ(header, "hz,re,im,mag_db,phase_deg");
+  ASSERT_EQ(rows.size(), 6u);
+  for (const auto& row : rows) {
+    const std::complex<double> p = twoMass(row[0], 1e-4);
+    EXPECT_LT(std::abs(std::complex<double>(row[1], row[2]) - p), 1e-3 * std::abs(p)) << row[0];
+  }
+}
+
+TEST_F(StageFolder, TheModelKeysAreCheckedAndAnUnfittableTargetSaysWhy) {
+  write("two_mass.csv", twoMassCsv());
+  const std::string err = path("err.txt");
+  const std::string zero =
+      write("zero.json", R"({"schema": "resetlab.design/1", "plant": {"kind": "frf", "file": "two_mass.csv", "model_order": 0}})");
+  CommandRun r = resetlab("analyze " + zero, err);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(readFile(err).find("plant.model_order"), std::string::npos) << readFile(err);
+  const std::string negative = write(
+      "negative.json", R"({"schema": "resetlab.design/1", "plant": {"kind": "frf", "file": "two_mass.csv", "model_error_db": -1}})");
+  r = resetlab("analyze " + negative, err);
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(readFile(err).find("plant.model_error_db"), std::string::npos) << readFile(err);
+  write("rounded.csv", twoMassCsv(6));  // no model is within 10⁻⁹ dB of the rounded values
+  const std::string tight = write(
+      "tight.json", R"({"schema": "resetlab.design/1", "plant": {"kind": "frf", "file": "rounded.csv", "model_error_db": 1e-9}})");
+  r = resetlab("frf " + tight + " --response plant_model --hz 100", err);
+  EXPECT_EQ(r.exitCode, 3);
+  EXPECT_NE(readFile(err).find("no model order up to 20 fits the measured FRF"), std::string::npos) << readFile(err);
+  // The mass-spring-damper, as before, on request.
+  const std::string msd = write("msd.json", R"({"schema": "resetlab.design/1", "plant": {"kind": "frf", "file": )"
+                                            R"("two_mass.csv", "model_order": "mass_spring_damper"}})");
+  r = resetlab("analyze " + msd + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["plant"]["time_domain_model"]["kind"], "mass_spring_damper");
 }
 
 struct BadData {

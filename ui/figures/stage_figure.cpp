@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The stage P(jω) the design is analysed on (DESIGN §3.12): the model, or the measured points with
-// the mass-spring-damper fitted to them for the time domain, its delay included, and the band the
-// fit is weighted towards with each controller's crossover.
+// the model the time domain runs on (the full-order fit of §3.17 with its error against each point
+// on the right axes, or the mass-spring-damper fit), its delay included, and the band the fit is
+// weighted towards with each controller's crossover.
 #include <cmath>
 
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
 #include "figures/figures.hpp"
 #include "figures/plot_annotations.hpp"
+#include "figures/plot_axes.hpp"
 #include "figures/plot_curves.hpp"
 #include "figures/plot_layout.hpp"
 #include "figures/plot_style.hpp"
@@ -20,6 +22,8 @@ namespace {
 const QColor kDataColor(70, 70, 70);
 const QColor kModelColor(46, 139, 60);
 const QColor kBandColor(46, 139, 60, 28);
+const QColor kFitColor(120, 160, 120);
+const QColor kErrorColor(220, 120, 20);
 
 // The measured points as magnitude (dB) and phase (°, unwrapped from the first point), with the
 // design's extra delay.
@@ -35,6 +39,37 @@ BodeData measuredPoints(const MeasuredFrf& frf, double delay) {
   return b;
 }
 
+// The model's error against each data point, P̂/P in dB and degrees, on the right axes (orange).
+void drawModelError(const std::vector<QCPAxisRect*>& rects, const MeasuredFrf& frf, const SimulatedStage& stage,
+                    double extraDelay) {
+  std::vector<double> hz, db, deg;
+  double worstDb = 0.0, worstDeg = 0.0;
+  for (std::size_t i = 0; i < frf.omega.size(); ++i) {
+    const Complex q = stage.at(frf.omega[i]) / (frf.response[i] * delayFactor(frf.omega[i], extraDelay));
+    hz.push_back(radPerSecToHz(frf.omega[i]));
+    db.push_back(toDb(std::abs(q)));
+    deg.push_back(radToDeg(std::arg(q)));
+    worstDb = std::max(worstDb, std::abs(db.back()));
+    worstDeg = std::max(worstDeg, std::abs(deg.back()));
+  }
+  const std::vector<double>* values[] = {&db, &deg};
+  const double worst[] = {worstDb, worstDeg};
+  const QString labels[] = {QStringLiteral("Model error [dB]"), QStringLiteral("Model error [°]")};
+  for (int k = 0; k < 2; ++k) {
+    QCPAxis* right = rects[static_cast<std::size_t>(k)]->axis(QCPAxis::atRight);
+    setupLinearAxis(right, labels[k]);
+    right->setVisible(true);
+    right->grid()->setVisible(false);
+    right->setLabelColor(kErrorColor);
+    right->setTickLabelColor(kErrorColor);
+    const double span = std::max(1.2 * worst[k], k == 0 ? 0.1 : 1.0);
+    right->setRange(-span, span);
+    QCPGraph* g = addPoints(rects[static_cast<std::size_t>(k)], hz, *values[k], kErrorColor, QCPScatterStyle::ssDot,
+                            QStringLiteral("model error against the data (right axes)"), k == 0, 2.0);
+    g->setValueAxis(right);
+  }
+}
+
 }  // namespace
 
 QString stageModelLabel(const MassSpringDamper& m) {
@@ -44,6 +79,13 @@ QString stageModelLabel(const MassSpringDamper& m) {
 
 QString simulatedStageNote(const StudyResult& study, bool compact) {
   if (study.design.plant.kind != PlantKind::MeasuredFrf || !study.simulated) return {};
+  if (const std::shared_ptr<const StateSpace>& full = study.simulated->fullOrder) {
+    if (compact) return QStringLiteral("simulated on the order-%1 model (Stage tab)").arg(full->order());
+    return QStringLiteral("simulated on the full-order model (order %1) %2 the measured FRF, delay %3 ms, not on the data")
+        .arg(QString::number(full->order()),
+             study.fullOrderFit ? QStringLiteral("fitted to") : QStringLiteral("the design gives for"),
+             displayFixed(study.simulated->delay * 1e3, 3));
+  }
   if (compact) return QStringLiteral("simulated on the fitted model (Stage tab)");
   return QStringLiteral("simulated on the model fitted to the measured FRF (%1, delay %2 ms), not on the data")
       .arg(stageModelLabel(study.simulated->model), displayFixed(study.simulated->delay * 1e3, 3));
@@ -62,7 +104,21 @@ void buildStage(QCustomPlot& plot, const FigureData& data) {
 
   std::vector<BodeCurve> curves;
   const std::vector<double> grid = logspace(f0, f1, 800);
-  if (study.simulated) {
+  const bool fullOrder = measured && study.simulated && study.simulated->fullOrder;
+  if (fullOrder) {
+    const SimulatedStage& stage = *study.simulated;
+    curves.push_back({bodeData([&stage](double w) { return stage.at(w); }, grid), curvePen(kModelColor, 1.8),
+                      QStringLiteral("full-order model (order %1), for the time domain, delay %2 ms")
+                          .arg(QString::number(stage.fullOrder->order()), displayFixed(stage.delay * 1e3, 3)),
+                      true});
+    if (study.fit) {
+      const MassSpringDamperFit& fit = *study.fit;
+      curves.push_back({bodeData([&fit, &spec](double w) { return fit.response(w) * delayFactor(w, spec.delay); }, grid),
+                        curvePen(kFitColor, 1.2, Qt::DashLine),
+                        QStringLiteral("mass-spring-damper fit, for the feedforward: %1").arg(stageModelLabel(fit.model)),
+                        true});
+    }
+  } else if (study.simulated) {
     const PlantResponse model = plantResponse(*study.simulated);
     const QString name = measured ? QStringLiteral("fitted model, for the time domain: %1, delay %2 ms")
                                         .arg(stageModelLabel(study.simulated->model),
@@ -94,15 +150,27 @@ void buildStage(QCustomPlot& plot, const FigureData& data) {
     }
     rects[0]->axis(QCPAxis::atLeft)->setRange(mag);
   }
+  if (fullOrder && spec.frf) drawModelError(rects, *spec.frf, *study.simulated, measured ? spec.delay : 0.0);
   if (measured) {
     const auto [lo, hi] = fitBandHz(study.design);
     addBand(rects[0], lo, hi, kBandColor);
     addBand(rects[1], lo, hi, kBandColor);
-    addNote(rects[0], 0.01, 0.03,
-            study.fit ? QStringLiteral("shaded: the fit band %1–%2 Hz; worst fit error there %3 dB, %4°")
+    QCPItemText* note = addNote(rects[0], 0.01, fullOrder ? 0.97 : 0.03,
+            fullOrder && study.fullOrderFit
+                ? QStringLiteral("shaded: the fit band %1–%2 Hz; worst model error there %3 dB at %4 Hz, %5° at %6 Hz; "
+                                 "over all the data %7 dB, %8°")
+                      .arg(displayFixed(lo, 0), displayFixed(hi, 0), displayFixed(study.fullOrderFit->band.magnitudeDb, 2),
+                           displayFixed(study.fullOrderFit->band.magnitudeHz, 0),
+                           displayFixed(study.fullOrderFit->band.phaseDeg, 2),
+                           displayFixed(study.fullOrderFit->band.phaseHz, 0),
+                           displayFixed(study.fullOrderFit->all.magnitudeDb, 2),
+                           displayFixed(study.fullOrderFit->all.phaseDeg, 2))
+            : study.fit && !study.stageError ? QStringLiteral("shaded: the fit band %1–%2 Hz; worst fit error there %3 dB, %4°")
                             .arg(displayFixed(lo, 0), displayFixed(hi, 0), displayFixed(study.fit->worstMagnitudeErrorDb, 2),
                                  displayFixed(study.fit->worstPhaseErrorDeg, 2))
-                      : QStringLiteral("no fitted model: %1").arg(QString::fromStdString(study.stageError.value_or(""))));
+                      : QStringLiteral("no fitted model: %1").arg(QString::fromStdString(study.stageError.value_or(""))),
+            fullOrder ? Qt::AlignLeft | Qt::AlignBottom : Qt::AlignLeft | Qt::AlignTop);
+    if (fullOrder) wrapWithinRect(note, note->text());
   }
   std::vector<CrossoverMark> crossovers;
   for (const ShownController& s : shownControllers(data))

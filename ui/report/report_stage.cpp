@@ -42,7 +42,36 @@ void stage(std::vector<ReportBlock>& out, const ReportData& data, int& figureNum
                              displayFixed(radPerSecToHz(spec.frf->omega.back()), 0))});
     rows.push_back({QStringLiteral("Added delay"), spec.delay > 0.0 ? displayFixed(spec.delay * 1e3, 4) + QStringLiteral(" ms")
                                                                     : QStringLiteral("none (the data hold their own)")});
-    if (study.fit) {
+    if (study.fit && study.simulated && study.simulated->fullOrder) {
+      const int order = study.simulated->fullOrder->order();
+      rows.push_back({QStringLiteral("Time domain on"),
+                      study.fullOrderFit
+                          ? QStringLiteral("the full-order model fitted to the data by vector fitting (Gustavsen–Semlyen, "
+                                           "relaxed), order %1%2, delay %3 ms kept outside its rational part")
+                                .arg(QString::number(order),
+                                     study.fullOrderFit->orderChosen
+                                         ? QStringLiteral(" (the lowest meeting %1 dB and %2° over the band)")
+                                               .arg(displayFixed(study.fullOrderFit->targetDb, 2),
+                                                    displayFixed(phaseTargetDeg(study.fullOrderFit->targetDb), 1))
+                                         : QStringLiteral(" (set by the design)"),
+                                     displayFixed(study.simulated->delay * 1e3, 4))
+                          : QStringLiteral("the design's own model (plant.model), order %1, delay %2 ms")
+                                .arg(QString::number(order), displayFixed(study.simulated->delay * 1e3, 4))});
+      if (study.fullOrderFit) {
+        const FullOrderFit& f = *study.fullOrderFit;
+        const auto errors = [](const FrfFitErrors& e) {
+          return QStringLiteral("%1 dB at %2 Hz; %3° at %4 Hz")
+              .arg(displayFixed(e.magnitudeDb, 2), displayFixed(e.magnitudeHz, 1), displayFixed(e.phaseDeg, 2),
+                   displayFixed(e.phaseHz, 1));
+        };
+        rows.push_back({QStringLiteral("Worst model error in the band %1–%2 Hz")
+                            .arg(displayFixed(f.bandLowHz, 0), displayFixed(f.bandHighHz, 0)),
+                        errors(f.band)});
+        rows.push_back({QStringLiteral("Worst model error over all the data"), errors(f.all)});
+      }
+      rows.push_back({QStringLiteral("Feedforward and labels from"),
+                      QStringLiteral("the fitted mass-spring-damper ") + modelRows(study.fit->model)});
+    } else if (study.fit && study.simulated) {
       const MassSpringDamperFit& f = *study.fit;
       rows.push_back({QStringLiteral("Time domain on"), QStringLiteral("the fitted model ") + modelRows(f.model) +
                                                             QStringLiteral(", delay %1 ms%2")
@@ -76,8 +105,10 @@ void stage(std::vector<ReportBlock>& out, const ReportData& data, int& figureNum
   if (measured)
     text += QStringLiteral("<p>Tuning, the loop metrics, the stability verdicts (Nyquist for the base linear loop, the FRF "
                            "form of H_β) and the harmonics use the measured points. Every time-domain result of this "
-                           "report (tracking, noise, the identified points) comes from the fitted model, not from the "
-                           "data.</p>");
+                           "report (tracking, noise, the identified points) comes from %1, not from the data.</p>")
+                .arg(study.simulated && study.simulated->fullOrder
+                         ? QStringLiteral("the order-%1 model above").arg(study.simulated->fullOrder->order())
+                         : QStringLiteral("the fitted model"));
   out.push_back(html::paragraph(text));
   ReportBlock b;
   b.kind = ReportBlock::Kind::Figure;
@@ -86,7 +117,13 @@ void stage(std::vector<ReportBlock>& out, const ReportData& data, int& figureNum
   b.build = [fd](QCustomPlot& plot) { buildFigure(FigureKind::Stage, plot, *fd); };
   b.fileStem = figureFileStem(FigureKind::Stage);
   b.html = html::caption(QStringLiteral("Figure %1").arg(figureNumber++), figureTitle(FigureKind::Stage),
-                         measured ? QStringLiteral("Points: the measured FRF%1. Dashed: the fitted mass-spring-damper the "
+                         measured && study.simulated && study.simulated->fullOrder
+                             ? QStringLiteral("Points: the measured FRF%1. Solid: the full-order model the time domain "
+                                              "simulates; dashed: the mass-spring-damper fit the feedforward uses; "
+                                              "orange dots (right axes): the model's error at each point. Shaded: the "
+                                              "band the fit weighs most; dashed verticals: each controller's crossover.")
+                                   .arg(spec.delay > 0.0 ? QStringLiteral(" with the added delay") : QString())
+                         : measured ? QStringLiteral("Points: the measured FRF%1. Dashed: the fitted mass-spring-damper the "
                                                    "time domain simulates. Shaded: the band the fit weighs most; dashed "
                                                    "verticals: each controller's crossover.")
                                         .arg(spec.delay > 0.0 ? QStringLiteral(" with the added delay") : QString())

@@ -71,7 +71,7 @@ std::vector<std::string> describeStage(const StudyResult& study) {
                     "; the frequency analysis uses the data, interpolated between points");
     if (study.fit && study.simulated && study.simulated->fullOrder) {
       lines.push_back(describeTimeDomainModel(study));
-      lines.push_back("Feedforward and labels: the fitted mass-spring-damper " + describeModel(study.fit->model));
+      lines.push_back("Feedforward and labels: the fitted " + describeModel(study.fit->model));
     } else if (study.fit && study.simulated) {
       const MassSpringDamperFit& f = *study.fit;
       lines.push_back("Time domain: on the fitted model " + describeModel(f.model) + ", delay " +
