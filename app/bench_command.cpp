@@ -40,6 +40,7 @@ struct Target {
 
 constexpr Target kTargets[] = {
     {"df_points_per_s", "points/s", 2e7, true},    {"sim_samples_per_s", "samples/s", 1e7, true},
+    {"sim_rig_samples_per_s", "samples/s", 9e6, true},
     {"analyze_ms", "ms", 150.0, false},            {"pseudo_sensitivity_ms", "ms", 2.0, false},
     {"analyze_frf_ms", "ms", 50.0, false},         {"tune_evals_per_s", "evals/s", 2000.0, true},
     {"export_step_ns", "ns", 50.0, false},
@@ -68,6 +69,8 @@ void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv) {
       nlohmann::ordered_json j;
       j["df_points_per_s"] = measureDescribingFunctionPointsPerSecond(o->repeats);
       j["sim_samples_per_s"] = measureSimulationSamplesPerSecond(o->repeats);
+      j["sim_rig_samples_per_s"] = measureRigSimulationSamplesPerSecond(o->repeats);
+      j["sim_rig_ratio"] = j["sim_rig_samples_per_s"].get<double>() / j["sim_samples_per_s"].get<double>();
       j["analyze_ms"] = measureAnalyzeMs(o->repeats);
       j["pseudo_sensitivity_ms"] = measurePseudoSensitivityMs(o->repeats);
       j["analyze_frf_ms"] = measureAnalyzeFrfMs(o->repeats);

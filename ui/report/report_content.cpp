@@ -297,6 +297,7 @@ std::vector<ReportBlock> reportBlocks(const ReportData& data, const std::vector<
   sections::figures(out, data, figureNumber);
   sections::harmonics(out, data, figureNumber);
   sections::shapedTrigger(out, data, figureNumber);
+  sections::resetLaws(out, data, figureNumber);
   sections::landscapes(out, data, figureNumber);
   if (data.tuning) sections::tuning(out, data, figureNumber);
   if (paper) sections::paper(out, data, *paper);

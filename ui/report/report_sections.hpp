@@ -26,6 +26,11 @@ void harmonics(std::vector<ReportBlock>& out, const ReportData& data, int& figur
 /// resets per period, the identified |S| against the DF, the tracking and the precision of both,
 /// and what the filter costs.
 void shapedTrigger(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
+/// For each controller with a reset law other than the zero crossing whose design also holds it
+/// with the zero crossing: the resets per second under noise and per period of the
+/// identification, the tracking and the precision of both, and the phase the band changes at the
+/// crossover by its amplitude-dependent DF (DESIGN §3.18), saying where the law does not help.
+void resetLaws(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);
 /// The automatic tuner's run (data.tuning): its settings, the tuned design against the starting
 /// one, the constraints at the result and the Pareto front of tracking against precision.
 void tuning(std::vector<ReportBlock>& out, const ReportData& data, int& figureNumber);

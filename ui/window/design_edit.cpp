@@ -29,9 +29,16 @@ std::string nameOf(const std::string& key, const ControllerSpec* c) {
   if (key == kStiffness) return "stage stiffness";
   if (key == kDelayMs) return "stage delay";
   if (key == kSettleTime) return "settle time";
+  if (key == kSensorResolutionNm) return "sensor resolution";
+  if (key == kForceLimit) return "force limit";
+  if (key == kDacBits) return "DAC bits";
+  if (key == kComputationDelay) return "computation delay";
   if (key == kStructure) return "structure";
   if (key == kShapingFilter) return "shaping filter";
   if (key == kShapingCornerHz) return "shaping filter corner";
+  if (key == kResetLaw) return "reset law";
+  if (key == kResetBandNm) return "reset band δ";
+  if (key == kResetDwellMs) return "dwell Δ";
   const ParameterDescriptor* d = c ? structureOf(*c).parameter(key) : nullptr;
   return d ? d->symbol : key;
 }
@@ -58,7 +65,8 @@ bool accepts(const ParameterDescriptor& d, const ParameterValue& value) {
 }  // namespace
 
 bool isDesignParameter(const std::string& key) {
-  return key == kMass || key == kDamping || key == kStiffness || key == kDelayMs || key == kSettleTime;
+  return key == kMass || key == kDamping || key == kStiffness || key == kDelayMs || key == kSettleTime ||
+         key == kSensorResolutionNm || key == kForceLimit || key == kDacBits || key == kComputationDelay;
 }
 
 bool appliesTo(const std::string& key, const ControllerSpec& c) {
@@ -67,6 +75,7 @@ bool appliesTo(const std::string& key, const ControllerSpec& c) {
   if (!structure) return false;
   if (key == kStructure) return structure->info().choosable;
   if (key == kShapingFilter || key == kShapingCornerHz) return structure->info().hasResetElement;
+  if (key == kResetLaw || key == kResetBandNm || key == kResetDwellMs) return structure->info().hasResetElement;
   const ParameterDescriptor* d = structure->parameter(key);
   return d && d->editable && (d->type == ParameterType::Number || d->type == ParameterType::Choice);
 }
@@ -77,11 +86,18 @@ ParameterValue parameterValue(const Design& design, const ParameterKey& key) {
   if (key.key == kStiffness) return design.plant.model.stiffness;
   if (key.key == kDelayMs) return design.plant.delay * 1e3;
   if (key.key == kSettleTime) return design.scenario.trajectory.settle;
+  if (key.key == kSensorResolutionNm) return design.scenario.rig.sensorResolution * 1e9;
+  if (key.key == kForceLimit) return design.scenario.rig.forceLimit;
+  if (key.key == kDacBits) return static_cast<double>(design.scenario.rig.dacBits);
+  if (key.key == kComputationDelay) return static_cast<double>(design.scenario.rig.computationDelay);
   const ControllerSpec& c = controllerOf(design, key.controller);
   if (key.key == kStructure) return c.kind;
   if (key.key == kShapingFilter) return c.shapingFilter ? 1.0 : 0.0;
   if (key.key == kShapingCornerHz)
     return c.shapingFilter ? shapingCornerHz(*c.shapingFilter) : std::numeric_limits<double>::quiet_NaN();
+  if (key.key == kResetLaw) return lawName(c.resetLaw);
+  if (key.key == kResetBandNm) return c.resetLaw.band * 1e9;
+  if (key.key == kResetDwellMs) return c.resetLaw.dwell * 1e3;
   const ParameterDescriptor* d = structureOf(c).parameter(key.key);
   if (!d) throw InputError("'" + c.name + "', a " + c.kind + ", has no parameter " + key.key);
   return d->valueIn(c);
@@ -93,6 +109,11 @@ void applyEdit(Design& design, const ParameterKey& key, const ParameterValue& va
   else if (key.key == kStiffness) design.plant.model.stiffness = number(value, key.key);
   else if (key.key == kDelayMs) design.plant.delay = number(value, key.key) * 1e-3;
   else if (key.key == kSettleTime) design.scenario.trajectory.settle = number(value, key.key);
+  else if (key.key == kSensorResolutionNm) design.scenario.rig.sensorResolution = number(value, key.key) * 1e-9;
+  else if (key.key == kForceLimit) design.scenario.rig.forceLimit = number(value, key.key);
+  else if (key.key == kDacBits) design.scenario.rig.dacBits = static_cast<int>(std::lround(number(value, key.key)));
+  else if (key.key == kComputationDelay)
+    design.scenario.rig.computationDelay = static_cast<int>(std::lround(number(value, key.key)));
   if (isDesignParameter(key.key)) return;
   ControllerSpec& c = controllerOf(design, key.controller);
   if (!appliesTo(key.key, c))
@@ -110,6 +131,24 @@ void applyEdit(Design& design, const ParameterKey& key, const ParameterValue& va
   }
   if (key.key == kShapingCornerHz) {
     c.shapingFilter = shapingLead(number(value, key.key));
+    return;
+  }
+  if (key.key == kResetLaw) {
+    const std::string* law = std::get_if<std::string>(&value);
+    const bool band = law && (*law == "band" || *law == "band and dwell");
+    const bool dwell = law && (*law == "dwell" || *law == "band and dwell");
+    if (!law || (!band && !dwell && *law != "zero crossing"))
+      throw InputError("reset law must be \"zero crossing\", \"band\", \"dwell\" or \"band and dwell\"");
+    c.resetLaw.band = band ? (c.resetLaw.band > 0.0 ? c.resetLaw.band : 5e-9) : 0.0;
+    c.resetLaw.dwell = dwell ? (c.resetLaw.dwell > 0.0 ? c.resetLaw.dwell : 5e-4) : 0.0;
+    return;
+  }
+  if (key.key == kResetBandNm) {
+    c.resetLaw.band = number(value, key.key) * 1e-9;
+    return;
+  }
+  if (key.key == kResetDwellMs) {
+    c.resetLaw.dwell = number(value, key.key) * 1e-3;
     return;
   }
   const Structure& structure = structureOf(c);

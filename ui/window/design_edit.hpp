@@ -28,6 +28,12 @@ inline const std::string kStructure = "kind";
 inline const std::string kShapingFilter = "shaping_filter";
 /// The corner of the window's shaping filter, Hz (replaces C_s by shapingLead).
 inline const std::string kShapingCornerHz = "shaping_corner_hz";
+/// R's reset law (DESIGN §3.18): the law by its name ("zero crossing", "band", "dwell", "band and
+/// dwell"; choosing one sets the values it needs to 5 nm and 0.5 ms where they are 0 and the others
+/// to 0), the band δ in nm of the trigger signal (m × 1e9), and the dwell Δ in ms.
+inline const std::string kResetLaw = "reset_law";
+inline const std::string kResetBandNm = "reset_law.band_nm";
+inline const std::string kResetDwellMs = "reset_law.dwell_ms";
 /// The design's own parameters: the stage's m (kg), c (N·s/m), k (N/m) and delay τ (ms), and the
 /// scenario's rest after the last move (s).
 inline const std::string kMass = "plant.mass_kg";
@@ -35,6 +41,12 @@ inline const std::string kDamping = "plant.damping_ns_per_m";
 inline const std::string kStiffness = "plant.stiffness_n_per_m";
 inline const std::string kDelayMs = "plant.delay_ms";
 inline const std::string kSettleTime = "scenario.trajectory.settle_s";
+/// The rig (DESIGN §3.17; 0 is off): the sensor resolution (nm), the force limit (N), the DAC's
+/// bits and the computation delay (whole samples).
+inline const std::string kSensorResolutionNm = "scenario.sensor.resolution_nm";
+inline const std::string kForceLimit = "scenario.actuator.force_limit_n";
+inline const std::string kDacBits = "scenario.actuator.dac_bits";
+inline const std::string kComputationDelay = "scenario.computation_delay_samples";
 
 /// True for the parameters of the whole design rather than of one controller.
 bool isDesignParameter(const std::string& key);

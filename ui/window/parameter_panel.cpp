@@ -187,6 +187,19 @@ QWidget* ParameterPanel::buildScenarioGroup() {
                  tr("Rest after the last move of the triangular reference. It is simulated and plotted, but in no "
                     "metric: the RMS and max tracking errors run from the end of the first move to the end of the "
                     "last. Default 0.05 s."));
+  designControls_[kSensorResolutionNm] =
+      addControl(layout, tr("sensor q_s"), 0.0, 100.0, false, 3, tr(" nm"), kSensorResolutionNm,
+                 tr("Encoder resolution: the measured position is q_s·round((y + n)/q_s) (DESIGN §3.17). 0: exact."));
+  designControls_[kForceLimit] =
+      addControl(layout, tr("force limit"), 0.0, 100.0, false, 2, tr(" N"), kForceLimit,
+                 tr("The amplifier saturates the force at ±u_max. 0: no limit."));
+  designControls_[kDacBits] =
+      addControl(layout, tr("DAC bits"), 0.0, 24.0, false, 0, QString(), kDacBits,
+                 tr("The DAC quantises the force over ±u_max in steps of 2u_max/2^bits (needs a force limit). 0: none."));
+  designControls_[kComputationDelay] =
+      addControl(layout, tr("computation"), 0.0, 10.0, false, 0, tr(" samples"), kComputationDelay,
+                 tr("Whole samples between the controller's input and its output reaching the DAC, before the plant "
+                    "delay. 0: none."));
   return group;
 }
 
@@ -257,6 +270,11 @@ void ParameterPanel::setDesign(const Design& design) {
   designControls_[kStiffness]->setValue(stage.model.stiffness);
   designControls_[kDelayMs]->setValue(stage.delay * 1e3);
   designControls_[kSettleTime]->setValue(design.scenario.trajectory.settle);
+  designControls_[kSensorResolutionNm]->setValue(design.scenario.rig.sensorResolution * 1e9);
+  designControls_[kForceLimit]->setValue(design.scenario.rig.forceLimit);
+  designControls_[kDacBits]->setValue(design.scenario.rig.dacBits);
+  designControls_[kComputationDelay]->setValue(design.scenario.rig.computationDelay);
+  structure_->setDefaultDfAmplitude(design.scenario.identification.amplitude);
   for (const std::string& p : {kMass, kDamping, kStiffness}) {
     designControls_[p]->setEnabled(!measured);
     designControls_[p]->setToolTip(measured ? tr("The fitted model of the measured FRF (the time domain simulates it); "

@@ -11,6 +11,8 @@
 #include <limits>
 
 #include "figures/display_format.hpp"
+#include "resetlab/base/units.hpp"
+#include "resetlab/reset/band_describing_function.hpp"
 #include "resetlab/structures/structure_registry.hpp"
 #include "window/block_diagram_view.hpp"
 #include "window/controller_edit.hpp"
@@ -82,6 +84,73 @@ StructurePanel::StructurePanel(QWidget* parent) : QWidget(parent) {
   connect(shapingCorner_, &SliderSpin::editFinished, this, &StructurePanel::editFinished);
   shapingNote_ = note(this);
   layout->addWidget(shapingNote_);
+
+  auto* lawRow = new QHBoxLayout;
+  lawRow->addWidget(new QLabel(tr("Reset law"), this));
+  law_ = new QComboBox(this);
+  for (const char* name : {"zero crossing", "band", "dwell", "band and dwell"}) law_->addItem(tr(name), QString::fromLatin1(name));
+  law_->setToolTip(tr("When R resets (DESIGN §3.18): on the zero crossing of its trigger; when the trigger enters a band "
+                      "[−δ, δ] from outside (or jumps across it); at most once per dwell Δ (a reset asked sooner is "
+                      "dropped); or both. Band and dwell tame the resets a quantised, noisy error causes."));
+  lawRow->addWidget(law_, 1);
+  layout->addLayout(lawRow);
+  connect(law_, &QComboBox::activated, this,
+          [this](int index) { emitEdit(kResetLaw, law_->itemData(index).toString().toStdString(), true); });
+  band_ = addSliderSpin(layout, tr("δ"), 0.01, 1000.0, SliderSpin::Scale::Log, 2, tr(" nm"),
+                        tr("Reset band δ, in the trigger signal's units (nm of the error for the paper's Reset PID)."),
+                        this);
+  connect(band_, &SliderSpin::edited, this, [this](double v) { emitEdit(kResetBandNm, v, false); });
+  connect(band_, &SliderSpin::editFinished, this, &StructurePanel::editFinished);
+  dwell_ = addSliderSpin(layout, tr("Δ"), 0.05, 50.0, SliderSpin::Scale::Log, 2, tr(" ms"),
+                         tr("Dwell Δ: no reset sooner than ⌈Δ f_s⌉ samples after the last one."), this);
+  connect(dwell_, &SliderSpin::edited, this, [this](double v) { emitEdit(kResetDwellMs, v, false); });
+  connect(dwell_, &SliderSpin::editFinished, this, &StructurePanel::editFinished);
+  dfAmplitude_ = addSliderSpin(layout, tr("DF at A"), 1.0, 10000.0, SliderSpin::Scale::Log, 1, tr(" nm"),
+                               tr("The amplitude of the error e at which the band's describing function is shown: "
+                                  "the band resets asin(δ/A) early, so its DF depends on A (default: the scenario's "
+                                  "identification amplitude)."),
+                               this);
+  connect(dfAmplitude_, &SliderSpin::edited, this, [this](double) {
+    amplitudeChosen_ = true;
+    showLawNote();
+  });
+  lawNote_ = note(this);
+  layout->addWidget(lawNote_);
+}
+
+void StructurePanel::setDefaultDfAmplitude(double amplitude) {
+  if (amplitudeChosen_) return;
+  const bool was = updating_;
+  updating_ = true;
+  dfAmplitude_->setValue(amplitude * 1e9);
+  updating_ = was;
+  showLawNote();
+}
+
+// The band's DF at the chosen amplitude against the zero crossing's, at the design crossover.
+void StructurePanel::showLawNote() {
+  const ResetLaw& law = shownSpec_.resetLaw;
+  QString text;
+  if (law.dwell > 0.0)
+    text += tr("Dwell %1 ms: the DF is the zero crossing's while Δ is shorter than half a period (%2 Hz and below); "
+               "above, resets are dropped and the DF does not hold. ")
+                .arg(displayFixed(law.dwell * 1e3, 2), displayFixed(1.0 / (2.0 * law.dwell), 0));
+  if (law.band > 0.0 && shownController_ && shownController_->resetElement) {
+    const double amplitude = dfAmplitude_->value() * 1e-9;
+    const double wc = hzToRadPerSec(shownSpec_.crossoverHz);
+    Controller zc = *shownController_;
+    zc.resetLaw = {};
+    const double withBand = radToDeg(std::arg(controllerResponseAt(*shownController_, wc, amplitude)));
+    const double without = radToDeg(std::arg(controllerResponse(zc, wc)));
+    text += tr("Band %1 nm: its DF depends on the amplitude (the resets come asin(δ/A) early, the shaped-trigger "
+               "HOSIDF at φ = −asin(δ/A)). At A = %2 nm and f_c = %3 Hz: ∠C = %4° against %5° for the zero "
+               "crossing, a change of %6°. The loop metrics above are the zero crossing's DF.")
+                .arg(displayFixed(law.band * 1e9, 2), displayFixed(amplitude * 1e9, 1),
+                     displayFixed(shownSpec_.crossoverHz, 0), displayFixed(withBand, 2), displayFixed(without, 2),
+                     displayFixed(withBand - without, 2));
+  }
+  lawNote_->setText(text);
+  lawNote_->setVisible(!text.isEmpty());
 }
 
 StructurePanel::Page& StructurePanel::pageOf(const Structure& structure) {
@@ -228,6 +297,18 @@ void StructurePanel::showController(const ControllerSpec& spec, const Controller
   }
   shapingNote_->setText(shapingText);
   shapingNote_->setVisible(info.hasResetElement && !shapingText.isEmpty());
+
+  law_->setVisible(info.hasResetElement);
+  law_->setCurrentIndex(law_->findData(text(lawName(spec.resetLaw))));
+  band_->setVisible(info.hasResetElement && spec.resetLaw.band > 0.0);
+  band_->setValue(spec.resetLaw.band * 1e9);
+  dwell_->setVisible(info.hasResetElement && spec.resetLaw.dwell > 0.0);
+  dwell_->setValue(spec.resetLaw.dwell * 1e3);
+  dfAmplitude_->setVisible(info.hasResetElement && spec.resetLaw.band > 0.0);
+  shownSpec_ = spec;
+  shownController_.reset();
+  if (sameTuning && tuned->ok()) shownController_ = tuned->controller;
+  showLawNote();
 
   if (sameTuning && tuned->ok()) diagram_->setController(tuned->controller, accent, tuned->chainLabels);
   else if (sameTuning) diagram_->showMessage(tr("%1 cannot be tuned: %2").arg(text(spec.label), text(*tuned->error)));

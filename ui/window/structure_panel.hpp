@@ -10,6 +10,7 @@
 #include <QColor>
 #include <QWidget>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "resetlab/study/study.hpp"
@@ -45,6 +46,16 @@ public:
   QComboBox* choiceBox(const std::string& key) const;
   QCheckBox* shapingBox() const { return shaping_; }
   SliderSpin* shapingCornerControl() const { return shapingCorner_; }
+  /// The reset law's selector ("zero crossing", "band", "dwell", "band and dwell"), its band δ
+  /// (nm), its dwell Δ (ms), and the amplitude A (nm of e) at which the band's DF is shown.
+  QComboBox* lawBox() const { return law_; }
+  SliderSpin* bandControl() const { return band_; }
+  SliderSpin* dwellControl() const { return dwell_; }
+  SliderSpin* dfAmplitudeControl() const { return dfAmplitude_; }
+  QLabel* lawNote() const { return lawNote_; }
+  /// The amplitude the band's DF is shown at until the user moves it (the scenario's
+  /// identification amplitude), m.
+  void setDefaultDfAmplitude(double amplitude);
   BlockDiagramView* diagram() const { return diagram_; }
 
 Q_SIGNALS:
@@ -75,6 +86,15 @@ private:
   QCheckBox* shaping_ = nullptr;
   SliderSpin* shapingCorner_ = nullptr;
   QLabel* shapingNote_ = nullptr;
+  QComboBox* law_ = nullptr;
+  SliderSpin* band_ = nullptr;
+  SliderSpin* dwell_ = nullptr;
+  SliderSpin* dfAmplitude_ = nullptr;
+  bool amplitudeChosen_ = false;
+  QLabel* lawNote_ = nullptr;
+  ControllerSpec shownSpec_;
+  std::optional<Controller> shownController_;
+  void showLawNote();
 };
 
 }  // namespace resetlab::ui
