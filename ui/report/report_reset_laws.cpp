@@ -11,6 +11,7 @@
 #include "figures/display_format.hpp"
 #include "figures/figure_helpers.hpp"
 #include "figures/plot_axes.hpp"
+#include "figures/plot_layout.hpp"
 #include "figures/plot_style.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
@@ -123,7 +124,7 @@ void resetLaws(std::vector<ReportBlock>& out, const ReportData& data, int& figur
       if (p.law->spec.resetLaw.band > 0.0) bands.push_back(p);
     fig.build = [bands, amplitude, keep = data.study](QCustomPlot& plot) {
       (void)keep;  // the controllers the curves read live in the study
-      QCPAxisRect* rect = plot.axisRect();
+      QCPAxisRect* rect = resetPlot(plot, 1).front();
       rect->axis(QCPAxis::atBottom)->setScaleType(QCPAxis::stLogarithmic);
       rect->axis(QCPAxis::atBottom)->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
       rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("amplitude A of the error e [nm]"));
@@ -154,7 +155,7 @@ void resetLaws(std::vector<ReportBlock>& out, const ReportData& data, int& figur
       line->point1->setCoords(amplitude * 1e9, 0.0);
       line->point2->setCoords(amplitude * 1e9, 1.0);
       line->setPen(QPen(referenceLineColor(), 1.0, Qt::DashLine));
-      plot.legend->setVisible(true);
+      placeLegendBelow(plot, 2);
     };
     fig.fileStem = QStringLiteral("reset_law_band_phase");
     fig.html = html::caption(
