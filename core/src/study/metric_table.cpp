@@ -110,12 +110,12 @@ MetricValue settleTime(const ControllerResult& c, const StudyResult& study) {
 // DESIGN §3.18: the resets of the noise run per second of it (the chattering a quantised, noisy
 // error causes, which a reset band and a dwell tame).
 MetricValue noiseResetsPerSecond(const ControllerResult& c, const StudyResult& study) {
-  if (!c.controller.resetElement) return MetricValue::notApplicable();
   if (!c.noiseRun || c.noiseRun->diverged || c.noiseRun->y.empty()) return runFailure(c);
   const double seconds = static_cast<double>(c.noiseRun->y.size()) / study.design.samplingHz;
   MetricValue v = MetricValue::of(static_cast<double>(c.noiseRun->resetCount) / seconds);
   v.detail = std::to_string(c.noiseRun->resetCount) + " resets in " + formatNumber(seconds, 4) + " s (" +
-             lawName(c.controller.resetLaw) + ").";
+             (c.controller.resetElement ? lawName(c.controller.resetLaw) : std::string("a linear controller never resets")) +
+             ").";
   return v;
 }
 
@@ -228,7 +228,7 @@ const MetricDescriptor kMetrics[] = {
      P::TimeDomain, "none", Q::PrecisionMax, true, noiseMax},
     {"noise.resets_per_s", "Resets per second under noise", "1/s", K::Number, 0, false,
      "The resets of the noise run (r = 0, uniform sensor noise, with the rig's sensor and actuator) per second of the "
-     "run; reset controllers only. A quantised, noisy error that dithers around zero resets at almost every sample; a "
+     "run (0 for a linear controller). A quantised, noisy error that dithers around zero resets at almost every sample; a "
      "reset band and a dwell time bound it. DESIGN §3.18.",
      P::TimeDomain, "none", std::nullopt, false, noiseResetsPerSecond},
     {"runs_bounded", "Sampled runs", "", K::Flag, 0, false,
