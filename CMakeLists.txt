@@ -57,6 +57,15 @@ else()
   message(FATAL_ERROR "NLopt was found but defines neither NLopt::nlopt nor NLopt::nlopt_cxx")
 endif()
 
+# DSDP 5 (Benson & Ye; Debian libdsdp-dev): the SDP solver of the H_β LMI (stability/h_beta_lmi.hpp).
+# Its licence (University of Chicago, permissive: copy, modify and redistribute with the notice
+# kept) mixes with GPL-3.0-or-later; CSDP's CPL does not. Debian ships neither a CMake config nor a
+# pkg-config file for it: the header and the library are found directly.
+find_path(DSDP_INCLUDE_DIR dsdp/dsdp5.h REQUIRED)
+find_library(DSDP_LIBRARY NAMES dsdp REQUIRED)
+add_library(DSDP::dsdp UNKNOWN IMPORTED)
+set_target_properties(DSDP::dsdp PROPERTIES IMPORTED_LOCATION ${DSDP_LIBRARY} INTERFACE_INCLUDE_DIRECTORIES ${DSDP_INCLUDE_DIR})
+
 add_subdirectory(core)
 
 if(RESETLAB_BUILD_UI)
@@ -99,7 +108,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/packaging/CMakeLists.txt)
   add_subdirectory(packaging)
 endif()
 
-set(_resetlab_found "Eigen ${Eigen3_VERSION}, oneTBB ${TBB_VERSION}, NLopt ${NLopt_VERSION}, nlohmann_json ${nlohmann_json_VERSION}, CLI11 ${CLI11_VERSION}")
+set(_resetlab_found "Eigen ${Eigen3_VERSION}, oneTBB ${TBB_VERSION}, NLopt ${NLopt_VERSION}, DSDP ${DSDP_LIBRARY}, nlohmann_json ${nlohmann_json_VERSION}, CLI11 ${CLI11_VERSION}")
 if(RESETLAB_BUILD_UI)
   string(APPEND _resetlab_found ", Qt ${Qt6_VERSION}, QCustomPlot, OSMesa ${OSMesa_VERSION}")
 endif()

@@ -7,6 +7,7 @@
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
 #include "resetlab/harmonics/reset_count.hpp"
+#include "resetlab/stability/certificates.hpp"
 #include "resetlab/study/analysis_json.hpp"
 #include "resetlab/study/metric_table.hpp"
 #include "resetlab/study/stage_description.hpp"
@@ -16,7 +17,7 @@ namespace resetlab::app {
 
 namespace {
 
-void printHuman(const StudyResult& study, std::ostream& out) {
+void printHuman(const StudyResult& study, const std::string& designFile, std::ostream& out) {
   const Design& d = study.design;
   out << "ResetLab " RESETLAB_VERSION " — " << d.name << "\n";
   for (const std::string& line : describeStage(study)) out << line << "\n";
@@ -42,6 +43,18 @@ void printHuman(const StudyResult& study, std::ostream& out) {
       continue;
     }
     out << "  " << c.spec.name << ": " << c.stability.reason << "\n";
+    bool certified = false;
+    std::string constraint;
+    for (const CertificateRecord& r : certificateRecords(c.controller, c.stability)) {
+      if (!r.applies) continue;
+      out << "    " << r.name << ": " << r.verdict;
+      if (r.margin) out << ", margin " << formatNumber(*r.margin, 3);
+      out << "\n";
+      certified = certified || r.verdict == toString(HBetaVerdict::Certified);
+      if (constraint.empty()) constraint = r.tuneConstraint;
+    }
+    if (c.controller.resetElement && !certified && !constraint.empty())
+      out << "    a certified design of this structure: " << certificateTuneCommand(designFile, c.spec.name, constraint) << "\n";
     if (c.timeDomainError) out << "  " << *c.timeDomainError << "\n";
     if (c.identificationError) out << "  " << *c.identificationError << "\n";
     if (c.identification && c.controller.resetElement) {
@@ -74,7 +87,7 @@ void addAnalyzeCommand(CLI::App& app, Action& action) {
       const StudyResult& study = *result;
       if (study.inputsError && !study.stageError) throw InputError(*study.inputsError);
       if (o->json) std::cout << analysisJson(study);
-      else printHuman(study, std::cout);
+      else printHuman(study, o->design, std::cout);
       // Exit 3 when any controller cannot be computed or its simulation diverged (all are still printed).
       bool anyFailed = study.stageError.has_value();  // a measured stage without a model to simulate
       for (const ControllerResult& c : study.controllers) anyFailed = anyFailed || !c.ok() || c.timeDomainError;

@@ -42,7 +42,7 @@ constexpr Target kTargets[] = {
     {"df_points_per_s", "points/s", 2e7, true},    {"sim_samples_per_s", "samples/s", 1e7, true},
     {"analyze_ms", "ms", 150.0, false},            {"pseudo_sensitivity_ms", "ms", 2.0, false},
     {"analyze_frf_ms", "ms", 50.0, false},         {"tune_evals_per_s", "evals/s", 2000.0, true},
-    {"export_step_ns", "ns", 50.0, false},
+    {"export_step_ns", "ns", 50.0, false},         {"lmi_certificate_ms", "ms", 20.0, false},
     {"report_paper_ms", "ms", 2000.0, false},
     {"ui_update_p50_ms", "ms", 16.0, false},       {"ui_update_p95_ms", "ms", 16.0, false},
     {"ui_sweep_ms", "ms", 500.0, false},           {"ui_landscape_ms", "ms", 500.0, false},
@@ -72,6 +72,7 @@ void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv) {
       j["pseudo_sensitivity_ms"] = measurePseudoSensitivityMs(o->repeats);
       j["analyze_frf_ms"] = measureAnalyzeFrfMs(o->repeats);
       j["tune_evals_per_s"] = measureTuneEvaluationsPerSecond(o->repeats);
+      j["lmi_certificate_ms"] = measureLmiCertificateMs(o->repeats);
       const std::optional<double> step = measureExportStepNs(o->repeats);
       j["export_step_ns"] = step ? nlohmann::ordered_json(*step) : nlohmann::ordered_json(nullptr);
       if (!o->skipUi) {

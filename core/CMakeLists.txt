@@ -11,7 +11,7 @@ target_include_directories(resetlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_include_directories(resetlab_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(resetlab_core
   PUBLIC Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
-  PRIVATE TBB::tbb ${RESETLAB_NLOPT_TARGET} resetlab_warnings)
+  PRIVATE TBB::tbb ${RESETLAB_NLOPT_TARGET} DSDP::dsdp resetlab_warnings)
 target_compile_definitions(resetlab_core PUBLIC RESETLAB_VERSION="${PROJECT_VERSION}")
 set_target_properties(resetlab_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Eigen and nlohmann-json are header-only and most sources include them: parsed once. Not with

@@ -10,7 +10,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   # Qt 6, plotting, maths, headless OpenGL
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-svg-dev libqcustomplot-dev
-  libeigen3-dev libtbb-dev libnlopt-cxx-dev libosmesa6-dev libgl-dev
+  libeigen3-dev libtbb-dev libnlopt-cxx-dev libdsdp-dev libosmesa6-dev libgl-dev
   # Tests, benchmarks, JSON and command line
   libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev
   # The Python module, its tests and examples

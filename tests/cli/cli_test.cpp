@@ -272,7 +272,7 @@ TEST(Cli, BenchJsonNamesEveryMeasurement) {
   ASSERT_EQ(r.exitCode, 0) << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   std::vector<const char*> keys{"df_points_per_s", "sim_samples_per_s", "analyze_ms", "pseudo_sensitivity_ms", "analyze_frf_ms",
-                                "tune_evals_per_s", "export_step_ns"};
+                                "tune_evals_per_s", "export_step_ns", "lmi_certificate_ms"};
   if (RESETLAB_CLI_HAS_UI) {  // the report and window measurements need Qt
     for (const char* key : {"report_paper_ms", "ui_update_p50_ms", "ui_update_p95_ms", "ui_sweep_ms",
                             "ui_landscape_ms", "cold_start_ms"})

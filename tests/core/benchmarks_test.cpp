@@ -6,6 +6,8 @@
 
 #include <cmath>
 
+#include "resetlab/base/errors.hpp"
+
 namespace resetlab {
 namespace {
 
@@ -20,6 +22,13 @@ TEST(Benchmarks, PseudoSensitivityTimeIsAPositiveFiniteNumberOfMilliseconds) {
   const double ms = measurePseudoSensitivityMs(1);
   EXPECT_TRUE(std::isfinite(ms));
   EXPECT_GT(ms, 0.0);
+}
+
+TEST(Benchmarks, LmiCertificateTimeIsAPositiveFiniteNumberOfMilliseconds) {
+  const double ms = measureLmiCertificateMs(1);
+  EXPECT_TRUE(std::isfinite(ms));
+  EXPECT_GT(ms, 0.0);
+  EXPECT_THROW(measureLmiCertificateMs(0), InputError);
 }
 
 }  // namespace

@@ -80,9 +80,10 @@ TEST(HBeta, LinearControllerIsNotChecked) {
 namespace resetlab {
 namespace {
 
-TEST(HBeta, TwoResetStatesAreNotChecked) {
-  // Two GFOREs in parallel, both reset: H_β here covers one reset state, so "not checked";
-  // the base linear loop is still analysed: (1/(s+1) + 1/(s+2))·1/(s+1) in unity feedback.
+TEST(HBeta, TwoResetStatesAreDecidedByTheLmi) {
+  // Two GFOREs in parallel, both reset: the LMI of h_beta_lmi.hpp decides (its oracle, a
+  // brute-force frequency check, is in h_beta_lmi_test.cpp); the base linear loop is still
+  // analysed: (1/(s+1) + 1/(s+2))·1/(s+1) in unity feedback.
   Eigen::MatrixXd a(2, 2), b(2, 1), c(1, 2), d(1, 1), rho(2, 2);
   a << -1.0, 0.0, 0.0, -2.0;
   b << 1.0, 1.0;
@@ -93,7 +94,10 @@ TEST(HBeta, TwoResetStatesAreNotChecked) {
   ctl.resetElement = resetElement(a, b, c, d, rho);
   ctl.linearPart = tf({1.0}, {1.0});
   const StabilityReport r = analyseStability(ctl, tf({1.0}, {1.0, 1.0}));
-  EXPECT_EQ(r.hBeta, HBetaVerdict::NotChecked);
+  ASSERT_TRUE(r.lmi);
+  EXPECT_EQ(r.hBeta, r.lmi->verdict);
+  EXPECT_NE(r.hBeta, HBetaVerdict::NotChecked);
+  EXPECT_NE(r.reason.find("2 reset states"), std::string::npos) << r.reason;
   // Closed loop: (s+2)(s+1)² + (2s+3) = s³ + 4s² + 7s + 5 — Hurwitz (Routh: 4·7 > 5).
   EXPECT_TRUE(r.baseLinearStable);
 }

@@ -8,6 +8,7 @@
 #include "figures/figure_helpers.hpp"
 #include "figures/metric_display.hpp"
 #include "report/report_data.hpp"
+#include "report/report_certificates.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
 #include "resetlab/structures/structure_registry.hpp"
@@ -223,6 +224,8 @@ void summary(std::vector<ReportBlock>& out, const ReportData& data) {
       line += QStringLiteral(" for β ∈ (%1, %2)").arg(displayFixed(s.betaInterval->first, 4), displayFixed(s.betaInterval->second, 4));
     line += QStringLiteral(" — %1.</p>").arg(esc(s.reason));
     text += line;
+    const std::string& origin = data.source.origin;
+    text += certificateList(c, origin.size() > 5 && origin.ends_with(".json") ? origin : std::string());
     if (c.controller.resetElement.has_value() && s.hBeta != HBetaVerdict::Certified) uncertified << label;
   }
   if (!uncertified.isEmpty()) {

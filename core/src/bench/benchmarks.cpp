@@ -18,6 +18,7 @@
 #include "resetlab/reset/reset_element.hpp"
 #include "resetlab/simulation/simulation.hpp"
 #include "resetlab/study/study.hpp"
+#include "resetlab/stability/h_beta_lmi.hpp"
 
 namespace resetlab {
 
@@ -106,6 +107,32 @@ double measurePseudoSensitivityMs(int repeats) {
     times.push_back(elapsed.count());
   }
   return median(std::move(times));
+}
+
+double measureLmiCertificateMs(int repeats) {
+  requireRepeats(repeats);
+  StudyRequest request;
+  request.only = {"reset_a", "reset_b"};
+  const std::shared_ptr<const StudyResult> study = runStudy(paperDesign(), request);
+  const TransferFunction plant = paperDesign().plant.model.transferFunction();
+  HBetaLmiOptions options;
+  options.solveUnstable = true;
+  double worst = 0.0;
+  volatile double sink = 0.0;
+  for (const char* name : {"reset_a", "reset_b"}) {
+    const ControllerResult* c = study->find(name);
+    if (!c || !c->ok()) throw DesignError(std::string("the paper design's '") + name + "' could not be tuned");
+    std::vector<double> times;
+    for (int i = 0; i < repeats; ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      const HBetaLmi r = hBetaLmi(c->controller, plant, options);
+      const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+      sink = sink + r.margin.value_or(0.0);
+      times.push_back(elapsed.count());
+    }
+    worst = std::max(worst, median(std::move(times)));
+  }
+  return worst;
 }
 
 double measureAnalyzeFrfMs(int repeats) {

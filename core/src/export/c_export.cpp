@@ -69,6 +69,10 @@ std::string exportCHeader(const ControllerExport& e, ExportPrecision precision) 
     << " * Sampling: f_s = " << formatNumber(c.samplingHz) << " Hz, h = 1/f_s. Arithmetic: " << w.real() << ".\n"
     << " * Gains:";
   for (const ExportParameter& q : e.parameters) o << "\n *   " << q.name << " = " << formatNumber(q.value, 10);
+  if (!e.stability.empty()) {
+    o << "\n * Stability (the closed loop on the design's stage):";
+    for (const std::string& line : e.stability) o << "\n *   " << line;
+  }
   o << "\n *\n"
     << " * The chain e -> C_pre -> v -> [R || C_par] -> C_pos -> u, exactly as ResetLab simulates it:\n"
     << " * C_pre, C_s, C_par and C_pos discretised by Tustin (no prewarp). Per sample:\n";

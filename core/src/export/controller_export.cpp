@@ -3,6 +3,8 @@
 /// What an export knows about a controller (its C name, gains, discrete blocks, feedforward), and
 /// writing its files all or none.
 #include "resetlab/export/controller_export.hpp"
+#include "resetlab/stability/certificates.hpp"
+#include "resetlab/base/format.hpp"
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/sha256.hpp"
@@ -87,6 +89,20 @@ ControllerExport controllerExport(const StudyResult& study, const std::string& n
   e.parameters = parametersOf(*c);
   e.controller = discreteController(c->controller, study.design.samplingHz);
   e.feedforward = feedforwardOf(study);
+  for (const CertificateRecord& r : certificateRecords(c->controller, c->stability)) {
+    if (!r.applies) continue;
+    e.stability.push_back(r.name + ": " + r.verdict + (r.margin ? ", margin " + formatNumber(*r.margin, 4) : std::string()));
+  }
+  if (const auto& lmi = c->stability.lmi; lmi && lmi->verdict == HBetaVerdict::Certified) {
+    std::string beta = "beta =";
+    for (Eigen::Index i = 0; i < lmi->beta.size(); ++i) beta += " " + formatNumber(lmi->beta(i), 10);
+    e.stability.push_back(beta + " (P_rho normalised to lambda_max = 1)");
+    for (Eigen::Index i = 0; i < lmi->p.rows(); ++i) {
+      std::string row = i == 0 ? "P = [" : "     ";
+      for (Eigen::Index j = 0; j < lmi->p.cols(); ++j) row += " " + formatNumber(lmi->p(i, j), 10);
+      e.stability.push_back(row + (i + 1 == lmi->p.rows() ? " ]" : ""));
+    }
+  }
   return e;
 }
 

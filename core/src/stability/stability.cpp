@@ -9,6 +9,7 @@
 #include "resetlab/base/format.hpp"
 #include "resetlab/base/scalar_search.hpp"
 #include "resetlab/lti/loop_metrics.hpp"
+#include "resetlab/stability/h_beta_lmi.hpp"
 
 namespace resetlab {
 
@@ -19,6 +20,7 @@ const char* toString(HBetaVerdict v) {
     case HBetaVerdict::Certified: return "certified";
     case HBetaVerdict::NotCertified: return "not certified";
     case HBetaVerdict::NotChecked: return "not checked";
+    case HBetaVerdict::Undecided: return "undecided";
   }
   return "?";
 }
@@ -77,6 +79,7 @@ HBetaSystem hBetaSystem(const ResetElement& reset, const StateSpace& lp) {
   s.c0.leftCols(nr) = MatrixXd::Identity(nr, nr);  // P_ρ normalised to 1
   s.c1 = MatrixXd::Zero(1, nr + nn);
   s.c1.rightCols(nn) = lp.C;
+  s.aRho = reset.aRho;
   return s;
 }
 
@@ -215,11 +218,17 @@ StabilityReport chainStability(const Controller& controller, const TransferFunct
   try {
     system = hBetaSystem(controller, plant);
   } catch (const InputError& e) {
-    base.reason = r.resetStateCount() > 1
-                      ? "more than one reset state (" + std::to_string(r.resetStateCount()) +
-                            "): the H_β test covers one reset state; the base linear loop is " + baseVerdict
-                      : std::string(e.what()) + "; the base linear loop is " + baseVerdict;
+    base.reason = std::string(e.what()) + "; the base linear loop is " + baseVerdict;
     return base;
+  }
+  if (r.resetStateCount() > 1) {  // the LMI decides
+    StabilityReport h = base;
+    h.lmi = hBetaLmi(system);
+    h.hBeta = h.lmi->verdict;
+    h.reason = std::to_string(r.resetStateCount()) + " reset states, H_β LMI: " + h.lmi->reason +
+               "; the base linear loop is " + baseVerdict;
+    if (controller.shapingFilter) h.reason += " (reset surface: the shaping filter's output)";
+    return h;
   }
   // A pole of A_cl at the origin (to rounding) that the minimal loop does not have: a mode of the
   // realisation, such as the difference of two integrators of the same signal (PCI).
@@ -239,6 +248,7 @@ StabilityReport chainStability(const Controller& controller, const TransferFunct
                ", e.g. two integrators of the same signal); H_β needs A_cl Hurwitz, so stability rests on the "
                "time-domain simulation";
   }
+  if (h.hBeta == HBetaVerdict::Certified) h.lmi = hBetaLmi(system);
   if (controller.shapingFilter && h.hBeta != HBetaVerdict::NotChecked)
     h.reason += " (reset surface: the shaping filter's output)";
   h.baseLinearStable = base.baseLinearStable;
@@ -264,14 +274,12 @@ StabilityReport analyseStability(const Controller& controller, const TransferFun
                (r.baseLinearStable ? "stable" : "unstable (rightmost poles " + describePoles(r.rightmostPoles) + ")");
     return r;
   }
-  if (controller.resetElement->resetStateCount() != 1 || controller.resetElement->order() != 1) {
-    if (controller.resetElement->resetStateCount() == 1) return chainStability(controller, plant);
-    StabilityReport r =
-        baseLinearReport(series(controller.resetElement->baseLinear(), ss(controller.linearPart * plant)));
-    r.reason = "more than one reset state: the H_β test covers one reset state";
-    return r;
-  }
-  return hBetaTest(hBetaSystem(*controller.resetElement, ss(controller.linearPart * plant)));
+  if (controller.resetElement->resetStateCount() != 1 || controller.resetElement->order() != 1)
+    return chainStability(controller, plant);
+  const HBetaSystem system = hBetaSystem(*controller.resetElement, ss(controller.linearPart * plant));
+  StabilityReport r = hBetaTest(system);
+  if (r.hBeta == HBetaVerdict::Certified) r.lmi = hBetaLmi(system);
+  return r;
 }
 
 }  // namespace resetlab

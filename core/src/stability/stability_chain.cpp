@@ -2,7 +2,9 @@
 /// @file stability_chain.cpp
 /// The H_β system of the general chain (stability.hpp): R against the linear rest of the loop,
 /// with the shaping filter's output as the reset surface.
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/stability/stability.hpp"
@@ -14,22 +16,26 @@ using Eigen::MatrixXd;
 
 namespace {
 
-// The index of R's one reset state: the only row of A_ρ that differs from the identity, and
-// that row diagonal.
-Eigen::Index resetStateIndex(const ResetElement& r) {
-  if (r.resetStateCount() != 1)
-    throw InputError("H_beta test: R must have exactly one reset state, it has " + std::to_string(r.resetStateCount()));
+// R's reset states: the rows of A_ρ that differ from the identity's. Each may mix only reset
+// states (x_r⁺ = A_ρ,r x_r), not the states that keep their value.
+std::vector<Eigen::Index> resetStateIndices(const ResetElement& r) {
+  std::vector<Eigen::Index> out;
   for (Eigen::Index i = 0; i < r.aRho.rows(); ++i) {
+    Eigen::RowVectorXd identityRow = Eigen::RowVectorXd::Zero(r.aRho.cols());
+    identityRow(i) = 1.0;
+    if (r.aRho.row(i) != identityRow) out.push_back(i);
+  }
+  if (out.empty()) throw InputError("H_beta test: R has no reset state");
+  for (Eigen::Index i : out) {
     for (Eigen::Index j = 0; j < r.aRho.cols(); ++j) {
-      if (j == i) continue;
-      if (r.aRho(i, j) != 0.0) {
+      if (r.aRho(i, j) != 0.0 && std::find(out.begin(), out.end(), j) == out.end()) {
         throw InputError("H_beta test: A_rho row " + std::to_string(i) +
-                         " couples the reset state to another state; the test covers x_r+ = gamma x_r");
+                         " couples the reset state to another state; the test covers x_r+ = A_rho x_r on the reset "
+                         "states alone");
       }
     }
-    if (r.aRho(i, i) != 1.0) return i;
   }
-  throw InputError("H_beta test: R has no reset state");  // unreachable: resetStateCount() == 1
+  return out;
 }
 
 }  // namespace
@@ -37,7 +43,8 @@ Eigen::Index resetStateIndex(const ResetElement& r) {
 HBetaSystem hBetaSystem(const Controller& controller, const TransferFunction& plant) {
   if (!controller.resetElement) throw InputError("H_beta test: the controller has no reset element");
   const ResetElement& r = *controller.resetElement;
-  const Eigen::Index i = resetStateIndex(r);
+  const std::vector<Eigen::Index> resetStates = resetStateIndices(r);
+  const auto nReset = static_cast<Eigen::Index>(resetStates.size());
   // R strictly proper; its feed-through joins C_par.
   const TransferFunction parallel = controller.parallel + tf({r.D_R(0, 0)}, {1.0});
   const TransferFunction loop = controller.pre * plant * controller.linearPart;
@@ -55,10 +62,14 @@ HBetaSystem hBetaSystem(const Controller& controller, const TransferFunction& pl
     s.aCl.block(nr + nn, nr, ns, nn) = -shaping.B * lin.C;
     s.aCl.block(nr + nn, nr + nn, ns, ns) = shaping.A;
   }
-  s.b0 = MatrixXd::Zero(n, 1);
-  s.b0(i, 0) = 1.0;
-  s.c0 = MatrixXd::Zero(1, n);
-  s.c0(0, i) = 1.0;  // P_ρ normalised to 1
+  s.b0 = MatrixXd::Zero(n, nReset);
+  s.c0 = MatrixXd::Zero(nReset, n);
+  s.aRho = MatrixXd::Zero(nReset, nReset);
+  for (Eigen::Index k = 0; k < nReset; ++k) {
+    s.b0(resetStates[k], k) = 1.0;
+    s.c0(k, resetStates[k]) = 1.0;  // P_ρ normalised to I
+    for (Eigen::Index l = 0; l < nReset; ++l) s.aRho(k, l) = r.aRho(resetStates[k], resetStates[l]);
+  }
   s.c1 = MatrixXd::Zero(1, n);
   s.c1.block(0, nr, 1, nn) = shaping.D(0, 0) * lin.C;
   if (ns > 0) s.c1.block(0, nr + nn, 1, ns) = -shaping.C;

@@ -1,4 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
+#include <limits>
 #include "common_parameters.hpp"
 
 #include <algorithm>
@@ -127,6 +129,20 @@ TuningRatios ratiosOf(const ControllerSpec& spec) {
   r.derivative = spec.parameters.number("derivative_ratio", r.derivative);
   r.lowPass = spec.parameters.number("lowpass_ratio", r.lowPass);
   return r;
+}
+
+ParameterDescriptor positiveParameter(const std::string& key, const std::string& symbol, double value, double low,
+                                      double high, const std::string& description) {
+  ParameterDescriptor d;
+  d.key = d.tuningName = key;
+  d.symbol = symbol;
+  d.description = description;
+  d.range = {0.0, std::numeric_limits<double>::infinity(), false, false};
+  d.defaultValue = value;
+  d.sliderLow = low;
+  d.sliderHigh = high;
+  d.tuningBounds = [low, high](double x, double) { return std::pair{std::min(low, x), std::max(high, x)}; };
+  return d;
 }
 
 TunedValue cornerHz(const std::string& key, const std::string& label, double omega) {

@@ -22,6 +22,10 @@ ParameterDescriptor lowPassRatioParameter();
 ParameterDescriptor derivativeRatioParameter(const std::string& description);
 /// α, a corner correction of a GFORE (default 0.7).
 ParameterDescriptor alphaParameter(const std::string& description);
+/// A number > 0 that the tuner may vary (`key` is also its tuning name), its slider and default
+/// tuning bounds [low, high] (widened to hold the start).
+ParameterDescriptor positiveParameter(const std::string& key, const std::string& symbol, double value, double low,
+                                      double high, const std::string& description);
 
 /// How γ is given: a number or "auto" (default "auto", solved by the rule), or a number only.
 enum class GammaRule { AutoAllowed, NumberOnly };

@@ -68,6 +68,19 @@ Controller makeCglp(const CglpParameters& p, const TransferFunction& linear) {
 
 Controller makeCglpPid(const CglpPidParameters& p) { return makeCglp(p.cglp, makePid(p.pid).linearPart); }
 
+ResetElement soreElement(double wn, double zeta, double gamma, const std::string& naturalKey,
+                         const std::string& dampingKey) {
+  if (!(std::isfinite(wn) && wn > 0.0))
+    throw InputError(naturalKey + " (the SORE's natural frequency ω_n) must be > 0, got " + formatNumber(wn));
+  if (!(std::isfinite(zeta) && zeta > 0.0))
+    throw InputError(dampingKey + " (the SORE's damping ζ) must be > 0, got " + formatNumber(zeta));
+  Eigen::MatrixXd a(2, 2), b(2, 1), c(1, 2), d = Eigen::MatrixXd::Zero(1, 1);
+  a << 0.0, wn, -wn, -2.0 * zeta * wn;
+  b << 0.0, wn;
+  c << 1.0, 0.0;
+  return resetElement(a, b, c, d, gamma * Eigen::MatrixXd::Identity(2, 2));
+}
+
 Controller makeClegg(const CleggParameters& p) {
   Controller c;
   c.resetElement = resetIntegrator(p.gain, p.gamma);

@@ -10,6 +10,7 @@
 
 #include "resetlab/harmonics/closed_loop_harmonics.hpp"
 #include "resetlab/lti/state_space.hpp"
+#include "resetlab/stability/certificates.hpp"
 #include "paper_claims_json.hpp"
 #include "resetlab/study/metric_table.hpp"
 
@@ -143,6 +144,38 @@ json controllerJson(const ControllerResult& c, const StudyResult& study) {
   o["stability"]["base_linear_rightmost_poles"] = poles(s.rightmostPoles);
   o["stability"]["beta_interval"] = interval;
   o["stability"]["reason"] = s.reason;
+  if (s.lmi) {
+    const auto matrix = [](const Eigen::MatrixXd& m) {
+      json rows = json::array();
+      for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        json row = json::array();
+        for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(number(m(i, j)));
+        rows.push_back(row);
+      }
+      return rows;
+    };
+    json beta = json::array();
+    for (Eigen::Index i = 0; i < s.lmi->beta.size(); ++i) beta.push_back(number(s.lmi->beta(i)));
+    o["stability"]["h_beta_lmi"] = {{"verdict", toString(s.lmi->verdict)},
+                                    {"margin", s.lmi->margin ? number(*s.lmi->margin) : json(nullptr)},
+                                    {"beta", beta},
+                                    {"p_rho", matrix(s.lmi->pRho)},
+                                    {"p", matrix(s.lmi->p)},
+                                    {"solver_status", s.lmi->solverStatus},
+                                    {"reason", s.lmi->reason}};
+  } else {
+    o["stability"]["h_beta_lmi"] = nullptr;
+  }
+  json certificates = json::array();
+  for (const CertificateRecord& r : certificateRecords(c.controller, s))
+    certificates.push_back({{"key", r.key},
+                            {"name", r.name},
+                            {"applies", r.applies},
+                            {"verdict", r.verdict},
+                            {"margin", r.margin ? number(*r.margin) : json(nullptr)},
+                            {"reason", r.reason},
+                            {"tune_constraint", r.tuneConstraint.empty() ? json(nullptr) : json(r.tuneConstraint)}});
+  o["stability"]["certificates"] = certificates;
   if (c.controller.resetElement) harmonicsJson(o["harmonics"], c);
   o["time_domain_error"] = c.timeDomainError ? json(*c.timeDomainError) : json(nullptr);
   return o;

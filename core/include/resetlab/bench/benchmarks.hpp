@@ -32,6 +32,12 @@ double measureDescribingFunctionPointsPerSecond(int repeats = 7, std::size_t poi
 /// Throws InputError if repeats < 1.
 double measurePseudoSensitivityMs(int repeats = 7);
 
+/// lmi_certificate_ms: the slower of the median wall times, in milliseconds, of the H_β LMI
+/// (h_beta_lmi.hpp: balancing, the SDP solved by DSDP even though their A_cl are not Hurwitz, and
+/// the check of its matrices) of the paper's Reset PID A and B on the default stage (one reset
+/// state, five closed-loop states). Throws InputError if repeats < 1.
+double measureLmiCertificateMs(int repeats = 7);
+
 /// analyze_frf_ms: the median wall time, in milliseconds, of the frequency analysis of the built-in
 /// design on a 5000-point measured FRF (the default stage with a 0.1 ms delay, 1 Hz–10 kHz, held in
 /// memory, so no file is read): the mass-spring-damper fit, the tuning, loop metrics and

@@ -55,6 +55,9 @@ struct ControllerExport {
   std::vector<ExportParameter> parameters;
   DiscreteController controller;
   ExportedFeedforward feedforward;
+  /// The stability certificates (certificates.hpp), one line each, and the H_β LMI's β and P
+  /// where it certifies: what the header's comment states about the controller's stability.
+  std::vector<std::string> stability;
 };
 
 /// True for a C identifier: a letter or _, then letters, digits or _ (ASCII).

@@ -97,6 +97,14 @@ struct PciPidParameters {
 };
 Controller makePciPid(const PciPidParameters& p);
 
+/// SORE, second-order reset element (Hazeleger, Heertjes, Nijmeijer 2016),
+///   [ω_n²/(s² + 2ζω_n s + ω_n²)]_γ,  both states reset by γ:
+/// x = [x₁; ẋ₁/ω_n] (both of the size of the input), A_R = [0, ω_n; −ω_n, −2ζω_n], B_R = [0; ω_n],
+/// C_R = [1, 0], D_R = 0, A_ρ = γI₂. Its DF is the general HOSIDF of DESIGN §3.2/§3.13 (n-state
+/// A_ρ). Throws InputError, naming `naturalKey` or `dampingKey`, for ω_n or ζ not finite and > 0.
+ResetElement soreElement(double naturalFrequency, double damping, double gamma,
+                         const std::string& naturalKey = "omega_n", const std::string& dampingKey = "zeta");
+
 /// The phase of the DF of each kind's factors at ω (rad/s), Kp > 0 aside, continuous in ω: the sum
 /// of the phases of its first-order linear factors (each in (−90°, 90°)) and of its reset block
 /// (the CgLp's DF; the reset integrator's (1 + ω_i·I_R)), with the shaping filter `shaping` in the

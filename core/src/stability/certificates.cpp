@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/// @file certificates.cpp
+/// The table of certificates.hpp: the H_β β-interval test (one reset state, DESIGN §3.7) and the
+/// H_β LMI (any number of reset states, §3.19).
+#include "resetlab/stability/certificates.hpp"
+
+namespace resetlab {
+
+namespace {
+
+int resetStates(const Controller& c) { return c.resetElement ? c.resetElement->resetStateCount() : 0; }
+
+CertificateRecord betaInterval(const Controller& c, const StabilityReport& s) {
+  CertificateRecord r;
+  r.applies = resetStates(c) == 1;
+  r.tuneConstraint = "h_beta";
+  if (!r.applies) {
+    r.verdict = toString(HBetaVerdict::NotChecked);
+    r.reason = resetStates(c) == 0 ? "the element never resets (A_ρ = I)"
+                                   : "it covers one reset state; this element has " + std::to_string(resetStates(c));
+    return r;
+  }
+  r.verdict = toString(s.hBeta);
+  if (s.betaInterval) r.margin = s.betaInterval->second - s.betaInterval->first;  // the width of the β interval
+  r.reason = s.reason;
+  return r;
+}
+
+CertificateRecord lmi(const Controller& c, const StabilityReport& s) {
+  CertificateRecord r;
+  r.applies = resetStates(c) >= 1;
+  r.tuneConstraint = "h_beta";
+  if (!r.applies) {
+    r.verdict = toString(HBetaVerdict::NotChecked);
+    r.reason = "the element never resets (A_ρ = I)";
+    return r;
+  }
+  if (s.lmi) {
+    r.verdict = toString(s.lmi->verdict);
+    r.margin = s.lmi->margin;
+    r.reason = s.lmi->reason;
+  } else {  // one reset state that the β interval refuted (or could not set up): the same test
+    r.verdict = toString(s.hBeta);
+    r.reason = "for one reset state the LMI is the β-interval test: " + s.reason;
+  }
+  return r;
+}
+
+}  // namespace
+
+const std::vector<CertificateDescriptor>& certificateTable() {
+  static const std::vector<CertificateDescriptor> table{
+      {"h_beta_interval", "H_β, β interval (one reset state)", betaInterval},
+      {"h_beta_lmi", "H_β LMI (Beker, Hollot, Chait, Han 2004)", lmi},
+  };
+  return table;
+}
+
+std::string certificateTuneCommand(const std::string& designFile, const std::string& controller,
+                                   const std::string& constraint) {
+  return "resetlab tune " + (designFile.empty() ? std::string() : designFile + " ") + "--controller " + controller +
+         " --objective tracking --constraint " + constraint + " -o " + controller + "_certified.json";
+}
+
+std::vector<CertificateRecord> certificateRecords(const Controller& controller, const StabilityReport& report) {
+  std::vector<CertificateRecord> out;
+  if (!controller.resetElement) return out;
+  for (const CertificateDescriptor& d : certificateTable()) {
+    CertificateRecord r = d.record(controller, report);
+    r.key = d.key;
+    r.name = d.name;
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace resetlab
