@@ -226,12 +226,18 @@ void summary(std::vector<ReportBlock>& out, const ReportData& data) {
     text += line;
     const std::string& origin = data.source.origin;
     text += certificateList(c, origin.size() > 5 && origin.ends_with(".json") ? origin : std::string());
-    if (c.controller.resetElement.has_value() && s.hBeta != HBetaVerdict::Certified) uncertified << label;
+    // The paragraph below is about base linear loops that are unstable; the certificate list above
+    // gives the reason for the others.
+    if (c.controller.resetElement.has_value() && s.hBeta != HBetaVerdict::Certified && s.baseLinearChecked &&
+        !s.baseLinearStable)
+      uncertified << label;
   }
   if (!uncertified.isEmpty()) {
     QStringList evidence;
     for (const ControllerResult& c : study.controllers) {
-      if (!c.ok() || !c.controller.resetElement.has_value() || c.stability.hBeta == HBetaVerdict::Certified) continue;
+      if (!c.ok() || !c.controller.resetElement.has_value() || c.stability.hBeta == HBetaVerdict::Certified ||
+          !c.stability.baseLinearChecked || c.stability.baseLinearStable)
+        continue;
       const SimulationResult* t = runOf(c, SimulationCase::Tracking);
       const SimulationResult* n = runOf(c, SimulationCase::Noise);
       QString e = QStringLiteral("%1: ").arg(esc(controllerLabel(c)));
