@@ -45,6 +45,7 @@ constexpr Target kTargets[] = {
     {"analyze_frf_ms", "ms", 50.0, false},         {"tune_evals_per_s", "evals/s", 2000.0, true},
     {"export_step_ns", "ns", 50.0, false},         {"vector_fit_ms", "ms", 50.0, false},
     {"higs_pid_sim_ratio", "of reset", 0.8, true}, {"higs_lead_sim_ratio", "of reset", 0.8, true},
+    {"lmi_certificate_ms", "ms", 20.0, false},
     {"report_paper_ms", "ms", 2000.0, false},
     {"ui_update_p50_ms", "ms", 16.0, false},       {"ui_update_p95_ms", "ms", 16.0, false},
     {"ui_sweep_ms", "ms", 500.0, false},           {"ui_landscape_ms", "ms", 500.0, false},
@@ -82,6 +83,7 @@ void addBenchCommand(CLI::App& app, Action& action, int argc, char** argv) {
       j["analyze_frf_ms"] = measureAnalyzeFrfMs(o->repeats);
       j["tune_evals_per_s"] = measureTuneEvaluationsPerSecond(o->repeats);
       j["vector_fit_ms"] = measureVectorFitMs(o->repeats);
+      j["lmi_certificate_ms"] = measureLmiCertificateMs(o->repeats);
       const std::optional<double> step = measureExportStepNs(o->repeats);
       j["export_step_ns"] = step ? nlohmann::ordered_json(*step) : nlohmann::ordered_json(nullptr);
       if (!o->skipUi) {

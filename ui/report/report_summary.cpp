@@ -8,6 +8,7 @@
 #include "figures/figure_helpers.hpp"
 #include "figures/metric_display.hpp"
 #include "report/report_data.hpp"
+#include "report/report_certificates.hpp"
 #include "report/report_html.hpp"
 #include "report/report_sections.hpp"
 #include "resetlab/structures/structure_registry.hpp"
@@ -227,12 +228,20 @@ void summary(std::vector<ReportBlock>& out, const ReportData& data) {
                                      s.circleCriterion->verdict == CircleVerdict::Certified ? kGood : kBad));
     line += QStringLiteral(" — %1.</p>").arg(esc(s.reason));
     text += line;
-    if (c.controller.resetElement && s.hBeta != HBetaVerdict::Certified) uncertified << label;
+    const std::string& origin = data.source.origin;
+    text += certificateList(c, origin.size() > 5 && origin.ends_with(".json") ? origin : std::string());
+    // The paragraph below is about base linear loops that are unstable; the certificate list above
+    // gives the reason for the others.
+    if (c.controller.resetElement.has_value() && s.hBeta != HBetaVerdict::Certified && s.baseLinearChecked &&
+        !s.baseLinearStable)
+      uncertified << label;
   }
   if (!uncertified.isEmpty()) {
     QStringList evidence;
     for (const ControllerResult& c : study.controllers) {
-      if (!c.ok() || !c.controller.resetElement || c.stability.hBeta == HBetaVerdict::Certified) continue;
+      if (!c.ok() || !c.controller.resetElement.has_value() || c.stability.hBeta == HBetaVerdict::Certified ||
+          !c.stability.baseLinearChecked || c.stability.baseLinearStable)
+        continue;
       const SimulationResult* t = runOf(c, SimulationCase::Tracking);
       const SimulationResult* n = runOf(c, SimulationCase::Noise);
       QString e = QStringLiteral("%1: ").arg(esc(controllerLabel(c)));

@@ -4,13 +4,12 @@
 /// writing its files all or none.
 #include "resetlab/export/controller_export.hpp"
 
-#include <cmath>
-
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
 #include "resetlab/base/sha256.hpp"
 #include "resetlab/base/text_file.hpp"
 #include "resetlab/base/units.hpp"
+#include "resetlab/stability/certificates.hpp"
 
 namespace resetlab {
 
@@ -21,20 +20,6 @@ bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 // The gains a rig engineer checks against the design (its structure's tuned values by their
 // analyze --json keys), frequencies in Hz.
-// The verdicts in ASCII (the line goes into a C comment).
-std::string stabilityLine(const StabilityReport& s) {
-  std::string line = std::string("base linear loop ") + baseLinearVerdict(s) + "; H_beta " + toString(s.hBeta);
-  if (s.betaInterval)
-    line += " for beta in (" + formatNumber(s.betaInterval->first, 4) + ", " + formatNumber(s.betaInterval->second, 4) + ")";
-  if (const std::optional<CircleCriterionReport>& r = s.circleCriterion) {
-    line += std::string("; circle criterion (HIGS, k_h = ") + formatNumber(r->sectorGain, 4) + ") " + toString(r->verdict);
-    if (std::isfinite(r->margin))
-      line += ", min Re(1 + k_h G) = " + formatNumber(r->margin, 4) +
-              (std::isinf(r->worstHz) ? std::string(" as w -> inf") : " at " + formatNumber(r->worstHz, 4) + " Hz");
-  }
-  return line;
-}
-
 std::vector<ExportParameter> parametersOf(const ControllerResult& c) {
   std::vector<ExportParameter> p{{"Kp", c.kp}, {"f_c (Hz)", radPerSecToHz(c.crossover)}};
   if (c.gamma) p.push_back({"gamma", *c.gamma});
@@ -104,7 +89,21 @@ ControllerExport controllerExport(const StudyResult& study, const std::string& n
   e.parameters = parametersOf(*c);
   e.controller = discreteController(c->controller, study.design.samplingHz);
   e.feedforward = feedforwardOf(study);
-  e.stability = stabilityLine(c->stability);
+  e.stability.push_back(std::string("base linear loop: ") + baseLinearVerdict(c->stability));
+  for (const CertificateRecord& r : certificateRecords(c->controller, c->stability)) {
+    if (!r.applies) continue;
+    e.stability.push_back(r.key + ": " + r.verdict + (r.margin ? ", margin " + formatNumber(*r.margin, 4) : std::string()));
+  }
+  if (const auto& lmi = c->stability.lmi; lmi && lmi->verdict == HBetaVerdict::Certified) {
+    std::string beta = "beta =";
+    for (Eigen::Index i = 0; i < lmi->beta.size(); ++i) beta += " " + formatNumber(lmi->beta(i), 10);
+    e.stability.push_back(beta + " (P_rho normalised to lambda_max = 1)");
+    for (Eigen::Index i = 0; i < lmi->p.rows(); ++i) {
+      std::string row = i == 0 ? "P = [" : "     ";
+      for (Eigen::Index j = 0; j < lmi->p.cols(); ++j) row += " " + formatNumber(lmi->p(i, j), 10);
+      e.stability.push_back(row + (i + 1 == lmi->p.rows() ? " ]" : ""));
+    }
+  }
   return e;
 }
 
