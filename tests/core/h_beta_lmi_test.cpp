@@ -227,9 +227,10 @@ TEST(HBetaLmi, TwoResetStatesAgreeWithABruteForceFrequencyCheck) {
   }
   EXPECT_EQ(certified, 3);
   EXPECT_EQ(refuted, 1);
-  const HBetaLmi last = hBetaLmi(hBetaSystem(Controller{cases.back().element, cases.back().post, tf({1.0}, {1.0}),
-                                                        tf({0.0}, {1.0}), std::nullopt},
-                                             cases.back().plant));
+  Controller lastController;
+  lastController.resetElement = cases.back().element;
+  lastController.linearPart = cases.back().post;
+  const HBetaLmi last = hBetaLmi(hBetaSystem(lastController, cases.back().plant));
   EXPECT_FALSE(last.solverStatus.empty());
   ASSERT_TRUE(last.margin);
   EXPECT_LT(*last.margin, 0.0);
