@@ -104,12 +104,14 @@ void StageWindowTest::importSwitchAndUndo() {
   QVERIFY(kp && std::abs(*kp / 9.24e5 - 1.0) < 0.01);
   QVERIFY(std::abs(*w.metricsPanel()->model()->value("phase_margin_deg", "reset_a") - 45.0) < 0.05);
 
-  // The Stage tab: the 2000 measured points and the fitted model.
+  // The Stage tab: the 2000 measured points, the full-order model the time domain runs, and the
+  // mass-spring-damper fit the feedforward takes its mass from.
   w.tabs()->setCurrentWidget(w.stagePane());
   QTest::qWait(50);
   QCustomPlot& stage = *w.stagePane()->plot();
   QCOMPARE(pointsOfGraphStartingWith(stage, QStringLiteral("measured FRF")), std::size_t{2000});
-  QVERIFY(pointsOfGraphStartingWith(stage, QStringLiteral("fitted model")) > 100);
+  QVERIFY(pointsOfGraphStartingWith(stage, QStringLiteral("full-order model")) > 100);
+  QVERIFY(pointsOfGraphStartingWith(stage, QStringLiteral("mass-spring-damper fit")) > 100);
 
   // To the model: the fit of noise-free data is the stage itself (0.1 %).
   QVERIFY(w.useMeasuredStage(false));
