@@ -63,7 +63,7 @@ std::vector<QStringList> parameterRows(const ControllerResult& c) {
     const double phi = radToDeg(shapingPhase(*s.shapingFilter, c.crossover));
     rows.push_back({QStringLiteral("Shaping filter C_s"), QStringLiteral("order %1; φ = −∠C_s(jω_c) = %2° at f_c")
                                                               .arg(QString::number(s.shapingFilter->order()), displayFixed(phi, 2))});
-  } else if (structure.info().hasResetElement && !c.controller.higs) {
+  } else if (structure.info().triggered()) {
     rows.push_back({QStringLiteral("Shaping filter C_s"), QStringLiteral("none: R resets on the zero crossings of v")});
   }
   return rows;

@@ -74,8 +74,8 @@ bool appliesTo(const std::string& key, const ControllerSpec& c) {
   const Structure* structure = findStructure(c.kind);
   if (!structure) return false;
   if (key == kStructure) return structure->info().choosable;
-  if (key == kShapingFilter || key == kShapingCornerHz) return structure->info().hasResetElement;
-  if (key == kResetLaw || key == kResetBandNm || key == kResetDwellMs) return structure->info().hasResetElement;
+  if (key == kShapingFilter || key == kShapingCornerHz) return structure->info().triggered();
+  if (key == kResetLaw || key == kResetBandNm || key == kResetDwellMs) return structure->info().triggered();
   const ParameterDescriptor* d = structure->parameter(key);
   return d && d->editable && (d->type == ParameterType::Number || d->type == ParameterType::Choice);
 }

@@ -284,9 +284,9 @@ void StructurePanel::showController(const ControllerSpec& spec, const Controller
   showValues(page, structure, spec, tuned);
   const bool sameTuning = tuned && tuned->spec == spec;
 
-  shaping_->setVisible(info.hasResetElement);
+  shaping_->setVisible(info.triggered());
   shaping_->setChecked(spec.shapingFilter.has_value());
-  shapingCorner_->setVisible(info.hasResetElement && spec.shapingFilter);
+  shapingCorner_->setVisible(info.triggered() && spec.shapingFilter);
   QString shapingText;
   if (spec.shapingFilter) {
     shapingCorner_->setValue(shapingCornerHz(*spec.shapingFilter));
@@ -296,15 +296,15 @@ void StructurePanel::showController(const ControllerSpec& spec, const Controller
                         .arg(spec.shapingFilter->order());
   }
   shapingNote_->setText(shapingText);
-  shapingNote_->setVisible(info.hasResetElement && !shapingText.isEmpty());
+  shapingNote_->setVisible(info.triggered() && !shapingText.isEmpty());
 
-  law_->setVisible(info.hasResetElement);
+  law_->setVisible(info.triggered());
   law_->setCurrentIndex(law_->findData(text(lawName(spec.resetLaw))));
-  band_->setVisible(info.hasResetElement && spec.resetLaw.band > 0.0);
+  band_->setVisible(info.triggered() && spec.resetLaw.band > 0.0);
   band_->setValue(spec.resetLaw.band * 1e9);
-  dwell_->setVisible(info.hasResetElement && spec.resetLaw.dwell > 0.0);
+  dwell_->setVisible(info.triggered() && spec.resetLaw.dwell > 0.0);
   dwell_->setValue(spec.resetLaw.dwell * 1e3);
-  dfAmplitude_->setVisible(info.hasResetElement && spec.resetLaw.band > 0.0);
+  dfAmplitude_->setVisible(info.triggered() && spec.resetLaw.band > 0.0);
   shownSpec_ = spec;
   shownController_.reset();
   if (sameTuning && tuned->ok()) shownController_ = tuned->controller;

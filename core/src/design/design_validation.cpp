@@ -46,14 +46,14 @@ void validateController(const Design& d, const ControllerSpec& c, const std::str
     fail(key + ".kind", "one of " + kinds, "\"" + c.kind + "\"");
   }
   if (c.shapingFilter) {
-    if (!structure->info().hasResetElement)
-      fail(key + ".shaping_filter", "absent for a " + c.kind + " (it has no reset element to trigger)", "a filter");
+    if (!structure->info().triggered())
+      fail(key + ".shaping_filter", "absent for a " + c.kind + " (it has no reset element that a trigger fires)", "a filter");
     detail::checkBlock(key + ".shaping_filter", *c.shapingFilter, false);
   }
   if (!c.resetLaw.isZeroCrossing()) {
     const std::string law = key + ".reset_law";
-    if (!structure->info().hasResetElement)
-      fail(law, "absent for a " + c.kind + " (it has no reset element to trigger)", "a reset law");
+    if (!structure->info().triggered())
+      fail(law, "absent for a " + c.kind + " (it has no reset element that a trigger fires)", "a reset law");
     validateResetLaw(c.resetLaw, law);
     if (c.resetLaw.dwell >= d.scenario.noise.duration)
       fail(law + ".dwell_s", "shorter than the noise run (scenario.noise.duration_s = " +

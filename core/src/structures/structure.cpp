@@ -67,8 +67,8 @@ ControllerSpec Structure::convert(const ControllerSpec& spec) const {
   ControllerSpec out = defaults(spec.name, spec.label);
   out.crossoverHz = spec.crossoverHz;
   out.phaseMarginDeg = spec.phaseMarginDeg;
-  if (info().hasResetElement) out.shapingFilter = spec.shapingFilter;
-  if (info().hasResetElement) out.resetLaw = spec.resetLaw;
+  if (info().triggered()) out.shapingFilter = spec.shapingFilter;
+  if (info().triggered()) out.resetLaw = spec.resetLaw;
   for (const ParameterDescriptor& d : parameters()) {
     if (!spec.parameters.has(d.key)) continue;
     const ParameterValue& v = spec.parameters.at(d.key);
@@ -151,8 +151,8 @@ void Structure::validate(const ControllerSpec& spec, const std::string& key, con
 
 TunedController Structure::tune(const ControllerSpec& spec, const TuningContext& context) const {
   TunedController t = tuneChain(spec, context);
-  if (info().hasResetElement && spec.shapingFilter) t.controller.shapingFilter = spec.shapingFilter;
-  if (info().hasResetElement && t.controller.resetElement) t.controller.resetLaw = spec.resetLaw;
+  if (info().triggered() && spec.shapingFilter) t.controller.shapingFilter = spec.shapingFilter;
+  if (info().triggered() && t.controller.resetElement) t.controller.resetLaw = spec.resetLaw;
   return t;
 }
 

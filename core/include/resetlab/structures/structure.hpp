@@ -34,6 +34,10 @@ struct StructureInfo {
   std::string summary;  ///< a sentence with its equation
   int order = 0;        ///< position in every list of structures (smaller first)
   bool hasResetElement = true;  ///< false: a linear controller (no R, no shaping filter)
+  /// false: R never fires (a HIGS, whose output is continuous): no shaping filter, no reset law.
+  bool hasTrigger = true;
+  /// R fires on a trigger, so the spec's shaping filter and reset law apply.
+  bool triggered() const { return hasResetElement && hasTrigger; }
   bool choosable = true;        ///< the window can switch a controller to it and add one
   std::string nameStem;         ///< the name the window suggests for a new one ("reset"); empty: kind
   std::string gainName = "Kp";  ///< what the gain its tuning sets is called

@@ -37,6 +37,7 @@ public:
       s.source = "van den Eijnden, Heertjes, Heemels, Nijmeijer 2020";
       s.summary = "The PID with a HIGS-based phase lead: HIGS(ω_h, k_h) · (s/ω_l + 1)/(s/ω_t + 1), ω_l = ω_h/k_h, a "
                   "CgLp-like lead at almost constant gain whose nonlinearity never jumps.";
+      s.hasTrigger = false;
       s.order = 45;
       s.nameStem = "higs_lead";
       return s;

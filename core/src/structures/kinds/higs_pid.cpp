@@ -37,6 +37,7 @@ public:
       s.summary = "The PID whose integrator is a HIGS: Kp (1 + HIGS(ω_h = ω_i, k_h)) · lead · LPF; the HIGS integrates "
                   "while its output stays in the sector [0, k_h e] and is the gain k_h e otherwise: no jump, less phase "
                   "lag than ω_i/s.";
+      s.hasTrigger = false;
       s.order = 40;
       s.nameStem = "higs_pid";
       return s;
