@@ -20,6 +20,13 @@ namespace resetlab {
 
 namespace {
 
+// The pole step's stopping rule: the poles moved by less than this, relative.
+constexpr double kConverged = 1e-12;
+// The delay search's: its fits only rank the delays, so a looser one.
+constexpr double kSearchConverged = 1e-8;
+// The delay search fits at most this many points (a log-uniform subset).
+constexpr std::size_t kSearchPoints = 500;
+
 using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -198,6 +205,10 @@ PoleResidueModel residueStep(std::span<const double> omega, std::span<const Comp
   return model;
 }
 
+PoleResidueModel vectorFitTo(std::span<const double> omega, std::span<const Complex> values,
+                             std::span<const double> weights, int order, const VectorFitOptions& options,
+                             double tolerance);
+
 std::string bandText(double lowHz, double highHz) { return formatPlain(lowHz) + "–" + formatPlain(highHz) + " Hz"; }
 
 // How far errors are from a target, as a multiple of it (≤ 1 meets it).
@@ -209,6 +220,14 @@ double targetRatio(const FrfFitErrors& e, double targetDb) {
 
 PoleResidueModel vectorFit(std::span<const double> omega, std::span<const Complex> values,
                            std::span<const double> weights, int order, const VectorFitOptions& options) {
+  return vectorFitTo(omega, values, weights, order, options, kConverged);
+}
+
+namespace {
+
+PoleResidueModel vectorFitTo(std::span<const double> omega, std::span<const Complex> values,
+                             std::span<const double> weights, int order, const VectorFitOptions& options,
+                             double tolerance) {
   if (values.size() != omega.size() || weights.size() != omega.size())
     throw InputError("vector fit: omega, values and weights must have the same length");
   if (order < 1) throw InputError("vector fit: the order must be >= 1, got " + std::to_string(order));
@@ -234,10 +253,12 @@ PoleResidueModel vectorFit(std::span<const double> omega, std::span<const Comple
     std::vector<Complex> next = poleStep(omega, values, weights, poles, nb, options.fitDirect);
     const double change = poleChange(poles, next);
     poles = std::move(next);
-    if (change < 1e-12) break;
+    if (change < tolerance) break;
   }
   return residueStep(omega, values, weights, poles, nb, options.fitDirect);
 }
+
+}  // namespace
 
 double phaseTargetDeg(double targetDb) { return radToDeg(targetDb * std::log(10.0) / 20.0); }
 
@@ -295,14 +316,26 @@ FullOrderFit fitFullOrderModel(const MeasuredFrf& frf, double delay, double band
   const auto removeDelay = [&](double tau) {
     for (std::size_t i = 0; i < n; ++i) values[i] = frf.response[i] / delayFactor(frf.omega[i], tau);
   };
-  // The weighted residual of a fit of `order` at τ, warm-started from `poles`.
+  // The delay search's data: every k-th point (the first and last kept), weights scaled by √k.
+  const std::size_t stride = std::max<std::size_t>(1, (n + kSearchPoints - 1) / kSearchPoints);
+  std::vector<std::size_t> subset;
+  for (std::size_t i = 0; i < n; i += stride) subset.push_back(i);
+  if (subset.back() != n - 1) subset.push_back(n - 1);
+  std::vector<double> subOmega(subset.size()), subWeights(subset.size());
+  std::vector<Complex> subValues(subset.size());
+  for (std::size_t k = 0; k < subset.size(); ++k) {
+    subOmega[k] = frf.omega[subset[k]];
+    subWeights[k] = weights[subset[k]] * std::sqrt(static_cast<double>(stride));
+  }
+  // The weighted residual over the subset of a fit of `order` at τ, warm-started from `poles`.
   const auto residual = [&](int order, double tau, const std::vector<Complex>& poles) {
-    removeDelay(tau);
+    for (std::size_t k = 0; k < subset.size(); ++k)
+      subValues[k] = frf.response[subset[k]] / delayFactor(subOmega[k], tau);
     VectorFitOptions o = options.fit;
     o.startingPoles = poles;
-    const PoleResidueModel m = vectorFit(frf.omega, values, weights, order, o);
+    const PoleResidueModel m = vectorFitTo(subOmega, subValues, subWeights, order, o, kSearchConverged);
     double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) sum += std::norm(weights[i] * (m.at(frf.omega[i]) - values[i]));
+    for (std::size_t k = 0; k < subset.size(); ++k) sum += std::norm(subWeights[k] * (m.at(subOmega[k]) - subValues[k]));
     return sum;
   };
   removeDelay(delay);
