@@ -54,7 +54,10 @@ struct FullOrderFitOptions {
   double weightFloor = 0.1;  ///< the band weight's floor (fitWeight)
   /// Refine the given delay τ₀ (an estimate) before the final fit: the τ in [0.75τ₀ − 5 µs,
   /// 1.25τ₀ + 5 µs] (and ≥ 0) that minimises the weighted residual of the fit at the order chosen
-  /// at τ₀ (a grid of 9, then golden-section search to 10⁻³ of the window).
+  /// at τ₀ (a grid of 9, then golden-section search to 10⁻³ of the window). The search only ranks
+  /// delays, so it fits a log-uniform subset of at most 500 points (every k-th, weights ×√k: the
+  /// same residual integral), warm-started from the poles at τ₀ and stopped at a 10⁻⁸ pole change;
+  /// the fit at the refined τ then uses all the points, as at τ₀.
   bool refineDelay = false;
   VectorFitOptions fit;
 };
