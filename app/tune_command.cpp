@@ -107,7 +107,8 @@ void addTuneCommand(CLI::App& app, Action& action) {
   cmd->add_option("--weight", o->weight, "W, the tracking weight of --objective weighted, in [0, 1] (default 0.5)");
   cmd->add_option("--vary", o->vary,
                   "Variables, comma-separated: gamma, alpha, crossover, integrator_ratio, derivative_ratio, "
-                  "lowpass_ratio, phase_margin (default gamma,alpha,crossover for a Reset PID; crossover,phase_margin "
+                  "lowpass_ratio, phase_margin, and for a controller with a reset element reset_band (δ) and dwell (Δ, s) "
+                  "of its reset law (default gamma,alpha,crossover for a Reset PID; crossover,phase_margin "
                   "for a PID). Varying phase_margin keeps γ \"auto\", solved for it");
   cmd->add_option("--bounds", o->bounds,
                   "NAME=LOW:HIGH for a varied variable, repeatable (crossover in Hz, phase_margin in degrees); "

@@ -12,6 +12,7 @@
 #include "resetlab/base/format.hpp"
 #include "resetlab/structures/structure_registry.hpp"
 #include "structures/blocks.hpp"
+#include "structures/common_parameters.hpp"
 
 namespace resetlab {
 
@@ -157,6 +158,8 @@ void validateTuningSettings(const TuningSettings& s, const Design& design, const
       std::string names;
       for (const ParameterDescriptor& d : structure->parameters())
         if (!d.tuningName.empty()) names += (names.empty() ? "" : ", ") + d.tuningName;
+      if (structure->info().hasResetElement)
+        for (const ParameterDescriptor& d : detail::resetLawParameters()) names += ", " + d.tuningName;
       const std::string& name = structure->info().name;
       failTuning(field(key, "vary", "--vary"), "controller '" + spec->name + "' is a " + name + " and has no " + v +
                                                    "; a " + name + " can vary " + names);

@@ -83,6 +83,40 @@ ParameterDescriptor higsGainParameter(const std::string& description, double val
   return d;
 }
 
+namespace {
+
+ParameterDescriptor resetLawParameter(const std::string& key, const std::string& symbol, const std::string& unit,
+                                      const std::string& tuningName, double ResetLaw::*field,
+                                      const std::string& description) {
+  ParameterDescriptor d;
+  d.key = key;
+  d.symbol = symbol;
+  d.unit = unit;
+  d.description = description;
+  d.range = {0.0, kInf, true, false};
+  d.defaultValue = 0.0;
+  d.editable = false;
+  d.tuningName = tuningName;
+  d.tuningBounds = [](double x, double) { return std::pair{0.0, 2.0 * x}; };
+  d.get = [field](const ControllerSpec& s) { return ParameterValue(s.resetLaw.*field); };
+  d.set = [field](ControllerSpec& s, const ParameterValue& v) { s.resetLaw.*field = std::get<double>(v); };
+  return d;
+}
+
+}  // namespace
+
+const std::vector<ParameterDescriptor>& resetLawParameters() {
+  static const std::vector<ParameterDescriptor> parameters{
+      resetLawParameter("reset_law.band", "δ", "", "reset_band", &ResetLaw::band,
+                        "The reset band: R resets when its trigger signal enters [−δ, δ] from outside or jumps "
+                        "across it (in the trigger signal's units; 0: the zero crossing)."),
+      resetLawParameter("reset_law.dwell_s", "Δ", "s", "dwell", &ResetLaw::dwell,
+                        "The dwell: a reset is dropped unless ⌈Δ f_s⌉ samples have passed since the last one "
+                        "(0: none)."),
+  };
+  return parameters;
+}
+
 ParameterDescriptor phaseMarginParameter(const std::string& metBy) {
   ParameterDescriptor d;
   d.key = "phase_margin_deg";

@@ -33,6 +33,13 @@ ParameterDescriptor ratioParameter(const std::string& key, const std::string& sy
 /// k_h (higs_gain), the sector and gain-mode gain of a HIGS (a number > 0, log slider).
 ParameterDescriptor higsGainParameter(const std::string& description, double value, double sliderHigh);
 
+/// The reset law's band δ (reset_law.band, tuning name "reset_band", ≥ 0, the trigger signal's
+/// units) and dwell Δ (reset_law.dwell_s, "dwell", ≥ 0 s), DESIGN §3.18: decision variables of
+/// the tuner for every structure with a reset element (Structure::tuningVariable), not listed
+/// among its parameters (the design file keeps them under reset_law, written only for a law
+/// other than the zero crossing). Default tuning bounds [0, 2·start].
+const std::vector<ParameterDescriptor>& resetLawParameters();
+
 /// How γ is given: a number or "auto" (default "auto", solved by the rule), or a number only.
 enum class GammaRule { AutoAllowed, NumberOnly };
 /// γ ∈ (−1, 1] of the structure's reset element; `solvedForPhaseMargin` when "auto" means the

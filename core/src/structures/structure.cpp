@@ -8,6 +8,7 @@
 
 #include "base/json_object_reader.hpp"
 #include "blocks.hpp"
+#include "common_parameters.hpp"
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
 
@@ -50,6 +51,9 @@ const ParameterDescriptor* Structure::parameter(const std::string& key) const {
 const ParameterDescriptor* Structure::tuningVariable(const std::string& name) const {
   for (const ParameterDescriptor& d : parameters())
     if (!d.tuningName.empty() && d.tuningName == name) return &d;
+  if (info().hasResetElement)
+    for (const ParameterDescriptor& d : detail::resetLawParameters())
+      if (d.tuningName == name) return &d;
   return nullptr;
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "resetlab/base/errors.hpp"
+#include "common_parameters.hpp"
 #include "structure_catalog.hpp"
 
 namespace resetlab {
@@ -45,6 +46,7 @@ std::vector<std::string> tuningVariableNames() {
     for (const ParameterDescriptor& d : s->parameters())
       if (!d.tuningName.empty() && std::find(names.begin(), names.end(), d.tuningName) == names.end())
         names.push_back(d.tuningName);
+  for (const ParameterDescriptor& d : detail::resetLawParameters()) names.push_back(d.tuningName);
   return names;
 }
 

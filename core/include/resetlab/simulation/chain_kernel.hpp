@@ -66,6 +66,7 @@ class ChainKernel final : public LoopKernel {
   template <bool kRig>
   std::size_t runSamples(std::size_t count, const double* r, const double* ff, const double* n, const Outputs& out) {
     const double b = bound;
+    RigPath::Pass path = rig.begin();
     std::size_t i = 0;
     for (; i < count; ++i) {
       const double y = cp_.dot(xp_);
@@ -76,7 +77,7 @@ class ChainKernel final : public LoopKernel {
       }
       const double ri = r ? r[i] : 0.0;
       double measured = n ? y + n[i] : y;
-      if constexpr (kRig) measured = rig.measure(measured);
+      if constexpr (kRig) measured = path.measure(measured);
       const double e = ri - measured;
       const double v = pre_.step(e);
       double trigger = v;
@@ -95,13 +96,14 @@ class ChainKernel final : public LoopKernel {
       out.write(i, k + i, samplingHz, ri, y, u, step.fired);
       tp_.noalias() = ap_ * xp_;
       if constexpr (kRig) {
-        tp_.noalias() += bp_ * rig.actuate(u);
+        tp_.noalias() += bp_ * path.actuate(u);
       } else {
         tp_.noalias() += bp_ * u;
       }
       xp_.swap(tp_);
     }
     if (!diverged) k += i;
+    if constexpr (kRig) rig.end(path);
     return i;
   }
 

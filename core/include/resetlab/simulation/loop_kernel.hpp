@@ -5,6 +5,7 @@
 /// an element (element_model.hpp): the discretised loop, the kernel interface behind
 /// ClosedLoopSimulator, where a kernel writes its samples, and the fixed-size vectors the kernels
 /// and the elements' flows share. Not for other callers: use simulation.hpp.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -14,6 +15,7 @@
 #include <Eigen/Dense>
 
 #include "resetlab/simulation/discrete_controller.hpp"
+#include "resetlab/simulation/quantiser.hpp"
 #include "resetlab/simulation/rig.hpp"
 
 namespace resetlab::detail {
@@ -88,14 +90,16 @@ struct DiscreteLoop {
 
 /// The sensor, actuator and computation of rig.hpp on the loop's samples, with the past commands
 /// of the computation delay. The kernels call it only when the rig is not ideal (a branch taken
-/// once per block), so the ideal loop runs the code it ran before.
+/// once per block), so the ideal loop runs the code it ran before; within a block they work on a
+/// Pass (its numbers in registers, the past commands in a ring of 2^m ≥ d_c entries).
 struct RigPath {
   bool ideal = true;
   double resolution = 0.0;  ///< q_s
   double limit = 0.0;       ///< u_max
   double dacStep = 0.0;     ///< Δ
-  std::vector<double> delayed;  ///< u_dac of the last d_c samples, oldest at `next`
-  std::size_t next = 0;
+  std::vector<double> delayed;  ///< u_dac of the last d_c samples: that of sample j at j mod 2^m
+  std::size_t delay = 0;        ///< d_c
+  std::size_t sample = 0;       ///< the samples actuated since rest
 
   RigPath() = default;
   explicit RigPath(const Rig& rig)
@@ -103,24 +107,50 @@ struct RigPath {
         resolution(rig.sensorResolution),
         limit(rig.forceLimit),
         dacStep(rig.dacStep()),
-        delayed(static_cast<std::size_t>(rig.computationDelay), 0.0) {}
+        delayed(ringSize(static_cast<std::size_t>(rig.computationDelay)), 0.0),
+        delay(static_cast<std::size_t>(rig.computationDelay)) {}
 
-  /// y_meas = Q_s(v).
-  double measure(double v) const { return resolution > 0.0 ? resolution * std::round(v / resolution) : v; }
-  /// The force the plant receives at this sample: Q_u(sat(u_cmd)) of d_c samples earlier.
-  double actuate(double u) {
-    if (limit > 0.0) u = u > limit ? limit : (u < -limit ? -limit : u);
-    if (dacStep > 0.0) u = dacStep * std::round(u / dacStep);
-    if (delayed.empty()) return u;
-    const double out = delayed[next];
-    delayed[next] = u;
-    if (++next == delayed.size()) next = 0;
-    return out;
+  /// One block's view of the path; `end` hands back its progress.
+  struct Pass {
+    Quantiser sensor, dac;
+    bool quantiseSensor, quantiseDac, delays;
+    double limit;  ///< u_max, or +∞ without saturation
+    double* ring;
+    std::size_t mask, delay, sample;
+
+    /// y_meas = Q_s(v).
+    double measure(double v) const { return quantiseSensor ? sensor(v) : v; }
+    /// The force the plant receives at this sample: Q_u(sat(u_cmd)) of d_c samples earlier (u
+    /// finite: the kernels stop before a non-finite one).
+    double actuate(double u) {
+      u = std::min(std::max(u, -limit), limit);
+      if (quantiseDac) u = dac(u);
+      if (!delays) return u;
+      const double out = ring[(sample - delay) & mask];
+      ring[sample & mask] = u;
+      ++sample;
+      return out;
+    }
+  };
+  Pass begin() {
+    return {Quantiser(resolution), Quantiser(dacStep),  resolution > 0.0,
+            dacStep > 0.0,         delay > 0,           limit > 0.0 ? limit : HUGE_VAL,
+            delayed.data(),        delayed.size() - 1,  delay,
+            sample};
   }
+  void end(const Pass& p) { sample = p.sample; }
+
   /// No command before sample 0.
   void rest() {
     for (double& u : delayed) u = 0.0;
-    next = 0;
+    sample = 0;
+  }
+
+ private:
+  static std::size_t ringSize(std::size_t d) {
+    std::size_t n = 1;
+    while (n < d) n *= 2;
+    return n;
   }
 };
 

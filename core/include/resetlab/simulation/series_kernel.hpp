@@ -82,6 +82,7 @@ class SeriesKernel final : public LoopKernel {
     typename E::State xr = xr_;
     Vec<NS> xs = xs_, ts = xs_;
     const double b = bound;
+    RigPath::Pass path = rig.begin();
     std::size_t fired = 0;
     std::size_t i = 0;
     for (; i < count; ++i) {
@@ -93,7 +94,7 @@ class SeriesKernel final : public LoopKernel {
       }
       const double ri = r ? r[i] : 0.0;
       double measured = n ? y + n[i] : y;
-      if constexpr (kRig) measured = rig.measure(measured);
+      if constexpr (kRig) measured = path.measure(measured);
       const double e = ri - measured;
       double trigger = e;
       if constexpr (E::kReadsTrigger && NS != 0) {
@@ -120,13 +121,14 @@ class SeriesKernel final : public LoopKernel {
       out.write(i, k + i, samplingHz, ri, y, u, step.fired);
       tp.noalias() = ap_ * xp;
       if constexpr (kRig) {
-        tp.noalias() += bp_ * rig.actuate(u);
+        tp.noalias() += bp_ * path.actuate(u);
       } else {
         tp.noalias() += bp_ * u;
       }
       xp = tp;
     }
     if (!diverged) k += i;
+    if constexpr (kRig) rig.end(path);
     xp_ = xp;
     xc_ = xc;
     xr_ = xr;
