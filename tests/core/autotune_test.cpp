@@ -15,6 +15,7 @@
 
 #include "resetlab/design/design_io.hpp"
 #include "resetlab/base/errors.hpp"
+#include "resetlab/study/study.hpp"
 
 namespace resetlab {
 namespace {
@@ -260,6 +261,69 @@ TEST(Autotune, BadSettingsAreBadInput) {
   s.vary = {"gamma"};
   s.bounds["gamma"] = {0.3, 0.3};
   EXPECT_THROW(autotune(paperDesign(), s), InputError);
+}
+
+TEST(Autotune, VariesTheResetBandOfARigDesign) {
+  // The band δ of a reset law as a decision variable (reset_band), on the rig example. The oracle:
+  // the study of the tuned design, as `analyze` runs it, gives the best candidate's numbers bit for
+  // bit, and the tuned file holds the best δ under reset_law.
+  const Design design = loadDesign(std::string(RESETLAB_EXAMPLES_DIR) + "/rig_reset_laws_design.json");
+  TuningSettings s;
+  s.controller = "reset_b_band";
+  s.objective = TuningObjective::Tracking;
+  s.vary = {"reset_band"};
+  s.bounds["reset_band"] = {0.0, 4e-8};
+  s.constraints = {parseConstraint("no_divergence")};
+  s.budget = 24;
+  const AutotuneResult r = autotune(design, s);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.start().values, std::vector<double>{1e-8});
+  const TuningEvaluation& best = r.bestEvaluation();
+  ASSERT_EQ(best.values.size(), 1u);
+  EXPECT_GE(best.values[0], 0.0);
+  EXPECT_LE(best.values[0], 4e-8);
+  const ControllerSpec& tuned = *r.tuned.find("reset_b_band");
+  EXPECT_EQ(tuned.resetLaw.band, best.values[0]);
+  EXPECT_EQ(tuned.resetLaw.dwell, 0.0);
+  EXPECT_EQ(*r.tuned.find("reset_b_dwell"), *design.find("reset_b_dwell"));
+  StudyRequest request;
+  request.timeDomain = true;
+  const std::shared_ptr<const StudyResult> study = runStudy(r.tuned, request);
+  const ControllerResult& c = *study->find("reset_b_band");
+  ASSERT_TRUE(c.ok());
+  ASSERT_TRUE(c.tracking && c.noise);
+  EXPECT_EQ(c.tracking->rms, best.metrics.tracking.rms);
+  EXPECT_EQ(c.noise->rms, best.metrics.precision.rms);
+  EXPECT_EQ(c.metrics.peakSensitivityDb, best.metrics.peakSensitivityDb);
+}
+
+TEST(Autotune, ResetLawVariablesNameTheirKeyWhenBad) {
+  const auto message = [](const Design& design, const TuningSettings& s) {
+    try {
+      autotune(design, s);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  TuningSettings s;
+  s.controller = "pid";  // a linear controller has no reset law
+  s.vary = {"dwell"};
+  s.budget = 10;
+  const std::string linear = message(paperDesign(), s);
+  EXPECT_NE(linear.find("tuning.vary"), std::string::npos) << linear;
+  EXPECT_NE(linear.find("dwell"), std::string::npos) << linear;
+  s.controller = "reset_b";
+  s.vary = {"reset_band"};
+  s.bounds["reset_band"] = {-1e-9, 1e-8};
+  const std::string negative = message(paperDesign(), s);
+  EXPECT_NE(negative.find("tuning.bounds.reset_band"), std::string::npos) << negative;
+  s.bounds.clear();  // default bounds [0, 2δ] are empty for the zero crossing's δ = 0
+  const std::string empty = message(paperDesign(), s);
+  EXPECT_NE(empty.find("tuning.bounds.reset_band"), std::string::npos) << empty;
+  s.vary = {"reset_bnad"};
+  const std::string unknown = message(paperDesign(), s);
+  EXPECT_NE(unknown.find("reset_bnad"), std::string::npos) << unknown;
 }
 
 }  // namespace

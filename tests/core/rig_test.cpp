@@ -6,12 +6,16 @@
 // quantiser reads q·round(v/q) (C's round: half away from zero).
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <iostream>
 #include <numbers>
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/design/design_io.hpp"
+#include "resetlab/simulation/quantiser.hpp"
 #include "resetlab/simulation/simulation.hpp"
 #include "resetlab/study/study.hpp"
 #include "test_helpers.hpp"
@@ -150,6 +154,41 @@ TEST(Rig, BadRigKeysNameTheKey) {
   EXPECT_EQ(parseDesign(serializeDesign(d, "."), "again").scenario.rig, d.scenario.rig);
   // Off, the saved design has none of the keys.
   EXPECT_EQ(serializeDesign(paperDesign(), ".").find("computation_delay"), std::string::npos);
+}
+
+TEST(Rig, TheQuantiserIsQTimesRoundOfVOverQBitForBit) {
+  // The oracle is the definition, q·round(v/q) with C's round, compared as bits (−0 included):
+  // random values over many magnitudes, the exact ties (m + ½)q and their neighbours.
+  std::uint64_t state = 12345;
+  const auto next = [&state] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * 0x1p-53;
+  };
+  for (const double q : {1e-9, 20.0 / 65536.0, 0.1, 3.0, 1e-300, 1e300, 0x1p-20}) {
+    const detail::Quantiser quantise(q);
+    const auto check = [&](double v) {
+      const double expected = q * std::round(v / q);
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(quantise(v)), std::bit_cast<std::uint64_t>(expected))
+          << "q = " << q << ", v = " << v;
+    };
+    for (int i = 0; i < 200000; ++i) {
+      const double v = (next() - 0.5) * q * std::pow(2.0, 60.0 * next() - 4.0);
+      check(v);
+      check(-v);
+    }
+    for (int m = -2000; m <= 2000; ++m) {
+      const double tie = (m + 0.5) * q;
+      for (double v : {tie, std::nextafter(tie, 0.0), std::nextafter(tie, 2.0 * tie), m * q})
+        check(v);
+    }
+    for (const double v : {0.0, -0.0, 1e-310, -1e-310, 0x1p51 * q, 0x1p53 * q, 1e308, -1e308,
+                           std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
+      if (std::isnan(v)) {
+        EXPECT_TRUE(std::isnan(quantise(v)));
+      } else {
+        check(v);
+      }
+  }
 }
 
 }  // namespace
