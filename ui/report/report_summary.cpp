@@ -229,7 +229,7 @@ void summary(std::vector<ReportBlock>& out, const ReportData& data) {
     line += QStringLiteral(" — %1.</p>").arg(esc(s.reason));
     text += line;
     const std::string& origin = data.source.origin;
-    text += certificateList(c, origin.size() > 5 && origin.ends_with(".json") ? origin : std::string());
+    text += certificateList(study, c, origin.size() > 5 && origin.ends_with(".json") ? origin : std::string());
     // The paragraph below is about base linear loops that are unstable; the certificate list above
     // gives the reason for the others.
     if (c.controller.resetElement.has_value() && s.hBeta != HBetaVerdict::Certified && s.baseLinearChecked &&

@@ -14,6 +14,7 @@
 #include "window/document.hpp"
 #include "window/landscape_pane.hpp"
 #include "window/metrics_panel.hpp"
+#include "window/optimise_dialog.hpp"
 #include "window/parameter_panel.hpp"
 #include "window/plot_pane.hpp"
 #include "window/report_export.hpp"
@@ -52,6 +53,9 @@ MainWindow::MainWindow(QWidget* parent)
   tabs_->setTabToolTip(2, tr("Phase margin or RMS tracking error of a Reset PID over (γ, α), as a 3-D surface."));
   setCentralWidget(tabs_);
   plots_->setSideWidget(metrics_);
+  connect(metrics_, &MetricsPanel::tuneUnderCertificate, this, [this](const QString& controller, const QString& constraint) {
+    openCertificateTuning(*session_, this, controller.toStdString(), constraint.toStdString());
+  });
 
   auto* scroll = new QScrollArea;
   scroll->setWidget(panel_);

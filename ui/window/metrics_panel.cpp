@@ -10,8 +10,10 @@
 #include <QTableView>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <functional>
 
 #include "figures/figure_helpers.hpp"
+#include "resetlab/stability/certificates.hpp"
 #include "window/document.hpp"
 #include "window/metrics_model.hpp"
 #include "window/session.hpp"
@@ -22,6 +24,11 @@ namespace {
 // The widest the table grows, as a share of the screen's width: 1800 px give 720, room for the
 // paper's three controllers.
 constexpr double kScreenShare = 0.4;
+
+// The tuner constraint as the link names it: its symbol where it has one ("h_beta": H_β).
+QString constraintSymbol(const std::string& constraint) {
+  return constraint == "h_beta" ? QStringLiteral("H_β") : QString::fromStdString(constraint);
+}
 }  // namespace
 
 MetricsPanel::MetricsPanel(Session* session, QWidget* parent)
@@ -29,7 +36,8 @@ MetricsPanel::MetricsPanel(Session* session, QWidget* parent)
       session_(session),
       model_(new MetricsModel(this)),
       view_(new QTableView(this)),
-      problems_(new QLabel) {
+      problems_(new QLabel),
+      certify_(new QLabel) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->setSpacing(2);
@@ -54,8 +62,25 @@ MetricsPanel::MetricsPanel(Session* session, QWidget* parent)
   problems_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
   problems_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   problems_->setStyleSheet(QStringLiteral("color: #b03020;"));
+  certify_->setObjectName(QStringLiteral("certificateLinks"));
+  certify_->setWordWrap(true);
+  certify_->setTextFormat(Qt::RichText);
+  certify_->setTextInteractionFlags(Qt::LinksAccessibleByMouse | Qt::LinksAccessibleByKeyboard);
+  certify_->setVisible(false);
+  connect(certify_, &QLabel::linkActivated, this, [this](const QString& link) {
+    const auto found = tuneConstraints_.find(link.toStdString());
+    if (found != tuneConstraints_.end())
+      Q_EMIT tuneUnderCertificate(link, QString::fromStdString(found->second));
+  });
+  auto* notesText = new QWidget;
+  auto* notesLayout = new QVBoxLayout(notesText);
+  notesLayout->setContentsMargins(0, 0, 0, 0);
+  notesLayout->setSpacing(2);
+  notesLayout->addWidget(problems_);
+  notesLayout->addWidget(certify_);
+  notesLayout->addStretch(1);
   auto* notes = new QScrollArea(this);
-  notes->setWidget(problems_);
+  notes->setWidget(notesText);
   notes->setWidgetResizable(true);
   notes->setFrameShape(QFrame::NoFrame);
   notes->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
@@ -142,6 +167,26 @@ void MetricsPanel::showProblems() {
     }
   }
   problems_->setText(problems.join(QLatin1Char('\n')));
+  showCertificateLinks(isShown);
+}
+
+void MetricsPanel::showCertificateLinks(const std::function<bool(const ControllerResult&)>& isShown) {
+  tuneConstraints_.clear();
+  QStringList links;
+  if (const LiveResult& result = *session_->currentResult(); !result.error) {
+    for (const ControllerResult& c : result.study->controllers) {
+      if (!c.ok() || !isShown(c)) continue;
+      const std::string constraint = uncertifiedTuneConstraint(certificateRecords(c.controller, c.stability));
+      if (constraint.empty()) continue;
+      tuneConstraints_[c.spec.name] = constraint;
+      links << tr("%1: no stability certificate holds. <a href=\"%2\">Tune under %3</a> (objective tracking), "
+                  "to see what the certificate costs in tracking and precision.")
+                   .arg(controllerLabel(c).toHtmlEscaped(), QString::fromStdString(c.spec.name).toHtmlEscaped(),
+                        constraintSymbol(constraint).toHtmlEscaped());
+    }
+  }
+  certify_->setText(links.join(QStringLiteral("<br>")));
+  certify_->setVisible(!links.isEmpty());
 }
 
 void MetricsPanel::fitColumns(int first, int last) {

@@ -224,4 +224,18 @@ OptimiseDialog* openOptimiseDialog(Session& session, QWidget* window) {
   return dialog;
 }
 
+OptimiseDialog* openCertificateTuning(Session& session, QWidget* window, const std::string& controller,
+                                      const std::string& constraint) {
+  OptimiseDialog* dialog = openOptimiseDialog(session, window);
+  TuningSettings s = dialog->form()->settings();
+  s.controller = controller;
+  s.vary.clear();  // the controller's defaults
+  s.bounds.clear();
+  s.objective = TuningObjective::Tracking;
+  s.constraints = {parseConstraint(constraint)};
+  dialog->form()->setSettings(s);
+  dialog->run();
+  return dialog;
+}
+
 }  // namespace resetlab::ui

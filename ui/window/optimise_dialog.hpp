@@ -11,6 +11,7 @@
 #include <QDialog>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "figures/candidate_overlay.hpp"
 #include "resetlab/tuning/autotune.hpp"
@@ -89,5 +90,12 @@ private:
 /// Opens the dialog on `session`'s design, modal to `window`, with the best candidate drawn on the
 /// session's figures; it deletes itself when closed.
 OptimiseDialog* openOptimiseDialog(Session& session, QWidget* window);
+
+/// The one click of an uncertified controller: opens the dialog on `controller`, with its
+/// default variables, the tracking objective and `constraint` (a tuner constraint, "h_beta") as
+/// the only constraint — the problem of certificateTuneCommand — and starts the search. The
+/// dialog shows the progress, cancels, and shows the tracking and precision before and after.
+OptimiseDialog* openCertificateTuning(Session& session, QWidget* window, const std::string& controller,
+                                      const std::string& constraint);
 
 }  // namespace resetlab::ui

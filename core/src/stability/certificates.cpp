@@ -97,4 +97,17 @@ std::vector<CertificateRecord> certificateRecords(const Controller& controller, 
   return out;
 }
 
+bool anyCertificateHolds(const std::vector<CertificateRecord>& records) {
+  for (const CertificateRecord& r : records)
+    if (r.applies && r.verdict == toString(HBetaVerdict::Certified)) return true;
+  return false;
+}
+
+std::string uncertifiedTuneConstraint(const std::vector<CertificateRecord>& records) {
+  if (anyCertificateHolds(records)) return {};
+  for (const CertificateRecord& r : records)
+    if (r.applies) return r.tuneConstraint;
+  return {};
+}
+
 }  // namespace resetlab

@@ -43,4 +43,12 @@ std::string certificateTuneCommand(const std::string& designFile, const std::str
 /// The records of every certificate for one controller (a linear controller gets none).
 std::vector<CertificateRecord> certificateRecords(const Controller& controller, const StabilityReport& report);
 
+/// Whether one of the certificates that apply holds.
+bool anyCertificateHolds(const std::vector<CertificateRecord>& records);
+
+/// The tuner's constraint that searches for a certified design of a controller none of whose
+/// applicable certificates holds: that of the first applicable record. Empty when one holds, or
+/// when no applicable record has a constraint.
+std::string uncertifiedTuneConstraint(const std::vector<CertificateRecord>& records);
+
 }  // namespace resetlab
