@@ -10,7 +10,7 @@
 
 #include "resetlab/design/tuning_settings.hpp"
 #include "resetlab/plant/plant.hpp"
-#include "resetlab/simulation/rig.hpp"
+#include "resetlab/plant/rig.hpp"
 #include "resetlab/structures/controller_spec.hpp"
 
 namespace resetlab {

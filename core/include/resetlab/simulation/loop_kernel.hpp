@@ -16,7 +16,7 @@
 
 #include "resetlab/simulation/discrete_controller.hpp"
 #include "resetlab/simulation/quantiser.hpp"
-#include "resetlab/simulation/rig.hpp"
+#include "resetlab/plant/rig.hpp"
 
 namespace resetlab::detail {
 

@@ -41,7 +41,7 @@
 #include "resetlab/plant/plant.hpp"
 #include "resetlab/reset/controller.hpp"
 #include "resetlab/simulation/discrete_controller.hpp"
-#include "resetlab/simulation/rig.hpp"
+#include "resetlab/plant/rig.hpp"
 #include "resetlab/simulation/zero_crossing.hpp"  // resetCondition
 
 namespace resetlab {

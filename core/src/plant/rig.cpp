@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "resetlab/simulation/rig.hpp"
+#include "resetlab/plant/rig.hpp"
 
 #include <cmath>
 #include <vector>
