@@ -24,24 +24,15 @@
 #include "window/optimise_dialog.hpp"
 #include "window/session.hpp"
 #include "window/tuning_settings_form.hpp"
+#include "test_sources.hpp"
 
 using namespace resetlab;
 using namespace resetlab::ui;
+using namespace resetlab::ui::testing;
 
 namespace {
 
 constexpr int kTimeoutMs = 120000;
-
-QString sourceDir() {
-  const QByteArray root = qgetenv("RESETLAB_SOURCE_DIR");
-  return root.isEmpty() ? QStringLiteral(QT_TESTCASE_SOURCEDIR "/../..") : QString::fromLocal8Bit(root);
-}
-
-QString allText(const std::vector<ReportBlock>& blocks) {
-  QString text;
-  for (const ReportBlock& b : blocks) text += b.html + QLatin1Char('\n');
-  return text;
-}
 
 // Waits until the result on screen answers the document's latest edit.
 bool waitForResult(MainWindow& w) {

@@ -24,18 +24,18 @@
 #include "window/metrics_model.hpp"
 #include "window/metrics_panel.hpp"
 #include "window/recompute_engine.hpp"
+#include "test_sources.hpp"
 
 using namespace resetlab;
 using namespace resetlab::ui;
+using namespace resetlab::ui::testing;
 
 namespace {
 
 constexpr int kTimeoutMs = 120000;
 
 QString examplesDir() {
-  const QByteArray root = qgetenv("RESETLAB_SOURCE_DIR");
-  return (root.isEmpty() ? QStringLiteral(QT_TESTCASE_SOURCEDIR "/../..") : QString::fromLocal8Bit(root)) +
-         QStringLiteral("/resources/examples");
+  return sourceDir() + QStringLiteral("/resources/examples");
 }
 
 QMenu* exampleMenu(MainWindow& w) {

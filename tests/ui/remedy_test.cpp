@@ -19,25 +19,16 @@
 #include "window/metrics_panel.hpp"
 #include "window/metrics_model.hpp"
 #include "window/recompute_engine.hpp"
+#include "test_sources.hpp"
 
 using namespace resetlab;
 using namespace resetlab::ui;
+using namespace resetlab::ui::testing;
 
 namespace {
 
 constexpr int kTimeoutMs = 120000;
 const QString kSection = QStringLiteral("A shaping filter in the reset trigger: before and after");
-
-QString sourceDir() {
-  const QByteArray root = qgetenv("RESETLAB_SOURCE_DIR");
-  return root.isEmpty() ? QStringLiteral(QT_TESTCASE_SOURCEDIR "/../..") : QString::fromLocal8Bit(root);
-}
-
-QString allText(const std::vector<ReportBlock>& blocks) {
-  QString text;
-  for (const ReportBlock& b : blocks) text += b.html + QLatin1Char('\n');
-  return text;
-}
 
 int mostResets(const ControllerResult& c) {
   const std::vector<int>& counts = c.identification->resetsPerPeriod;

@@ -25,6 +25,7 @@
 #include "resetlab/base/sha256.hpp"
 #include "resetlab/study/study.hpp"
 #include "test_helpers.hpp"
+#include "test_sources.hpp"
 
 using namespace resetlab;
 using namespace resetlab::ui;
@@ -33,9 +34,7 @@ using namespace resetlab::ui::testing;
 namespace {
 
 QString goldenDir() {
-  const QByteArray root = qgetenv("RESETLAB_SOURCE_DIR");
-  if (root.isEmpty()) return QStringLiteral(QT_TESTCASE_SOURCEDIR "/../data/golden");
-  return QString::fromLocal8Bit(root) + QStringLiteral("/tests/data/golden");
+  return sourceDir() + QStringLiteral("/tests/data/golden");
 }
 
 std::filesystem::path fsPath(const QString& s) { return std::filesystem::path(s.toStdString()); }

@@ -37,6 +37,7 @@
 #include "window/slider_spin.hpp"
 #include "window/session.hpp"
 #include "window/structure_panel.hpp"
+#include "test_sources.hpp"
 
 using namespace resetlab;
 using namespace resetlab::ui;
@@ -45,11 +46,6 @@ using namespace resetlab::ui::testing;
 namespace {
 
 constexpr int kTimeoutMs = 120000;
-
-QString sourceDir() {
-  const QByteArray root = qgetenv("RESETLAB_SOURCE_DIR");
-  return root.isEmpty() ? QStringLiteral(QT_TESTCASE_SOURCEDIR "/../..") : QString::fromLocal8Bit(root);
-}
 
 bool waitUpToDate(MainWindow& w) {
   QElapsedTimer t;
