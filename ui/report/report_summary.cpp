@@ -222,10 +222,6 @@ void summary(std::vector<ReportBlock>& out, const ReportData& data) {
                             poles(s.rightmostPoles), esc(QString::fromLatin1(toString(s.hBeta))));
     if (s.betaInterval)
       line += QStringLiteral(" for β ∈ (%1, %2)").arg(displayFixed(s.betaInterval->first, 4), displayFixed(s.betaInterval->second, 4));
-    if (s.circleCriterion)
-      line += QStringLiteral("; circle criterion (HIGS) %1")
-                  .arg(html::colored(QString::fromLatin1(toString(s.circleCriterion->verdict)),
-                                     s.circleCriterion->verdict == CircleVerdict::Certified ? kGood : kBad));
     line += QStringLiteral(" — %1.</p>").arg(esc(s.reason));
     text += line;
     const std::string& origin = data.source.origin;
