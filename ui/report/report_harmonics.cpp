@@ -97,9 +97,16 @@ Reading readingOf(const ControllerResult& c, const std::vector<SweepPoint>& poin
   return r;
 }
 
-QString bandsTable(const Reading& r, const std::vector<SweepPoint>& points) {
+// "Resets per period" or "Switches to gain mode per period" (elementEvents).
+QString eventsPerPeriod(const ControllerResult& c) {
+  QString text = QString::fromLatin1(elementEvents(c.controller)) + QStringLiteral(" per period");
+  text[0] = text[0].toUpper();
+  return text;
+}
+
+QString bandsTable(const ControllerResult& c, const Reading& r, const std::vector<SweepPoint>& points) {
   std::vector<QStringList> rows{{QStringLiteral("From [Hz]"), QStringLiteral("To [Hz]"),
-                                 QStringLiteral("Resets per period, counted (max)"),
+                                 eventsPerPeriod(c) + QStringLiteral(", counted (max)"),
                                  QStringLiteral("Predicted by the harmonics (max)")}};
   for (const DfUnreliableBand& b : r.bands) {
     int predicted = -1;
@@ -112,10 +119,10 @@ QString bandsTable(const Reading& r, const std::vector<SweepPoint>& points) {
 }
 
 // About eight sweep points spread over the sweep, the band edges among them.
-QString pointsTable(const std::vector<SweepPoint>& points) {
+QString pointsTable(const ControllerResult& c, const std::vector<SweepPoint>& points) {
   std::vector<QStringList> rows{{QStringLiteral("f [Hz]"), QStringLiteral("|S_DF| [dB]"), QStringLiteral("|S_∞| [dB]"),
                                  QStringLiteral("identified |S¹| [dB]"), QStringLiteral("identified peak [dB]"),
-                                 QStringLiteral("resets/period counted"), QStringLiteral("predicted")}};
+                                 eventsPerPeriod(c).toLower() + QStringLiteral(", counted"), QStringLiteral("predicted")}};
   const std::size_t step = std::max<std::size_t>(1, points.size() / 8);
   for (std::size_t i = 0; i < points.size(); i += step) {
     const SweepPoint& p = points[i];
@@ -127,28 +134,29 @@ QString pointsTable(const std::vector<SweepPoint>& points) {
 
 QString reading(const ControllerResult& c, const Reading& r) {
   const QString label = esc(controllerLabel(c));
+  const QString events = QString::fromLatin1(elementEvents(c.controller));
   if (r.bands.empty())
-    return QStringLiteral("<p>%1 resets twice per period at every identified frequency: the describing function's "
+    return QStringLiteral("<p>%1 %2 twice per period at every identified frequency: the describing function's "
                           "assumption holds over the sweep.</p>")
-        .arg(label);
+        .arg(label, events);
   QStringList bands;
   for (const DfUnreliableBand& b : r.bands)
     bands << QStringLiteral("%1–%2 Hz (up to %3)").arg(displayFixed(b.lowHz, 0), displayFixed(b.highHz, 0),
                                                        QString::number(b.maxResetsPerPeriod));
   QString text = QStringLiteral(
-                     "<p>%1: the sampled loop resets more than twice per period over %2. The describing function and every "
-                     "HOSIDF assume exactly two resets per period, so neither describes the loop there: the identified first "
+                     "<p>%1: the sampled loop %5 more than twice per period over %2. The describing function and every "
+                     "HOSIDF assume exactly two %5 per period, so neither describes the loop there: the identified first "
                      "harmonic lies up to %3 dB above the DF, and the peak error |y + n|/a up to %4 dB above the "
                      "pseudo-sensitivity |S_∞|.")
                      .arg(label, bands.join(QStringLiteral(", ")), displayFixed(r.worstFirstAboveDfDb, 1),
-                          displayFixed(r.worstPeakAbovePseudoDb, 1));
+                          displayFixed(r.worstPeakAbovePseudoDb, 1), events);
   if (r.transitionPoints > 0)
-    text += QStringLiteral(" Above %1 Hz it resets twice per period; up to %2 Hz, around the crossover, |S_∞| and the "
+    text += QStringLiteral(" Above %1 Hz it %5 twice per period; up to %2 Hz, around the crossover, |S_∞| and the "
                            "identified peak still differ by up to %3 dB (%4 sweep frequencies): the prediction is of the "
                            "continuous-time loop, with the harmonics carried around it as through its base linear part, and "
                            "both approximations are at their weakest near the crossover.")
                 .arg(displayFixed(r.reliableFromHz, 0), displayFixed(r.agreementFromHz, 0), displayFixed(r.transitionDb, 2),
-                     QString::number(r.transitionPoints));
+                     QString::number(r.transitionPoints), events);
   if (r.agreementPoints > 0)
     text += QStringLiteral(" From %1 Hz up, |S_∞| matches the identified peak within %2 dB at the %3 sweep frequencies there.")
                 .arg(displayFixed(r.agreementFromHz, 0), displayFixed(r.agreementDb, 2), QString::number(r.agreementPoints));
@@ -179,14 +187,16 @@ QString conclusions(const StudyResult& study) {
                             displayFixed(hf, 1), displayFixed(study.design.probes.highHz, 0));
     if (edge > study.design.probes.lowHz)
       item += QStringLiteral("The tracking moves (each about %1 s, so their spectrum lies mostly below %2 Hz) fall where the "
-                             "loop resets more than twice per period (below %3 Hz): there the DF gain does not describe the "
+                             "loop %6 more than twice per period (below %3 Hz): there the DF gain does not describe the "
                              "loop, and the simulated tracking RMS is %4 nm against the PID's %5 nm. ")
                   .arg(displayFixed(1.0 / moveHz, 3), displayFixed(moveHz, 0), displayFixed(edge, 0),
-                       displayFixed(c.tracking->rms * 1e9, 2), displayFixed(pid->tracking->rms * 1e9, 2));
+                       displayFixed(c.tracking->rms * 1e9, 2), displayFixed(pid->tracking->rms * 1e9, 2),
+                       QString::fromLatin1(elementEvents(c.controller)));
     if (study.design.probes.highHz > edge)
-      item += QStringLiteral("The precision probe lies where it resets twice per period, so the DF's high-frequency gain "
+      item += QStringLiteral("The precision probe lies where it %3 twice per period, so the DF's high-frequency gain "
                              "holds: the maximum noise error is %1 nm against the PID's %2 nm.")
-                  .arg(displayFixed(c.noise->max * 1e9, 2), displayFixed(pid->noise->max * 1e9, 2));
+                  .arg(displayFixed(c.noise->max * 1e9, 2), displayFixed(pid->noise->max * 1e9, 2),
+                       QString::fromLatin1(elementEvents(c.controller)));
     items << item;
   }
   if (items.isEmpty()) return {};
@@ -211,8 +221,9 @@ void harmonics(std::vector<ReportBlock>& out, const ReportData& data, int& figur
       "<p>The describing function keeps the first harmonic of the reset and assumes two resets per period. The closed-loop "
       "higher-order sinusoidal-input sensitivity functions add the odd harmonics the reset puts into the loop; their sum "
       "for a sine input is the pseudo-sensitivity |S_∞|, the peak error (van Eijk, Kostić, HosseinNia 2025). Both rest on "
-      "the same assumption. The identification runs of the sampled %1 kHz loop count the resets in every period and "
-      "measure the peak |y + n|/a: where the count exceeds two, neither prediction holds.</p>")
+      "the same assumption. The identification runs of the sampled %1 kHz loop count the resets (a HIGS's switches to "
+      "gain mode) in every period and measure the peak |y + n|/a: where the count exceeds two, neither prediction "
+      "holds.</p>")
                                                 .arg(displayFixed(study.design.samplingHz / 1e3, 0))));
   const FigureData& fd = data.figures;
   for (const ControllerResult* c : reset) {
@@ -231,8 +242,9 @@ void harmonics(std::vector<ReportBlock>& out, const ReportData& data, int& figur
     b.fileStem = QStringLiteral("harmonics_%1").arg(QString::fromStdString(c->spec.name));
     QString caption = QStringLiteral("The DF sensitivity (line), the pseudo-sensitivity |S_∞| of the closed-loop harmonics up "
                                      "to order %1 (dashed), the identified first harmonic (circles) and peak |y + n|/a "
-                                     "(triangles), and shaded the bands where the loop resets more than twice per period.")
-                          .arg(c->harmonics ? QString::number(c->harmonics->maxOrder) : QStringLiteral("—"));
+                                     "(triangles), and shaded the bands where the loop %2 more than twice per period.")
+                          .arg(c->harmonics ? QString::number(c->harmonics->maxOrder) : QStringLiteral("—"),
+                               QString::fromLatin1(elementEvents(c->controller)));
     if (c->harmonics) {
       const std::vector<double>& s = c->harmonics->pseudoSensitivity;
       const auto peak = std::max_element(s.begin(), s.end());
@@ -245,9 +257,9 @@ void harmonics(std::vector<ReportBlock>& out, const ReportData& data, int& figur
                            caption);
     out.push_back(std::move(b));
     out.push_back(html::paragraph(reading(*c, r)));
-    if (!r.bands.empty()) out.push_back(html::paragraph(bandsTable(r, points)));
+    if (!r.bands.empty()) out.push_back(html::paragraph(bandsTable(*c, r, points)));
     if (!points.empty())
-      out.push_back(html::paragraph(QStringLiteral("<div style=\"font-size:7.5pt\">%1</div>").arg(pointsTable(points))));
+      out.push_back(html::paragraph(QStringLiteral("<div style=\"font-size:7.5pt\">%1</div>").arg(pointsTable(*c, points))));
     else if (c->identificationError)
       out.push_back(html::paragraph(QStringLiteral("<p>The identification could not run: %1.</p>").arg(esc(*c->identificationError))));
   }

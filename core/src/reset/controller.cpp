@@ -33,6 +33,8 @@ void validateBlock(const TransferFunction& g, const char* name) {
 
 bool hasElement(const Controller& c) { return c.resetElement.has_value() || c.higs.has_value(); }
 
+const char* elementEvents(const Controller& c) { return c.higs ? "switches to gain mode" : "resets"; }
+
 Complex elementHarmonic(const Controller& c, double omega, int order) {
   if (c.higs) return higsSidf(*c.higs, omega, order);
   if (!c.shapingFilter) return sidf(*c.resetElement, omega, order);

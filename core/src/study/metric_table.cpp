@@ -248,7 +248,8 @@ const MetricDescriptor kMetrics[] = {
      P::TimeDomain, "none", Q::NoDivergence, false, runsBounded},
     {"harmonics.max_resets_per_period", "Max resets per period", "", K::Number, 0, false,
      "The most resets counted in one period of the identification sweep's sensor sine. The describing function and the "
-     "HOSIDFs assume two: where the count is higher, neither describes the loop. Reset controllers only. DESIGN §3.11.",
+     "HOSIDFs assume two: where the count is higher, neither describes the loop. For a HIGS, its switches to gain mode. "
+     "Controllers with an element only. DESIGN §3.11.",
      P::Identification, "none", std::nullopt, false, resetsPerPeriod},
     {"stability.base_linear", "Base linear loop", "", K::Flag, 0, false,
      "Whether the base linear closed loop (γ = 1, A_ρ = I) is stable: Hurwitz, or for a measured stage no net "
@@ -304,8 +305,8 @@ MetricValue resetCountValue(std::span<const double> hz, std::span<const int> cou
     bands += (bands.empty() ? "" : ", ") + formatFixed(b.lowHz, 0) + "–" + formatFixed(b.highHz, 0) + " Hz (up to " +
              std::to_string(b.maxResetsPerPeriod) + ")";
   MetricValue v = MetricValue::of(*most);
-  v.detail = bands.empty() ? "Two resets per period over the sweep so far: the DF's assumption holds."
-                           : "More than two resets per period over " + bands + ": the DF does not hold there.";
+  v.detail = bands.empty() ? "Two per period over the sweep so far: the DF's assumption holds."
+                           : "More than two per period over " + bands + ": the DF does not hold there.";
   return v;
 }
 

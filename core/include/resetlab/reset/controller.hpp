@@ -76,6 +76,11 @@ struct Controller {
 /// asks "is this controller nonlinear" (harmonics, resets or mode switches per period, the DF
 /// label) reads; the readers of R's matrices ask for `resetElement` itself.
 bool hasElement(const Controller& c);
+/// What the texts that count R's events per period call them, as a plural noun that is also the
+/// verb ("2 resets per period", "it resets twice per period"): "resets" for a reset element,
+/// "switches to gain mode" for a HIGS (the event its sampled law counts). Precondition:
+/// hasElement(c).
+const char* elementEvents(const Controller& c);
 /// H_n of R at ω (rad/s): the reset element's SIDF (its shaping-filter form when C_s is set) or
 /// the HIGS's (higsSidf). Precondition: hasElement(c).
 Complex elementHarmonic(const Controller& c, double omega, int order);
