@@ -23,6 +23,7 @@
 #include "resetlab/reset/loop.hpp"
 #include "resetlab/simulation/identification.hpp"
 #include "resetlab/stability/stability.hpp"
+#include "resetlab/study/analysis_json.hpp"
 #include "resetlab/study/metric_table.hpp"
 #include "resetlab/study/study.hpp"
 
@@ -100,6 +101,8 @@ py::dict stabilityOf(const ControllerResult& c) {
                                         : py::object(py::none());
   out["rightmost_poles"] = r.rightmostPoles;
   out["reason"] = r.reason;
+  // The certificates as `analyze --json` gives them: the table's rows and the details.
+  for (const auto& [key, value] : fromJson(certificatesJson(c)).cast<py::dict>()) out[key] = value;
   return out;
 }
 
@@ -277,9 +280,10 @@ void bindStudy(py::module_& m) {
             for (const ControllerResult& c : s.controllers) out[c.spec.name.c_str()] = stabilityOf(c);
             return out;
           },
-          "{controller: {'base_linear', 'h_beta', 'beta_interval', 'rightmost_poles', 'reason'}}: the\n"
-          "verdicts ('stable' | 'unstable' | 'not checked'; 'certified' | 'not certified' | 'not\n"
-          "checked') and why.")
+          "{controller: {'base_linear', 'h_beta', 'beta_interval', 'rightmost_poles', 'reason',\n"
+          "'certificates', 'circle_criterion_detail', 'h_beta_lmi'}}: the verdicts ('stable' | 'unstable'\n"
+          "| 'not checked'; 'certified' | 'not certified' | 'not checked') and why, and every certificate\n"
+          "with its verdict, margin and reason as `resetlab analyze --json` gives them.")
       .def_property_readonly(
           "errors",
           [](const StudyResult& s) {

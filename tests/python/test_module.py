@@ -22,6 +22,7 @@ BINARY = os.environ["RESETLAB_BINARY"]
 SOURCE = os.environ["RESETLAB_SOURCE_DIR"]
 SANITIZED = os.environ.get("RESETLAB_SANITIZED_BUILD") == "1"
 SECOND_STAGE = os.path.join(SOURCE, "tests", "data", "second_stage.json")
+HIGS = os.path.join(SOURCE, "resources", "examples", "higs_design.json")
 
 
 def command(*args):
@@ -41,7 +42,7 @@ def paper():
     return resetlab.study(resetlab.paper_design())
 
 
-@pytest.mark.parametrize("design_file", [None, SECOND_STAGE], ids=["paper", "second_stage"])
+@pytest.mark.parametrize("design_file", [None, SECOND_STAGE, HIGS], ids=["paper", "second_stage", "higs"])
 def test_metrics_are_those_of_analyze_json(design_file, paper):
     expected = json.loads(command("analyze", "--json", *([design_file] if design_file else [])))
     study = paper if design_file is None else resetlab.study(resetlab.load_design(design_file))
@@ -57,6 +58,8 @@ def test_metrics_are_those_of_analyze_json(design_file, paper):
         stability = study.stability[name]
         assert stability["h_beta"] == expected["controllers"][name]["stability"]["h_beta"]
         assert stability["reason"]
+        for key in ("certificates", "circle_criterion_detail", "h_beta_lmi"):
+            assert stability[key] == expected["controllers"][name]["stability"][key], (name, key)
 
 
 def test_the_question_of_the_readme(paper):

@@ -129,6 +129,55 @@ json parametersJson(const std::vector<TunedValue>& values) {
   return o;
 }
 
+// The certificates' part of a computed controller's "stability" object: the circle criterion's
+// and the LMI's details, and the certificate table's rows.
+json certificatesObject(const ControllerResult& c) {
+  const StabilityReport& s = c.stability;
+  json d = json::object();
+  if (s.circleCriterion) {
+    const CircleCriterionReport& r = *s.circleCriterion;
+    d["circle_criterion_detail"] = {{"k_h", number(r.sectorGain)},
+                                    {"margin", number(r.margin)},
+                                    {"worst_hz", number(r.worstHz)},
+                                    {"largest_k_h", number(r.largestSectorGain)}};
+  } else {
+    d["circle_criterion_detail"] = nullptr;
+  }
+  if (s.lmi) {
+    const auto matrix = [](const Eigen::MatrixXd& m) {
+      json rows = json::array();
+      for (Eigen::Index i = 0; i < m.rows(); ++i) {
+        json row = json::array();
+        for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(number(m(i, j)));
+        rows.push_back(row);
+      }
+      return rows;
+    };
+    json beta = json::array();
+    for (Eigen::Index i = 0; i < s.lmi->beta.size(); ++i) beta.push_back(number(s.lmi->beta(i)));
+    d["h_beta_lmi"] = {{"verdict", toString(s.lmi->verdict)},
+                       {"margin", s.lmi->margin ? number(*s.lmi->margin) : json(nullptr)},
+                       {"beta", beta},
+                       {"p_rho", matrix(s.lmi->pRho)},
+                       {"p", matrix(s.lmi->p)},
+                       {"solver_status", s.lmi->solverStatus},
+                       {"reason", s.lmi->reason}};
+  } else {
+    d["h_beta_lmi"] = nullptr;
+  }
+  json certificates = json::array();
+  for (const CertificateRecord& r : certificateRecords(c.controller, s))
+    certificates.push_back({{"key", r.key},
+                            {"name", r.name},
+                            {"applies", r.applies},
+                            {"verdict", r.verdict},
+                            {"margin", r.margin ? number(*r.margin) : json(nullptr)},
+                            {"reason", r.reason},
+                            {"tune_constraint", r.tuneConstraint.empty() ? json(nullptr) : json(r.tuneConstraint)}});
+  d["certificates"] = certificates;
+  return d;
+}
+
 json controllerJson(const ControllerResult& c, const StudyResult& study) {
   json o;
   o["label"] = c.spec.label;
@@ -148,47 +197,7 @@ json controllerJson(const ControllerResult& c, const StudyResult& study) {
   o["stability"]["base_linear_rightmost_poles"] = poles(s.rightmostPoles);
   o["stability"]["beta_interval"] = interval;
   o["stability"]["reason"] = s.reason;
-  if (s.circleCriterion) {
-    const CircleCriterionReport& r = *s.circleCriterion;
-    o["stability"]["circle_criterion_detail"] = {{"k_h", number(r.sectorGain)},
-                                                 {"margin", number(r.margin)},
-                                                 {"worst_hz", number(r.worstHz)},
-                                                 {"largest_k_h", number(r.largestSectorGain)}};
-  } else {
-    o["stability"]["circle_criterion_detail"] = nullptr;
-  }
-  if (s.lmi) {
-    const auto matrix = [](const Eigen::MatrixXd& m) {
-      json rows = json::array();
-      for (Eigen::Index i = 0; i < m.rows(); ++i) {
-        json row = json::array();
-        for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(number(m(i, j)));
-        rows.push_back(row);
-      }
-      return rows;
-    };
-    json beta = json::array();
-    for (Eigen::Index i = 0; i < s.lmi->beta.size(); ++i) beta.push_back(number(s.lmi->beta(i)));
-    o["stability"]["h_beta_lmi"] = {{"verdict", toString(s.lmi->verdict)},
-                                    {"margin", s.lmi->margin ? number(*s.lmi->margin) : json(nullptr)},
-                                    {"beta", beta},
-                                    {"p_rho", matrix(s.lmi->pRho)},
-                                    {"p", matrix(s.lmi->p)},
-                                    {"solver_status", s.lmi->solverStatus},
-                                    {"reason", s.lmi->reason}};
-  } else {
-    o["stability"]["h_beta_lmi"] = nullptr;
-  }
-  json certificates = json::array();
-  for (const CertificateRecord& r : certificateRecords(c.controller, s))
-    certificates.push_back({{"key", r.key},
-                            {"name", r.name},
-                            {"applies", r.applies},
-                            {"verdict", r.verdict},
-                            {"margin", r.margin ? number(*r.margin) : json(nullptr)},
-                            {"reason", r.reason},
-                            {"tune_constraint", r.tuneConstraint.empty() ? json(nullptr) : json(r.tuneConstraint)}});
-  o["stability"]["certificates"] = certificates;
+  o["stability"].update(certificatesObject(c));
   if (hasElement(c.controller)) harmonicsJson(o["harmonics"], c);
   o["time_domain_error"] = c.timeDomainError ? json(*c.timeDomainError) : json(nullptr);
   return o;
@@ -279,6 +288,8 @@ json plantJson(const StudyResult& study) {
 }
 
 }  // namespace
+
+std::string certificatesJson(const ControllerResult& c) { return c.ok() ? certificatesObject(c).dump() : "{}"; }
 
 std::string analysisJson(const StudyResult& study) {
   json doc;

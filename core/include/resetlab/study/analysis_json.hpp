@@ -15,4 +15,9 @@ inline constexpr const char* kAnalysisSchema = "resetlab.analysis/1";
 /// The analysis as pretty-printed JSON text.
 std::string analysisJson(const StudyResult& study);
 
+/// What a computed controller's "stability" object says of its certificates, as JSON text:
+/// {"certificates": [the certificate table's rows], "circle_criterion_detail": …, "h_beta_lmi": …}
+/// ("{}" for a controller that could not be computed).
+std::string certificatesJson(const ControllerResult& c);
+
 }  // namespace resetlab
