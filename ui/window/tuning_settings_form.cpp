@@ -48,9 +48,16 @@ TuningSettingsForm::TuningSettingsForm(QWidget* parent) : QWidget(parent), contr
   controller_->setToolTip(tr("The controller whose design parameters are searched; the others stay as they are."));
   top->addRow(tr("Controller"), controller_);
   layout->addLayout(top);
-  layout->addWidget(buildVariables());
-  layout->addWidget(buildObjective());
-  layout->addWidget(buildConstraints());
+  // Two columns, so that a structure with many variables (a reset law's band and dwell among
+  // them) still fits a 1000-pixel screen: the variables, and beside them what is asked of them.
+  auto* columns = new QHBoxLayout;
+  columns->addWidget(buildVariables(), 1);
+  auto* asked = new QVBoxLayout;
+  asked->addWidget(buildObjective());
+  asked->addWidget(buildConstraints());
+  asked->addStretch(1);
+  columns->addLayout(asked, 1);
+  layout->addLayout(columns);
   connect(controller_, &QComboBox::currentIndexChanged, this, [this] {
     if (filling_) return;
     showDefaultsFor(controller_->currentData().toString().toStdString());
@@ -87,7 +94,9 @@ QWidget* TuningSettingsForm::buildVariables() {
   auto* note = new QLabel(tr("f_c and the ratios on a log scale; γ and the PM target it solves not together."));
   note->setToolTip(tr("The search maps each variable onto its bounds: f_c and the ratios logarithmically, γ, α and "
                       "the PM linearly. A varied PM keeps γ \"auto\" (solved for it), so γ cannot vary with it."));
+  note->setWordWrap(true);
   grid->addWidget(note, row, 0, 1, 3);
+  grid->setRowStretch(row + 1, 1);
   return box;
 }
 
