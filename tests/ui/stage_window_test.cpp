@@ -14,9 +14,13 @@
 #include <cmath>
 
 #include "figures/qcustomplot_include.hpp"
+#include "resetlab/base/errors.hpp"
 #include "resetlab/design/design_io.hpp"
 #include "resetlab/lti/loop_metrics.hpp"
 #include "window/autosave.hpp"
+#include "window/design_edit.hpp"
+#include "window/parameter_panel.hpp"
+#include "window/slider_spin.hpp"
 #include "window/document.hpp"
 #include "window/main_window.hpp"
 #include "window/session.hpp"
@@ -112,6 +116,25 @@ void StageWindowTest::importSwitchAndUndo() {
   QCOMPARE(pointsOfGraphStartingWith(stage, QStringLiteral("measured FRF")), std::size_t{2000});
   QVERIFY(pointsOfGraphStartingWith(stage, QStringLiteral("full-order model")) > 100);
   QVERIFY(pointsOfGraphStartingWith(stage, QStringLiteral("mass-spring-damper fit")) > 100);
+
+  // The model order in the stage panel: "auto" (0) by default; 6 makes the time domain run a
+  // model of order 6, in one undo step; an order beyond 30 is refused and changes nothing.
+  SliderSpin* order = w.parameterPanel()->designControl(kModelOrder);
+  QVERIFY(order && order->isEnabled());
+  QCOMPARE(order->spinBox()->value(), 0.0);
+  const int before = w.session()->document()->undoStack()->count();
+  order->spinBox()->setValue(6.0);
+  QCOMPARE(w.session()->document()->design().plant.modelOrder, std::optional<int>(6));
+  QCOMPARE(w.session()->document()->undoStack()->count(), before + 1);
+  QVERIFY(waitUpToDate(w));
+  const std::shared_ptr<const StudyResult> fitted = w.session()->currentResult()->study;
+  QVERIFY(fitted->fullOrderFit && fitted->fullOrderFit->order() == 6);
+  Design tooHigh = w.session()->document()->design();
+  QVERIFY_THROWS_EXCEPTION(InputError, applyEdit(tooHigh, ParameterKey{kModelOrder, std::string()}, 31.0));
+  QCOMPARE(tooHigh.plant.modelOrder, std::optional<int>(6));
+  w.session()->document()->undoStack()->undo();
+  QVERIFY(!w.session()->document()->design().plant.modelOrder);
+  QVERIFY(waitUpToDate(w));
 
   // To the model: the fit of noise-free data is the stage itself (0.1 %).
   QVERIFY(w.useMeasuredStage(false));

@@ -8,6 +8,7 @@
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
+#include "resetlab/plant/vector_fit.hpp"
 #include "resetlab/structures/structure_registry.hpp"
 #include "window/controller_edit.hpp"
 
@@ -29,6 +30,7 @@ std::string nameOf(const std::string& key, const ControllerSpec* c) {
   if (key == kStiffness) return "stage stiffness";
   if (key == kDelayMs) return "stage delay";
   if (key == kSettleTime) return "settle time";
+  if (key == kModelOrder) return "model order";
   if (key == kSensorResolutionNm) return "sensor resolution";
   if (key == kForceLimit) return "force limit";
   if (key == kDacBits) return "DAC bits";
@@ -66,7 +68,7 @@ bool accepts(const ParameterDescriptor& d, const ParameterValue& value) {
 
 bool isDesignParameter(const std::string& key) {
   return key == kMass || key == kDamping || key == kStiffness || key == kDelayMs || key == kSettleTime ||
-         key == kSensorResolutionNm || key == kForceLimit || key == kDacBits || key == kComputationDelay;
+         key == kModelOrder || key == kSensorResolutionNm || key == kForceLimit || key == kDacBits || key == kComputationDelay;
 }
 
 bool appliesTo(const std::string& key, const ControllerSpec& c) {
@@ -86,6 +88,7 @@ ParameterValue parameterValue(const Design& design, const ParameterKey& key) {
   if (key.key == kStiffness) return design.plant.model.stiffness;
   if (key.key == kDelayMs) return design.plant.delay * 1e3;
   if (key.key == kSettleTime) return design.scenario.trajectory.settle;
+  if (key.key == kModelOrder) return static_cast<double>(design.plant.modelOrder.value_or(0));
   if (key.key == kSensorResolutionNm) return design.scenario.rig.sensorResolution * 1e9;
   if (key.key == kForceLimit) return design.scenario.rig.forceLimit;
   if (key.key == kDacBits) return static_cast<double>(design.scenario.rig.dacBits);
@@ -109,6 +112,14 @@ void applyEdit(Design& design, const ParameterKey& key, const ParameterValue& va
   else if (key.key == kStiffness) design.plant.model.stiffness = number(value, key.key);
   else if (key.key == kDelayMs) design.plant.delay = number(value, key.key) * 1e-3;
   else if (key.key == kSettleTime) design.scenario.trajectory.settle = number(value, key.key);
+  else if (key.key == kModelOrder) {
+    const double order = number(value, key.key);
+    if (!(order >= 0.0 && order <= kMaxModelOrder && order == std::round(order)))
+      throw InputError("plant.model_order must be 0 (auto) or an integer from 1 to " + std::to_string(kMaxModelOrder) +
+                       ", got " + formatNumber(order));
+    design.plant.timeDomainModel = TimeDomainModel::FullOrder;
+    design.plant.modelOrder = order == 0.0 ? std::nullopt : std::optional<int>(static_cast<int>(order));
+  }
   else if (key.key == kSensorResolutionNm) design.scenario.rig.sensorResolution = number(value, key.key) * 1e-9;
   else if (key.key == kForceLimit) design.scenario.rig.forceLimit = number(value, key.key);
   else if (key.key == kDacBits) design.scenario.rig.dacBits = static_cast<int>(std::lround(number(value, key.key)));

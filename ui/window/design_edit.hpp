@@ -41,6 +41,9 @@ inline const std::string kDamping = "plant.damping_ns_per_m";
 inline const std::string kStiffness = "plant.stiffness_n_per_m";
 inline const std::string kDelayMs = "plant.delay_ms";
 inline const std::string kSettleTime = "scenario.trajectory.settle_s";
+/// The order of a measured stage's full-order model (DESIGN §3.17): 1–30, or 0 for "auto" (the
+/// lowest meeting plant.model_error_db in the crossover band).
+inline const std::string kModelOrder = "plant.model_order";
 /// The rig (DESIGN §3.17; 0 is off): the sensor resolution (nm), the force limit (N), the DAC's
 /// bits and the computation delay (whole samples).
 inline const std::string kSensorResolutionNm = "scenario.sensor.resolution_nm";

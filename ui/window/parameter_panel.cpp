@@ -18,6 +18,7 @@
 #include "figures/figure_helpers.hpp"
 #include "figures/plot_style.hpp"
 #include "resetlab/base/format.hpp"
+#include "resetlab/plant/vector_fit.hpp"
 #include "resetlab/study/stage_description.hpp"
 #include "resetlab/structures/structure_registry.hpp"
 #include "window/document.hpp"
@@ -150,6 +151,11 @@ QWidget* ParameterPanel::buildStageGroup() {
                         "it) and analyse the design on it."));
   connect(import, &QPushButton::clicked, this, &ParameterPanel::importFrfRequested);
   layout->addWidget(import);
+  designControls_[kModelOrder] =
+      addControl(layout, tr("model order"), 0.0, kMaxModelOrder, false, 0, QString(), kModelOrder,
+                 tr("The order of the full-order model fitted to the measured FRF, which the time domain, the "
+                    "identification and the tuner simulate (DESIGN §3.17). 0: auto, the lowest order whose error "
+                    "in the crossover band meets plant.model_error_db. The Stage tab draws the model over the data."));
   designControls_[kMass] = addControl(layout, tr("m"), 0.05, 50.0, true, 3, tr(" kg"), kMass,
                                        tr("Moving mass m of the Lorentz-actuated stage (kg)."));
   designControls_[kDamping] = addControl(layout, tr("c"), 0.1, 5000.0, true, 2, tr(" N·s/m"), kDamping,
@@ -270,6 +276,8 @@ void ParameterPanel::setDesign(const Design& design) {
   designControls_[kStiffness]->setValue(stage.model.stiffness);
   designControls_[kDelayMs]->setValue(stage.delay * 1e3);
   designControls_[kSettleTime]->setValue(design.scenario.trajectory.settle);
+  designControls_[kModelOrder]->setValue(stage.modelOrder.value_or(0));
+  designControls_[kModelOrder]->setEnabled(measured && stage.timeDomainModel != TimeDomainModel::Given);
   designControls_[kSensorResolutionNm]->setValue(design.scenario.rig.sensorResolution * 1e9);
   designControls_[kForceLimit]->setValue(design.scenario.rig.forceLimit);
   designControls_[kDacBits]->setValue(design.scenario.rig.dacBits);
