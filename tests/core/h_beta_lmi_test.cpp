@@ -15,9 +15,13 @@
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/design/design_io.hpp"
+#include "resetlab/lti/pade.hpp"
 #include "resetlab/lti/state_space.hpp"
+#include "resetlab/plant/plant.hpp"
+#include "resetlab/stability/stage_stability.hpp"
 #include "resetlab/structures/structures.hpp"
 #include "resetlab/study/study.hpp"
+#include "synthetic_frf.hpp"
 
 namespace resetlab {
 namespace {
@@ -258,6 +262,54 @@ TEST(HBetaLmi, SoreDesignGetsAVerdictFromTheLmi) {
     EXPECT_NE(c.stability.reason.find("2 reset states, H_β LMI"), std::string::npos) << c.stability.reason;
   }
   EXPECT_EQ(sores, 2);
+}
+
+// A stage given by data has no state space of its own: the LMI runs on the model the sampled loop
+// simulates (DESIGN §3.17), with the delay as its Padé approximant. Oracles: on noise-free samples
+// of the default stage, the verdicts of the parametric stage; on the two-mass stage with its
+// 0.1 ms delay, the brute-force frequency check of H_β on the same model and approximant.
+TEST(HBetaLmi, OnAMeasuredStageTheLmiRunsOnTheModelTheLoopSimulates) {
+  const Design sore = loadDesign(std::string(RESETLAB_EXAMPLES_DIR) + "/sore_design.json");
+  const auto parametric = runStudy(sore);
+  Design measured = sore;
+  measured.plant.kind = PlantKind::MeasuredFrf;
+  measured.plant.fitDelay = false;
+  measured.plant.frfFile = "default_stage.csv";
+  measured.plant.frf = std::make_shared<const MeasuredFrf>(testing::sampledFrf(
+      defaultStage().transferFunction(), testing::logspaceHz(0.01, 1.0e4, 3000), 0.0,
+      "default_stage.csv"));
+  const auto fromData = runStudy(measured);
+  for (const char* name : {"reset_sore", "cglp2"}) {
+    const ControllerResult* m = parametric->find(name);
+    const ControllerResult* d = fromData->find(name);
+    ASSERT_TRUE(m && m->ok()) << name << ": " << (m ? m->error.value_or("") : "missing");
+    ASSERT_TRUE(d && d->ok()) << name << ": " << (d ? d->error.value_or("") : "missing");
+    ASSERT_TRUE(d->stability.lmi) << name << ": " << d->stability.reason;
+    EXPECT_EQ(d->stability.hBeta, m->stability.hBeta) << name << "\n data: " << d->stability.reason
+                                                      << "\n model: " << m->stability.reason;
+    EXPECT_EQ(d->stability.baseLinearStable, m->stability.baseLinearStable) << name;
+    EXPECT_NE(d->stability.reason.find("full-order model of order 2"), std::string::npos) << d->stability.reason;
+  }
+
+  Design twoMass = sore;
+  twoMass.plant.kind = PlantKind::MeasuredFrf;
+  twoMass.plant.frfFile = "two_mass.csv";
+  twoMass.plant.frf = std::make_shared<const MeasuredFrf>(testing::sampledFrf(
+      testing::TwoMassStage{}.transferFunction(), testing::logspaceHz(0.01, 1.0e4, 3000),
+      testing::kExampleDelay, "two_mass.csv"));
+  const auto withDelay = runStudy(twoMass);
+  ASSERT_TRUE(withDelay->simulated);
+  const TransferFunction model = withDelay->simulated->dynamics().transferFunction() *
+                                 padeDelay(withDelay->simulated->delay, kCertificatePadeOrder);
+  for (const char* name : {"reset_sore", "cglp2"}) {
+    const ControllerResult* d = withDelay->find(name);
+    ASSERT_TRUE(d && d->ok()) << name;
+    ASSERT_TRUE(d->stability.lmi) << name << ": " << d->stability.reason;
+    ASSERT_NE(d->stability.hBeta, HBetaVerdict::Undecided) << d->stability.reason;
+    EXPECT_NE(d->stability.reason.find("Padé approximant of order 3"), std::string::npos) << d->stability.reason;
+    EXPECT_EQ(d->stability.hBeta == HBetaVerdict::Certified, bruteForceCertifies(hBetaSystem(d->controller, model)))
+        << name << ": " << d->stability.reason;
+  }
 }
 
 TEST(HBetaLmi, SoreBadInputNamesTheKey) {

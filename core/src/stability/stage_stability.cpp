@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "resetlab/stability/stage_stability.hpp"
 
+#include <algorithm>
 #include <cmath>
 
-#include "resetlab/stability/frf_stability.hpp"
+#include "resetlab/base/format.hpp"
 #include "resetlab/lti/loop_metrics.hpp"
+#include "resetlab/lti/pade.hpp"
+#include "resetlab/stability/frf_stability.hpp"
 
 namespace resetlab {
 
@@ -52,6 +55,54 @@ CircleCriterionReport higsCircleCriterion(const Controller& c, const PlantRespon
   return circleCriterionFromFrf(omega, g, c.higs->sectorGain, zeroOutput);
 }
 
+// G(ω₀s′): the same system on the time scale t′ = ω₀t, where a model of high order with modes far
+// above its slowest has polynomial coefficients of one size.
+TransferFunction onTimeScale(TransferFunction g, double w0) {
+  for (Polynomial* p : {&g.num, &g.den}) {
+    double scale = 1.0;
+    for (auto c = p->rbegin(); c != p->rend(); ++c, scale *= w0) *c *= scale;
+  }
+  return g;
+}
+
+// The chain on the time scale t′ = ω₀t: every block as onTimeScale, R's flow ẋ = (A_R x + B_R e)/ω₀.
+// H_β, its β and P_ρ, and so every verdict, are those of the chain itself: H′_β(s′) = H_β(ω₀s′).
+Controller onTimeScale(Controller c, double w0) {
+  c.pre = onTimeScale(c.pre, w0);
+  c.linearPart = onTimeScale(c.linearPart, w0);
+  c.parallel = onTimeScale(c.parallel, w0);
+  if (c.shapingFilter) c.shapingFilter = onTimeScale(*c.shapingFilter, w0);
+  if (c.resetElement) {
+    c.resetElement->A_R /= w0;
+    c.resetElement->B_R /= w0;
+  }
+  return c;
+}
+
+// The state-space verdicts (the LMI for more than one reset state) on the model the sampled loop
+// runs, G(s) with e^{−sτ} as its Padé approximant, beside the Nyquist count from the frequency
+// response, which stays the base linear verdict. On the time scale of the data's middle
+// frequency: the loop's polynomials then keep their accuracy with the modes and the
+// approximant's poles a decade or more above the crossover.
+StabilityReport onSimulatedModel(const Controller& controller, const SimulatedStage& simulated,
+                                 const NyquistReport& nyquist, const PlantResponse& plant) {
+  const double w0 = std::sqrt(std::max(plant.lowestOmega(), 1e-3) *
+                              std::min(plant.highestOmega(), hzToRadPerSec(1e5)));
+  const TransferFunction model = onTimeScale(
+      simulated.dynamics().transferFunction() * padeDelay(simulated.delay, kCertificatePadeOrder), w0);
+  StabilityReport report = analyseStability(onTimeScale(controller, w0), model);
+  for (Complex& p : report.rightmostPoles) p *= w0;
+  report.baseLinearStable = nyquist.verdict == NyquistVerdict::Stable;
+  report.baseLinearChecked = nyquist.verdict != NyquistVerdict::NotChecked;
+  std::string on = simulated.fullOrder ? "the full-order model of order " + std::to_string(simulated.fullOrder->order())
+                                       : std::string("the mass-spring-damper model");
+  if (simulated.delay > 0.0)
+    on += " with its " + formatNumber(simulated.delay * 1e3) + " ms delay as a Padé approximant of order " +
+          std::to_string(kCertificatePadeOrder);
+  report.reason = withSource(nyquist.reason, plant) + "; on " + on + " that the sampled loop simulates: " + report.reason;
+  return report;
+}
+
 }  // namespace
 
 std::vector<double> stabilityGrid(const PlantResponse& plant) {
@@ -59,7 +110,8 @@ std::vector<double> stabilityGrid(const PlantResponse& plant) {
   return logspace(hzToRadPerSec(0.01), hzToRadPerSec(1.0e5), kModelGridPoints);
 }
 
-StabilityReport analyseStability(const Controller& controller, const PlantResponse& plant) {
+StabilityReport analyseStability(const Controller& controller, const PlantResponse& plant,
+                                 const SimulatedStage* simulated) {
   if (plant.model() && plant.delay() == 0.0) return analyseStability(controller, *plant.model());
   const TransferFunction base = baseLinearTransferFunction(controller);
   int integrators = polesAtOrigin(base);
@@ -92,9 +144,12 @@ StabilityReport analyseStability(const Controller& controller, const PlantRespon
     return report;
   }
   if (controller.resetElement->resetStateCount() != 1 || controller.resetElement->order() != 1) {
+    if (simulated) return onSimulatedModel(controller, *simulated, nyquist, plant);
     report.baseLinearStable = nyquist.verdict == NyquistVerdict::Stable;
     report.baseLinearChecked = nyquist.verdict != NyquistVerdict::NotChecked;
-    report.reason = withSource(nyquist.reason + "; more than one reset state: the H_β test covers one reset state", plant);
+    report.reason = withSource(nyquist.reason + "; more than one reset state: the H_β test from the frequency response "
+                                                "covers one reset state, and there is no model for the LMI",
+                               plant);
     return report;
   }
   // The Reset PID's Lur'e blocks (DESIGN §3.11): C_pre = 1, R = Σ_r, C_par = D_R, C_pos = Σ_nr.

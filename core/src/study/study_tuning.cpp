@@ -43,7 +43,7 @@ ControllerResult tuneController(const Design& design, const ControllerSpec& spec
   const Controller& c = r.controller;
   r.metrics = loopMetrics([&](double w) { return controllerResponse(c, w) * plant.at(w); },
                           [&](double w) { return controllerResponse(c, w); }, probesOf(design, plant));
-  r.stability = analyseStability(c, plant);
+  r.stability = analyseStability(c, plant, study.simulated ? &*study.simulated : nullptr);
   return r;
 }
 
