@@ -156,6 +156,7 @@ QWidget* ParameterPanel::buildStageGroup() {
                  tr("The order of the full-order model fitted to the measured FRF, which the time domain, the "
                     "identification and the tuner simulate (DESIGN §3.17). 0: auto, the lowest order whose error "
                     "in the crossover band meets plant.model_error_db. The Stage tab draws the model over the data."));
+  designControls_[kModelOrder]->spinBox()->setSpecialValueText(tr("auto"));
   designControls_[kMass] = addControl(layout, tr("m"), 0.05, 50.0, true, 3, tr(" kg"), kMass,
                                        tr("Moving mass m of the Lorentz-actuated stage (kg)."));
   designControls_[kDamping] = addControl(layout, tr("c"), 0.1, 5000.0, true, 2, tr(" N·s/m"), kDamping,
