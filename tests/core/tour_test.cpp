@@ -39,9 +39,9 @@ std::string tourWith(const std::string& step) {
          step + "}]}";
 }
 
-TEST(Tour, TheBuiltInTourReadsWithNineStepsThatEachSetADesignAndAskAQuestion) {
+TEST(Tour, TheBuiltInTourReadsWithTenStepsThatEachSetADesignAndAskAQuestion) {
   const Tour& t = builtinTour();
-  ASSERT_EQ(t.steps.size(), 9u);
+  ASSERT_EQ(t.steps.size(), 10u);
   for (const TourStep& s : t.steps) {
     EXPECT_FALSE(s.figures.empty()) << s.id;
     EXPECT_FALSE(s.design.controllers.empty()) << s.id;
@@ -49,7 +49,7 @@ TEST(Tour, TheBuiltInTourReadsWithNineStepsThatEachSetADesignAndAskAQuestion) {
     EXPECT_GE(s.question->choices.size(), 2u) << s.id;
   }
   EXPECT_EQ(t.steps.front().id, "waterbed");
-  EXPECT_EQ(t.steps.back().id, "stability");
+  EXPECT_EQ(t.steps.back().id, "higs");
 }
 
 // Every question of the built-in tour has exactly one right answer on the model, after its edit

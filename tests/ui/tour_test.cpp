@@ -194,7 +194,7 @@ void TourTest::theCommandLineWritesTheHandout() {
   QVERIFY(p.waitForFinished(kTimeoutMs));
   QCOMPARE(p.exitCode(), 0);
   QVERIFY(QFile::exists(out));
-  QVERIFY(QString::fromUtf8(p.readAllStandardOutput()).contains(QStringLiteral("9 steps")));
+  QVERIFY(QString::fromUtf8(p.readAllStandardOutput()).contains(QStringLiteral("%1 steps").arg(builtinTour().steps.size())));
 
   const QString broken = dir.filePath(QStringLiteral("broken.json"));
   QFile f(broken);

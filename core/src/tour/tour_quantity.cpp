@@ -9,7 +9,6 @@
 #include "resetlab/base/format.hpp"
 #include "resetlab/base/units.hpp"
 #include "resetlab/reset/controller.hpp"
-#include "resetlab/reset/reset_element.hpp"
 #include "resetlab/study/metric_table.hpp"
 #include "resetlab/tour/tour.hpp"
 
@@ -41,7 +40,7 @@ constexpr QuantityInfo kQuantities[] = {
     {TourQuantity::HighFrequencyGainDb, "hf_gain_db", "hf_gain_db", nullptr, nullptr, 0, false},
     {TourQuantity::ControllerGainDb, "controller_gain_db", nullptr, "controller gain |C|", "dB", 1, true},
     {TourQuantity::ControllerPhaseDeg, "controller_phase_deg", nullptr, "controller phase ∠C", "°", 1, true},
-    {TourQuantity::ResetPhaseDeg, "reset_phase_deg", nullptr, "phase of the reset element's DF", "°", 1, true},
+    {TourQuantity::ResetPhaseDeg, "reset_phase_deg", nullptr, "phase of the element's DF", "°", 1, true},
     {TourQuantity::OpenLoopGainDb, "open_loop_gain_db", nullptr, "open-loop gain |L|", "dB", 1, true},
     {TourQuantity::TrackingRmsNm, "tracking_rms_nm", "tracking.rms_nm", nullptr, nullptr, 0, false},
     {TourQuantity::NoiseRmsNm, "noise_rms_nm", "noise.rms_nm", nullptr, nullptr, 0, false},
@@ -50,6 +49,8 @@ constexpr QuantityInfo kQuantities[] = {
      false},
     // 1 if the base linear loop is stable, 0 if not (the metric is a flag).
     {TourQuantity::BaseLinearStable, "base_linear_stable", "stability.base_linear", nullptr, nullptr, 0, false},
+    // 1 if it certifies, 0 if not (the metric is a verdict).
+    {TourQuantity::CircleCriterion, "circle_criterion", "stability.circle_criterion", nullptr, nullptr, 0, false},
 };
 
 const QuantityInfo& infoOf(TourQuantity q) {
@@ -118,7 +119,7 @@ double measureValue(const TourMeasure& m, const StudyResult& study) {
     case TourQuantity::ControllerGainDb: return toDb(std::abs(controllerResponse(c->controller, omega)));
     case TourQuantity::ControllerPhaseDeg: return radToDeg(std::arg(controllerResponse(c->controller, omega)));
     case TourQuantity::ResetPhaseDeg:
-      return c->controller.resetElement ? radToDeg(std::arg(describingFunction(*c->controller.resetElement, omega))) : kNaN;
+      return hasElement(c->controller) ? radToDeg(std::arg(elementHarmonic(c->controller, omega, 1))) : kNaN;
     case TourQuantity::OpenLoopGainDb:
       return toDb(std::abs(controllerResponse(c->controller, omega) * study.plant.at(omega)));
     default:

@@ -33,13 +33,14 @@ enum class TourQuantity {
   HighFrequencyGainDb,  ///< |C_DF| at the design's high probe
   ControllerGainDb,     ///< |C_DF(j2πf)| at `atHz`
   ControllerPhaseDeg,   ///< ∠C_DF(j2πf) at `atHz`
-  ResetPhaseDeg,        ///< ∠H₁ of the reset element alone at `atHz` (the paper's Fig. 2)
+  ResetPhaseDeg,        ///< ∠H₁ of the element R alone (a reset element or a HIGS) at `atHz` (the paper's Fig. 2)
   OpenLoopGainDb,       ///< |L_DF(j2πf)| at `atHz`
   TrackingRmsNm,        ///< RMS tracking error of the sampled loop
   NoiseRmsNm,           ///< RMS error under measurement noise
   NoiseMaxNm,           ///< max error under measurement noise
   ResetsPerPeriodMax,   ///< most resets in one period of the identification sweep
   BaseLinearStable,     ///< 1 if the base linear loop (γ = 1) is Hurwitz, else 0
+  CircleCriterion,      ///< 1 if the circle criterion certifies a HIGS's loop, else 0
 };
 
 /// The key of a quantity in the tour file ("phase_margin_deg"), and whether it needs a frequency
