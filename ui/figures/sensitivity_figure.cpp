@@ -31,13 +31,17 @@ bool drawUnreliableBands(QCPAxisRect* rect, const IdentifiedPoints& id, const Sh
   const double halfStep = id.hz.size() > 1 ? std::sqrt(id.hz[1] / id.hz[0]) : 1.05;
   QColor fill = s.color;
   fill.setAlpha(34);
+  // "resets", or a HIGS's "switches to gain mode" (elementEvents).
+  const QString events = s.result && hasElement(s.result->controller)
+                             ? QString::fromLatin1(elementEvents(s.result->controller, compact))
+                             : QStringLiteral("resets");
   for (const DfUnreliableBand& b : bands) {
     const double lo = b.lowHz / halfStep, hi = b.highHz * halfStep;
     addBand(rect, lo, hi, fill);
-    const QString text = compact ? QStringLiteral("%1: ≤ %2 resets/period").arg(s.label, QString::number(b.maxResetsPerPeriod))
-                                 : QStringLiteral("%1: up to %2 resets per period (%3–%4 Hz): the DF does not hold")
-                                       .arg(s.label, QString::number(b.maxResetsPerPeriod), displayFixed(b.lowHz, 0),
-                                            displayFixed(b.highHz, 0));
+    const QString text = compact ? QStringLiteral("%1: ≤ %2 %3/period").arg(s.label, QString::number(b.maxResetsPerPeriod), events)
+                                 : QStringLiteral("%1: up to %2 %3 per period (%4–%5 Hz): the DF does not hold")
+                                       .arg(s.label, QString::number(b.maxResetsPerPeriod), events,
+                                            displayFixed(b.lowHz, 0), displayFixed(b.highHz, 0));
     addVerticalMarker(rect, lo, s.color, text, Qt::NoPen, row);
   }
   return true;

@@ -33,7 +33,10 @@ void validateBlock(const TransferFunction& g, const char* name) {
 
 bool hasElement(const Controller& c) { return c.resetElement.has_value() || c.higs.has_value(); }
 
-const char* elementEvents(const Controller& c) { return c.higs ? "switches to gain mode" : "resets"; }
+const char* elementEvents(const Controller& c, bool brief) {
+  if (!c.higs) return "resets";
+  return brief ? "switches" : "switches to gain mode";
+}
 
 Complex elementHarmonic(const Controller& c, double omega, int order) {
   if (c.higs) return higsSidf(*c.higs, omega, order);

@@ -78,9 +78,9 @@ struct Controller {
 bool hasElement(const Controller& c);
 /// What the texts that count R's events per period call them, as a plural noun that is also the
 /// verb ("2 resets per period", "it resets twice per period"): "resets" for a reset element,
-/// "switches to gain mode" for a HIGS (the event its sampled law counts). Precondition:
-/// hasElement(c).
-const char* elementEvents(const Controller& c);
+/// "switches to gain mode" for a HIGS (the event its sampled law counts); `brief`, for a plot's
+/// label: "resets" or "switches". Precondition: hasElement(c).
+const char* elementEvents(const Controller& c, bool brief = false);
 /// H_n of R at ω (rad/s): the reset element's SIDF (its shaping-filter form when C_s is set) or
 /// the HIGS's (higsSidf). Precondition: hasElement(c).
 Complex elementHarmonic(const Controller& c, double omega, int order);
