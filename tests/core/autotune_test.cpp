@@ -15,6 +15,7 @@
 
 #include "resetlab/design/design_io.hpp"
 #include "resetlab/base/errors.hpp"
+#include "resetlab/structures/structure_registry.hpp"
 #include "resetlab/study/study.hpp"
 
 namespace resetlab {
@@ -324,6 +325,15 @@ TEST(Autotune, ResetLawVariablesNameTheirKeyWhenBad) {
   s.vary = {"reset_bnad"};
   const std::string unknown = message(paperDesign(), s);
   EXPECT_NE(unknown.find("reset_bnad"), std::string::npos) << unknown;
+  // A HIGS never resets, so it has no reset law to vary.
+  Design higs = paperDesign();
+  higs.controllers.push_back(structureOf("higs_pid").defaults("higs_pid", "PID + HIGS integrator"));
+  s.controller = "higs_pid";
+  s.vary = {"reset_band"};
+  s.bounds.clear();
+  const std::string noLaw = message(higs, s);
+  EXPECT_NE(noLaw.find("tuning.vary"), std::string::npos) << noLaw;
+  EXPECT_NE(noLaw.find("reset_band"), std::string::npos) << noLaw;
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ const ParameterDescriptor* Structure::parameter(const std::string& key) const {
 const ParameterDescriptor* Structure::tuningVariable(const std::string& name) const {
   for (const ParameterDescriptor& d : parameters())
     if (!d.tuningName.empty() && d.tuningName == name) return &d;
-  if (info().hasResetElement)
+  if (info().triggered())  // a reset law is a trigger's: a HIGS has none
     for (const ParameterDescriptor& d : detail::resetLawParameters())
       if (d.tuningName == name) return &d;
   return nullptr;
