@@ -86,7 +86,8 @@ StructurePanel::StructurePanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(shapingNote_);
 
   auto* lawRow = new QHBoxLayout;
-  lawRow->addWidget(new QLabel(tr("Reset law"), this));
+  lawLabel_ = new QLabel(tr("Reset law"), this);
+  lawRow->addWidget(lawLabel_);
   law_ = new QComboBox(this);
   for (const char* name : {"zero crossing", "band", "dwell", "band and dwell"}) law_->addItem(tr(name), QString::fromLatin1(name));
   law_->setToolTip(tr("When R resets (DESIGN §3.18): on the zero crossing of its trigger; when the trigger enters a band "
@@ -299,6 +300,7 @@ void StructurePanel::showController(const ControllerSpec& spec, const Controller
   shapingNote_->setVisible(info.triggered() && !shapingText.isEmpty());
 
   law_->setVisible(info.triggered());
+  lawLabel_->setVisible(info.triggered());
   law_->setCurrentIndex(law_->findData(text(lawName(spec.resetLaw))));
   band_->setVisible(info.triggered() && spec.resetLaw.band > 0.0);
   band_->setValue(spec.resetLaw.band * 1e9);

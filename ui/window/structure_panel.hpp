@@ -87,6 +87,7 @@ private:
   SliderSpin* shapingCorner_ = nullptr;
   QLabel* shapingNote_ = nullptr;
   QComboBox* law_ = nullptr;
+  QLabel* lawLabel_ = nullptr;  ///< "Reset law", shown with law_
   SliderSpin* band_ = nullptr;
   SliderSpin* dwell_ = nullptr;
   SliderSpin* dfAmplitude_ = nullptr;

@@ -67,7 +67,9 @@ TuningSettingsForm::TuningSettingsForm(QWidget* parent) : QWidget(parent), contr
 
 QWidget* TuningSettingsForm::buildVariables() {
   auto* box = new QGroupBox(tr("Decision variables and their bounds"));
-  auto* grid = new QGridLayout(box);
+  auto* column = new QVBoxLayout(box);
+  auto* grid = new QGridLayout;
+  column->addLayout(grid);
   grid->addWidget(new QLabel(tr("Vary")), 0, 0);
   grid->addWidget(new QLabel(tr("Low")), 0, 1);
   grid->addWidget(new QLabel(tr("High")), 0, 2);
@@ -95,8 +97,8 @@ QWidget* TuningSettingsForm::buildVariables() {
   note->setToolTip(tr("The search maps each variable onto its bounds: f_c and the ratios logarithmically, γ, α and "
                       "the PM linearly. A varied PM keeps γ \"auto\" (solved for it), so γ cannot vary with it."));
   note->setWordWrap(true);
-  grid->addWidget(note, row, 0, 1, 3);
-  grid->setRowStretch(row + 1, 1);
+  column->addWidget(note);
+  column->addStretch(1);
   return box;
 }
 
