@@ -63,8 +63,10 @@ class ChainKernel final : public LoopKernel {
 
  private:
   // The sample loop; with kRig the sensor, the actuator and the computation delay of rig.hpp.
+  // Flattened: with two instantiations in one unit the compiler's inlining budget no longer
+  // covers every call of the loop body, and the ideal loop ran 17 % slower for it.
   template <bool kRig>
-  std::size_t runSamples(std::size_t count, const double* r, const double* ff, const double* n, const Outputs& out) {
+  [[gnu::flatten]] std::size_t runSamples(std::size_t count, const double* r, const double* ff, const double* n, const Outputs& out) {
     const double b = bound;
     RigPath::Pass path = rig.begin();
     std::size_t i = 0;

@@ -73,8 +73,10 @@ class SeriesKernel final : public LoopKernel {
 
  private:
   // The sample loop; with kRig the sensor, the actuator and the computation delay of rig.hpp.
+  // Flattened: with two instantiations in one unit the compiler's inlining budget no longer
+  // covers every call of the loop body, and the ideal loop ran 17 % slower for it.
   template <bool kRig>
-  std::size_t runSamples(std::size_t count, const double* r, const double* ff, const double* n, const Outputs& out) {
+  [[gnu::flatten]] std::size_t runSamples(std::size_t count, const double* r, const double* ff, const double* n, const Outputs& out) {
     // Work on local copies (kept in registers for the fixed sizes; one allocation per block for
     // the dynamic ones), written back at the end.
     Vec<NP> xp = xp_, tp = xp_;
