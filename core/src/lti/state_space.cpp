@@ -78,12 +78,9 @@ StateSpace ss(const TransferFunction& g0) {
   std::size_t last = g.den.size() - 1;
   while (last > 0 && g.den[last] == 0.0) --last;
   const double w0 = last > 0 ? std::pow(std::abs(g.den[last] / g.den.front()), 1.0 / static_cast<double>(last)) : 1.0;
-  // Coefficient of s^k multiplies w₀^k; den index i holds the power n − i.
-  std::vector<double> a(static_cast<std::size_t>(n) + 1), b(static_cast<std::size_t>(n) + 1, 0.0);
-  for (std::size_t i = 0; i <= static_cast<std::size_t>(n); ++i) a[i] = g.den[i] * std::pow(w0, n - static_cast<int>(i));
-  const std::size_t offset = b.size() - g.num.size();
-  for (std::size_t i = 0; i < g.num.size(); ++i)
-    b[offset + i] = g.num[i] * std::pow(w0, n - static_cast<int>(offset + i));
+  const TransferFunction scaled = onTimeScale(g, w0);
+  std::vector<double> a = scaled.den, b(static_cast<std::size_t>(n) + 1, 0.0);
+  std::copy(scaled.num.begin(), scaled.num.end(), b.end() - static_cast<std::ptrdiff_t>(scaled.num.size()));
   const double lead = a.front();
   for (double& c : a) c /= lead;
   for (double& c : b) c /= lead;

@@ -102,6 +102,15 @@ bool isUnity(const TransferFunction& g) {
 
 bool isZero(const TransferFunction& g) { return isZeroPolynomial(g.num); }
 
+TransferFunction onTimeScale(const TransferFunction& g, double w0) {
+  TransferFunction out = g;
+  for (Polynomial* p : {&out.num, &out.den}) {
+    const int degree = static_cast<int>(p->size()) - 1;  // index i holds the power degree − i
+    for (std::size_t i = 0; i < p->size(); ++i) (*p)[i] *= std::pow(w0, degree - static_cast<int>(i));
+  }
+  return out;
+}
+
 std::vector<Complex> roots(const Polynomial& p0) {
   const Polynomial p = trimLeadingZeros(p0);
   const std::size_t n = p.size() - 1;

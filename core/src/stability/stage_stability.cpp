@@ -55,16 +55,6 @@ CircleCriterionReport higsCircleCriterion(const Controller& c, const PlantRespon
   return circleCriterionFromFrf(omega, g, c.higs->sectorGain, zeroOutput);
 }
 
-// G(ω₀s′): the same system on the time scale t′ = ω₀t, where a model of high order with modes far
-// above its slowest has polynomial coefficients of one size.
-TransferFunction onTimeScale(TransferFunction g, double w0) {
-  for (Polynomial* p : {&g.num, &g.den}) {
-    double scale = 1.0;
-    for (auto c = p->rbegin(); c != p->rend(); ++c, scale *= w0) *c *= scale;
-  }
-  return g;
-}
-
 // The chain on the time scale t′ = ω₀t: every block as onTimeScale, R's flow ẋ = (A_R x + B_R e)/ω₀.
 // H_β, its β and P_ρ, and so every verdict, are those of the chain itself: H′_β(s′) = H_β(ω₀s′).
 Controller onTimeScale(Controller c, double w0) {

@@ -44,6 +44,10 @@ TransferFunction operator*(double k, const TransferFunction& g);
 /// Negative feedback: forward/(1 + forward·back).
 TransferFunction feedback(const TransferFunction& forward, const TransferFunction& back = {});
 
+/// G(ω₀s′): the same system on the time scale t′ = ω₀t, the coefficient of s^k times ω₀^k. Its
+/// polynomials keep one size where G's corners span decades (ss() realises on it).
+TransferFunction onTimeScale(const TransferFunction& g, double w0);
+
 /// The parallel connection a + b.
 TransferFunction operator+(const TransferFunction& a, const TransferFunction& b);
 /// True for G = 1 exactly (num = den = [c], c ≠ 0) and for G = 0 (num all zero), as stored.
