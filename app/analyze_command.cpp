@@ -2,6 +2,8 @@
 // resetlab analyze [DESIGN] [--json]: tuned gains, metrics, stability and time-domain results.
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "resetlab/base/errors.hpp"
@@ -43,17 +45,15 @@ void printHuman(const StudyResult& study, const std::string& designFile, std::os
       continue;
     }
     out << "  " << c.spec.name << ": " << c.stability.reason << "\n";
-    bool certified = false;
-    std::string constraint;
-    for (const CertificateRecord& r : certificateRecords(c.controller, c.stability)) {
+    const std::vector<CertificateRecord> records = certificateRecords(c.controller, c.stability);
+    for (const CertificateRecord& r : records) {
       if (!r.applies) continue;
       out << "    " << r.name << ": " << r.verdict;
       if (r.margin) out << ", margin " << formatNumber(*r.margin, 3);
       out << "\n";
-      certified = certified || r.verdict == toString(HBetaVerdict::Certified);
-      if (constraint.empty()) constraint = r.tuneConstraint;
     }
-    if (c.controller.resetElement && !certified && !constraint.empty())
+    const std::string constraint = uncertifiedTuneConstraint(records);
+    if (c.controller.resetElement && !constraint.empty())
       out << "    a certified design of this structure: " << certificateTuneCommand(designFile, c.spec.name, constraint) << "\n";
     if (c.timeDomainError) out << "  " << *c.timeDomainError << "\n";
     if (c.identificationError) out << "  " << *c.identificationError << "\n";
