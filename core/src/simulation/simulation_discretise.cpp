@@ -129,8 +129,9 @@ DiscreteLoop discretise(const Controller& controller, const StageDynamics& plant
   DiscreteLoop d;
   d.controller = discreteController(controller, samplingHz);
   // From the transfer functions, as the frequency domain decides it: a C_pre of s/s is not 1.
-  // A HIGS takes a static C_par into its own output (discreteController), which leaves the series.
-  d.series = isUnity(controller.pre) && (isZero(controller.parallel) || (controller.higs && d.controller.parallel.isZero()));
+  // C_par counts as the discrete controller has it: an element may take a static one into its own
+  // output (a HIGS does, discreteController), which leaves the series.
+  d.series = isUnity(controller.pre) && (isZero(controller.parallel) || d.controller.parallel.isZero());
   const double h = 1.0 / samplingHz;
   discretisePlant(plant, h, d);
   d.boundedPlantStates = d.ap.rows();
