@@ -6,6 +6,7 @@
 #include "resetlab/base/errors.hpp"
 #include "resetlab/base/format.hpp"
 #include "resetlab/plant/rational_model.hpp"
+#include "resetlab/plant/vector_fit.hpp"
 
 namespace resetlab {
 
@@ -78,9 +79,9 @@ void validate(const PlantSpec& plant) {
   validate(plant.model);
   if (!std::isfinite(plant.delay) || plant.delay < 0.0 || plant.delay > 1.0)
     throw InputError("plant.delay_s must be in [0, 1] s, got " + formatNumber(plant.delay));
-  if (plant.modelOrder && (*plant.modelOrder < 1 || *plant.modelOrder > 30))
-    throw InputError("plant.model_order must be \"auto\", \"mass_spring_damper\" or an integer from 1 to 30, got " +
-                     std::to_string(*plant.modelOrder));
+  if (plant.modelOrder && (*plant.modelOrder < 1 || *plant.modelOrder > kMaxModelOrder))
+    throw InputError("plant.model_order must be \"auto\", \"mass_spring_damper\" or an integer from 1 to " +
+                     std::to_string(kMaxModelOrder) + ", got " + std::to_string(*plant.modelOrder));
   if (!std::isfinite(plant.modelErrorDb) || plant.modelErrorDb <= 0.0)
     throw InputError("plant.model_error_db must be a finite number > 0, got " + formatNumber(plant.modelErrorDb));
   if (plant.timeDomainModel == TimeDomainModel::Given) {
