@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "resetlab/export/controller_export.hpp"
+#include "resetlab/simulation/simulation.hpp"
 
 namespace resetlab::export_test {
 
@@ -71,6 +72,14 @@ inline std::string exact(double v) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
+}
+
+// The driver's input that feeds the controller, open loop, the errors the sampled loop measured:
+// e_k = r_k − (y_k + n_k) at every sample of `run` (`noise` its sensor noise).
+inline std::string measuredErrorInput(const SimulationResult& run, const std::vector<double>& noise) {
+  std::string input = "open " + std::to_string(run.u.size()) + "\n";
+  for (std::size_t k = 0; k < run.u.size(); ++k) input += exact(run.r[k] - (run.y[k] + noise[k])) + " 0 0 0\n";
+  return input;
 }
 
 }  // namespace resetlab::export_test

@@ -211,10 +211,7 @@ TEST(ResetLaw, TheExportCarriesEachLaw) {
     std::string log;
     const auto driver = export_test::compileExport(e, ExportPrecision::Double, &log);
     ASSERT_FALSE(driver.empty()) << log;
-    std::string input = "open " + std::to_string(run.u.size()) + "\n";
-    for (std::size_t k = 0; k < run.u.size(); ++k)
-      input += export_test::exact(run.r[k] - (run.y[k] + in.noise[k])) + " 0 0 0\n";
-    const auto rows = export_test::runDriver(driver, input);
+    const auto rows = export_test::runDriver(driver, export_test::measuredErrorInput(run, in.noise));
     ASSERT_EQ(rows.size(), run.u.size());
     double peak = 0.0, worst = 0.0;
     std::size_t mismatches = 0;
