@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <iostream>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -143,6 +144,26 @@ TEST(ResetLaw, TheBandResetsOncePerVisitAndAcrossAJump) {
   const double s[] = {3.0, 2.0, 0.5, -0.5, 0.9, 2.0, 1.0, 0.0, -3.0, 4.0, -0.2};
   const bool expected[] = {false, false, true, false, false, false, true, false, false, true, true};
   for (std::size_t k = 0; k < std::size(s); ++k) EXPECT_EQ(law.fires(x, s[k]), expected[k]) << "sample " << k;
+}
+
+// The band condition against its three cases as DESIGN §3.18 states them, on every pair of a set
+// of values around the band's edges, at zero (both signs), far below and beyond it, and NaN.
+TEST(ResetLaw, TheBandConditionIsTheThreeCasesOfTheDesign) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double band : {0.0, 1e-9, 1.0}) {
+    std::vector<double> values = {0.0, 1e-300, 0.5 * band, band, std::nextafter(band, inf), 2.0 * band, 3.0, inf};
+    const std::size_t n = values.size();
+    for (std::size_t i = 0; i < n; ++i) values.push_back(-values[i]);
+    values.push_back(nan);
+    for (const double s : values) {
+      for (const double p : values) {
+        const bool inside = std::abs(s) <= band && std::abs(p) > band;
+        const bool across = (s > band && p < -band) || (s < -band && p > band);
+        EXPECT_EQ(bandCondition(s, p, band), inside || across) << "s " << s << ", s_prev " << p << ", band " << band;
+      }
+    }
+  }
 }
 
 TEST(ResetLaw, DwellSamplesAreTheCeilingOfDwellTimesRate) {

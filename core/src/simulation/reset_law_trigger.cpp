@@ -38,9 +38,9 @@ void ResetLawTrigger::writeCFire(std::ostream& o, const CCode& c, const std::str
     << " samples */\n"
     << "    const " << c.real() << " trigger_abs = " << s << " < " << z << " ? -" << s << " : " << s << ";\n"
     << "    const " << c.real() << " trigger_prev_abs = " << p << " < " << z << " ? -" << p << " : " << p << ";\n"
-    << "    const int " << fire << " = (((trigger_abs <= " << d << ") & (trigger_prev_abs > " << d << ")) |\n"
-    << "                     ((" << s << " > " << d << ") & (" << p << " < -" << d << ")) | ((" << s << " < -" << d
-    << ") & (" << p << " > " << d << "))) &\n"
+    << "    const int " << fire << " = (trigger_prev_abs > " << d << ") & ((trigger_abs <= " << d << ") |\n"
+    << "                     ((trigger_abs > " << d << ") & ((" << s << " < " << z << ") != (" << p << " < " << z
+    << ")))) &\n"
     << "                    (s->trigger_since >= " << n << ");\n"
     << "    " << p << " = " << s << ";\n"
     << "    s->trigger_since = " << fire << " ? 1L : (s->trigger_since + 1L < " << n << " ? s->trigger_since + 1L : "
