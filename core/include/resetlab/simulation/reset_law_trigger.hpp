@@ -26,9 +26,9 @@ namespace resetlab {
 /// The band condition of the file comment (δ ≥ 0), in fewer comparisons: every case asks
 /// |s_{k−1}| > δ (so s_{k−1} ≠ 0); then either |s_k| ≤ δ, or |s_k| > δ (so s_k ≠ 0) and the sign
 /// changed. False where s_k or s_{k−1} is NaN, as the cases are.
-constexpr bool bandCondition(double s, double sPrevious, double band) {
-  const double a = s < 0.0 ? -s : s;
-  const double aPrevious = sPrevious < 0.0 ? -sPrevious : sPrevious;
+inline bool bandCondition(double s, double sPrevious, double band) {
+  const double a = std::abs(s);
+  const double aPrevious = std::abs(sPrevious);
   return (aPrevious > band) & ((a <= band) | ((a > band) & ((s < 0.0) != (sPrevious < 0.0))));
 }
 
