@@ -12,6 +12,9 @@
 #include <limits>
 #include <iostream>
 #include <numbers>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "resetlab/base/errors.hpp"
 #include "resetlab/design/design_io.hpp"
@@ -24,6 +27,7 @@ namespace resetlab {
 namespace {
 
 constexpr double kFs = 20000.0;
+constexpr double kPi = std::numbers::pi;
 
 double maxAbsDifference(const std::vector<double>& a, const std::vector<double>& b) {
   EXPECT_EQ(a.size(), b.size());
@@ -154,6 +158,89 @@ TEST(Rig, BadRigKeysNameTheKey) {
   EXPECT_EQ(parseDesign(serializeDesign(d, "."), "again").scenario.rig, d.scenario.rig);
   // Off, the saved design has none of the keys.
   EXPECT_EQ(serializeDesign(paperDesign(), ".").find("computation_delay"), std::string::npos);
+}
+
+// The runs of every controller of two example designs (the paper's loops and the structures of
+// structures_design.json, so both sample kernels), under a full rig with each computation delay.
+struct RigCase {
+  std::string name;
+  Controller controller;
+  StageDynamics plant;
+};
+std::vector<RigCase> rigCases() {
+  std::vector<RigCase> cases;
+  for (const char* file : {"rig_reset_laws_design.json", "structures_design.json"}) {
+    const Design design = loadDesign(std::string(RESETLAB_EXAMPLES_DIR) + "/" + file);
+    const auto study = runStudy(design, StudyRequest{});
+    for (const ControllerResult& c : study->controllers)
+      if (c.ok()) cases.push_back({std::string(file) + " " + c.spec.name, c.controller, design.plant.model});
+  }
+  return cases;
+}
+SimulationInput rigInput(std::size_t samples) {
+  SimulationInput in;
+  for (std::size_t k = 0; k < samples; ++k) {
+    in.reference.push_back(400e-9 * std::sin(2 * kPi * 50 * static_cast<double>(k) / kFs));
+    in.noise.push_back(40e-9 * std::sin(2 * kPi * 3011 * static_cast<double>(k) / kFs + 1.0));
+  }
+  return in;
+}
+SimulationOptions fullRig(int delay) {
+  SimulationOptions options;
+  options.rig = Rig{1e-9, 10.0, 16, delay};
+  return options;
+}
+
+// DESIGN §3.17: the plant receives u_dac of d_c samples earlier, then the plant delay. So d_c
+// samples of computation delay are a plant delay of d_c/f_s with none: the same forces reach the
+// stage at the same samples. The two runs take different paths through the sampled loop (the
+// next reading computed ahead of the controller, or after it).
+TEST(Rig, AComputationDelayIsAPlantDelayOfWholeSamples) {
+  const SimulationInput in = rigInput(4000);
+  for (const RigCase& c : rigCases()) {
+    for (const int d : {1, 2, 3}) {
+      SimulationOptions plantDelay = fullRig(0);
+      plantDelay.plantDelay = d / kFs;
+      const SimulationResult a = simulateClosedLoop(c.controller, c.plant, kFs, in, fullRig(d));
+      const SimulationResult b = simulateClosedLoop(c.controller, c.plant, kFs, in, plantDelay);
+      ASSERT_EQ(a.y.size(), b.y.size()) << c.name << ", d_c = " << d;
+      EXPECT_EQ(a.reset, b.reset) << c.name << ", d_c = " << d;
+      double scale = 0.0;
+      for (double y : b.y) scale = std::max(scale, std::abs(y));
+      EXPECT_LE(maxAbsDifference(a.y, b.y), 1e-12 * scale) << c.name << ", d_c = " << d;
+      EXPECT_LE(maxAbsDifference(a.u, b.u), 1e-9 * 10.0) << c.name << ", d_c = " << d;
+    }
+  }
+}
+
+// A loop advanced in blocks of any size is the loop run at once, bit for bit: the reading that is
+// computed ahead, the delayed commands and the law's state carry across the blocks.
+TEST(Rig, ARunInBlocksIsTheRunAtOnce) {
+  const SimulationInput in = rigInput(3000);
+  const std::size_t blocks[] = {1, 2, 3, 7, 64, 1000};
+  for (RigCase c : rigCases()) {
+    if (c.controller.resetElement) c.controller.resetLaw.band = 5e-9;
+    for (const int d : {0, 1, 2, 5}) {
+      const SimulationOptions options = fullRig(d);
+      const SimulationResult once = simulateClosedLoop(c.controller, c.plant, kFs, in, options);
+      ClosedLoopSimulator simulator(c.controller, c.plant, kFs, options);
+      std::vector<double> y(in.reference.size());
+      std::vector<std::uint8_t> reset(in.reference.size());
+      std::size_t k = 0;
+      for (std::size_t b = 0; k < y.size(); ++b) {
+        const std::size_t m = std::min(blocks[b % std::size(blocks)], y.size() - k);
+        const auto part = [&](const std::vector<double>& v) { return std::span<const double>(v).subspan(k, m); };
+        ASSERT_EQ(simulator.advance(m, part(in.reference), {}, part(in.noise), std::span<double>(y).subspan(k, m),
+                                    std::span<std::uint8_t>(reset).subspan(k, m)),
+                  m)
+            << c.name;
+        k += m;
+      }
+      EXPECT_EQ(y, once.y) << c.name << ", d_c = " << d;
+      EXPECT_EQ(reset, once.reset) << c.name << ", d_c = " << d;
+      EXPECT_EQ(simulator.resetCount(), once.resetCount) << c.name << ", d_c = " << d;
+    }
+  }
 }
 
 TEST(Rig, TheQuantiserIsQTimesRoundOfVOverQBitForBit) {

@@ -58,28 +58,41 @@ class ChainKernel final : public LoopKernel {
 
   std::size_t run(std::size_t count, const double* r, const double* ff, const double* n, const Outputs& out) override {
     if (diverged) return 0;
-    return rig.ideal ? runSamples<false>(count, r, ff, n, out) : runSamples<true>(count, r, ff, n, out);
+    return runInMode(rig.mode(), [&]<RigMode kMode>() { return runSamples<kMode>(count, r, ff, n, out); });
   }
 
  private:
-  // The sample loop; with kRig the sensor, the actuator and the computation delay of rig.hpp.
-  // Flattened: with two instantiations in one unit the compiler's inlining budget no longer
-  // covers every call of the loop body, and the ideal loop ran 17 % slower for it.
-  template <bool kRig>
+  // The sample loop, in the order of kMode (loop_kernel.hpp's RigMode). Flattened: with several
+  // instantiations in one unit the compiler's inlining budget no longer covers every call of the
+  // loop body, and the ideal loop ran 17 % slower for it.
+  template <RigMode kMode>
   [[gnu::flatten]] std::size_t runSamples(std::size_t count, const double* r, const double* ff, const double* n, const Outputs& out) {
+    constexpr bool kAhead = kMode == RigMode::Ahead;
     const double b = bound;
     RigPath::Pass path = rig.begin();
+    double yAhead = 0.0, measuredAhead = 0.0;  // ahead: y_k and its reading, from the sample before
+    if constexpr (kAhead) {
+      yAhead = cp_.dot(xp_);
+      if (count > 0) measuredAhead = path.measure(n ? yAhead + n[0] : yAhead);
+    }
     std::size_t i = 0;
     for (; i < count; ++i) {
-      const double y = cp_.dot(xp_);
+      const double y = kAhead ? yAhead : cp_.dot(xp_);
       if (!(std::abs(y) <= b && within(xp_, boundedPlantStates_, b) && element_.within(xr_, b) && pre_.within(b) &&
             parallel_.within(b) && post_.within(b) && shaping_.within(b))) {
         markAt(i);
         break;
       }
+      double yNext = 0.0, measuredNext = 0.0;
+      if constexpr (kAhead) {
+        tp_.noalias() = ap_ * xp_;
+        tp_.noalias() += bp_ * path.due();
+        yNext = cp_.dot(tp_);
+        if (i + 1 < count) measuredNext = path.measure(n ? yNext + n[i + 1] : yNext);
+      }
       const double ri = r ? r[i] : 0.0;
-      double measured = n ? y + n[i] : y;
-      if constexpr (kRig) measured = path.measure(measured);
+      double measured = kAhead ? measuredAhead : n ? y + n[i] : y;
+      if constexpr (kMode == RigMode::Now) measured = path.measure(measured);
       const double e = ri - measured;
       const double v = pre_.step(e);
       double trigger = v;
@@ -96,16 +109,22 @@ class ChainKernel final : public LoopKernel {
         break;
       }
       out.write(i, k + i, samplingHz, ri, y, u, step.fired);
-      tp_.noalias() = ap_ * xp_;
-      if constexpr (kRig) {
-        tp_.noalias() += bp_ * path.actuate(u);
+      if constexpr (kAhead) {
+        path.issue(u);
+        yAhead = yNext;
+        measuredAhead = measuredNext;
       } else {
-        tp_.noalias() += bp_ * u;
+        tp_.noalias() = ap_ * xp_;
+        if constexpr (kMode == RigMode::Now) {
+          tp_.noalias() += bp_ * path.convert(u);
+        } else {
+          tp_.noalias() += bp_ * u;
+        }
       }
       xp_.swap(tp_);
     }
     if (!diverged) k += i;
-    if constexpr (kRig) rig.end(path);
+    if constexpr (kAhead) rig.end(path);
     return i;
   }
 

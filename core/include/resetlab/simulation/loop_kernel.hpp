@@ -88,6 +88,28 @@ struct DiscreteLoop {
   Eigen::Index boundedPlantStates = 0;
 };
 
+/// How a kernel runs its samples (rig.hpp): the ideal loop; the rig without a computation delay,
+/// in the same order; or the rig with d_c ≥ 1, ahead. There the plant's force at sample k was
+/// commanded d_c samples before, so x_p(k+1), y_{k+1} and its reading are computed before the
+/// controller of sample k. The arithmetic is the same, operation for operation, in another order:
+/// the next reading then neither waits on this sample's reset (a branch that the noise makes hard
+/// to predict) nor is thrown away when the reset was mispredicted.
+enum class RigMode { Ideal, Now, Ahead };
+
+/// run.template operator()<mode>(): a kernel's sample loop for the mode it runs in.
+template <class Run>
+std::size_t runInMode(RigMode mode, Run&& run) {
+  switch (mode) {
+    case RigMode::Ideal:
+      return run.template operator()<RigMode::Ideal>();
+    case RigMode::Now:
+      return run.template operator()<RigMode::Now>();
+    case RigMode::Ahead:
+      break;
+  }
+  return run.template operator()<RigMode::Ahead>();
+}
+
 /// The sensor, actuator and computation of rig.hpp on the loop's samples, with the past commands
 /// of the computation delay. The kernels call it only when the rig is not ideal (a branch taken
 /// once per block), so the ideal loop runs the code it ran before; within a block they work on a
@@ -97,9 +119,10 @@ struct RigPath {
   double resolution = 0.0;  ///< q_s
   double limit = 0.0;       ///< u_max
   double dacStep = 0.0;     ///< Δ
-  std::vector<double> delayed;  ///< u_dac of the last d_c samples: that of sample j at j mod 2^m
+  /// u_dac of the last d_c samples, that of sample j at j mod 2^m (never empty: 2^m ≥ 1)
+  std::vector<double> delayed = std::vector<double>(1, 0.0);
   std::size_t delay = 0;        ///< d_c
-  std::size_t sample = 0;       ///< the samples actuated since rest
+  std::size_t sample = 0;       ///< the samples commanded since rest
 
   RigPath() = default;
   explicit RigPath(const Rig& rig)
@@ -110,35 +133,45 @@ struct RigPath {
         delayed(ringSize(static_cast<std::size_t>(rig.computationDelay)), 0.0),
         delay(static_cast<std::size_t>(rig.computationDelay)) {}
 
+  RigMode mode() const { return ideal ? RigMode::Ideal : delay == 0 ? RigMode::Now : RigMode::Ahead; }
+
   /// One block's view of the path; `end` hands back its progress.
   struct Pass {
     Quantiser sensor, dac;
-    bool quantiseSensor, quantiseDac, delays;
+    bool quantiseSensor, quantiseDac;
     double limit;  ///< u_max, or +∞ without saturation
     double* ring;
     std::size_t mask, delay, sample;
+    double last;  ///< with d_c = 1, the ring's one entry, held in a register
 
     /// y_meas = Q_s(v).
     double measure(double v) const { return quantiseSensor ? sensor(v) : v; }
-    /// The force the plant receives at this sample: Q_u(sat(u_cmd)) of d_c samples earlier (u
-    /// finite: the kernels stop before a non-finite one).
-    double actuate(double u) {
+    /// u_dac = Q_u(sat(u_cmd)), the force a command becomes (u finite: the kernels stop before a
+    /// non-finite one). Without a computation delay the plant receives it at once.
+    double convert(double u) const {
       u = std::min(std::max(u, -limit), limit);
-      if (quantiseDac) u = dac(u);
-      if (!delays) return u;
-      const double out = ring[(sample - delay) & mask];
-      ring[sample & mask] = u;
+      return quantiseDac ? dac(u) : u;
+    }
+    /// With d_c ≥ 1: the force the plant receives at this sample, u_dac of d_c samples earlier.
+    double due() const { return delay == 1 ? last : ring[(sample - delay) & mask]; }
+    /// With d_c ≥ 1, after `due`: this sample's command, for d_c samples later.
+    void issue(double u) {
+      if (delay == 1) {
+        last = convert(u);
+      } else {
+        ring[sample & mask] = convert(u);
+      }
       ++sample;
-      return out;
     }
   };
   Pass begin() {
-    return {Quantiser(resolution), Quantiser(dacStep),  resolution > 0.0,
-            dacStep > 0.0,         delay > 0,           limit > 0.0 ? limit : HUGE_VAL,
-            delayed.data(),        delayed.size() - 1,  delay,
-            sample};
+    return {Quantiser(resolution), Quantiser(dacStep), resolution > 0.0,   dacStep > 0.0,
+            limit > 0.0 ? limit : HUGE_VAL, delayed.data(), delayed.size() - 1, delay, sample, delayed[0]};
   }
-  void end(const Pass& p) { sample = p.sample; }
+  void end(const Pass& p) {
+    sample = p.sample;
+    if (delay == 1) delayed[0] = p.last;
+  }
 
   /// No command before sample 0.
   void rest() {
