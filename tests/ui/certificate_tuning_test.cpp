@@ -2,18 +2,21 @@
 // Tuning under a stability certificate, from the window and in the report: the window offers
 // "Tune under H_β" for a controller no applicable certificate certifies (the paper's Reset PID B,
 // whose base linear loop is unstable) and not for a certified one (the tuned Reset PID B of the
-// h_beta_tuned_design example); its one click starts the tuner with the h_beta constraint and the
-// tracking objective, which Cancel stops leaving the design unchanged. The report states the
-// certificate's cost from the study's certified controller of the same structure when there is
-// one, and says that running the command finds it when there is not.
+// h_beta_tuned_design example); for a HIGS, whose circle criterion the tuner cannot aim at, its
+// notes give the criterion's reason instead. The link's one click starts the tuner with the h_beta
+// constraint and the tracking objective, which Cancel stops leaving the design unchanged. The
+// report states the certificate's cost from the study's certified controller of the same
+// structure when there is one, and says that running the command finds it when there is not.
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QtTest>
+#include <algorithm>
 
 #include "builtin_resources.hpp"
 #include "figures/display_format.hpp"
+#include "figures/figure_helpers.hpp"
 #include "report/report_content.hpp"
 #include "report/report_data.hpp"
 #include "resetlab/design/design_io.hpp"
@@ -64,6 +67,7 @@ private Q_SLOTS:
     initBuiltinResources();
   }
   void theWindowOffersTuningOnlyForUncertifiedControllers();
+  void theNotesSayWhyAHigsIsNotCertified();
   void oneClickStartsTheTunerUnderTheCertificate();
   void theReportStatesTheCostFromTheCertifiedCounterpart();
   void withoutACounterpartTheReportSaysToRunTheCommand();
@@ -87,6 +91,32 @@ void CertificateTuningTest::theWindowOffersTuningOnlyForUncertifiedControllers()
   QVERIFY(tunedB && anyCertificateHolds(certificateRecords(tunedB->controller, tunedB->stability)));
   QVERIFY(!offersTuning(w, QStringLiteral("reset_b")));
   QVERIFY(offersTuning(w, QStringLiteral("reset_b_paper")));
+}
+
+// A HIGS's only certificate, the circle criterion, has no tuner constraint: where it fails the
+// notes give its reason instead of a "Tune under" link; where it holds they say nothing of it.
+void CertificateTuningTest::theNotesSayWhyAHigsIsNotCertified() {
+  MainWindow w;
+  w.setSavePrompt([] { return QMessageBox::Discard; });
+  w.show();
+  QVERIFY(w.openExample(QStringLiteral("higs_design.json")));
+  QVERIFY(waitForResult(w));
+  const StudyResult& study = *w.session()->currentResult()->study;
+  const QString notes = w.metricsPanel()->problemsText();
+  for (const char* name : {"higs_pid", "higs_lead"}) {
+    const ControllerResult* c = study.find(name);
+    QVERIFY(c && c->ok());
+    const std::vector<CertificateRecord> records = certificateRecords(c->controller, c->stability);
+    const auto circle = std::find_if(records.begin(), records.end(), [](const CertificateRecord& r) { return r.applies; });
+    QVERIFY(circle != records.end());
+    QCOMPARE(circle->key, std::string("circle_criterion"));
+    const QString line = controllerLabel(*c) + QStringLiteral(": ") + QString::fromStdString(circle->reason) + QStringLiteral(".");
+    QCOMPARE(notes.contains(line), !anyCertificateHolds(records));
+    QVERIFY(!offersTuning(w, QString::fromLatin1(name)));
+  }
+  // The example has one of each (DESIGN §3.19's oracle: the lead's loop has an integrator at s = 0).
+  QVERIFY(anyCertificateHolds(certificateRecords(study.find("higs_pid")->controller, study.find("higs_pid")->stability)));
+  QVERIFY(!anyCertificateHolds(certificateRecords(study.find("higs_lead")->controller, study.find("higs_lead")->stability)));
 }
 
 void CertificateTuningTest::oneClickStartsTheTunerUnderTheCertificate() {

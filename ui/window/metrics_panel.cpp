@@ -162,8 +162,15 @@ void MetricsPanel::showProblems() {
         problems << tr("%1: the base linear loop (γ = 1) is unstable, so H_β cannot certify it; the sampled "
                        "simulations are the evidence of stability.")
                         .arg(controllerLabel(c));
-      if (c.ok() && c.stability.circleCriterion && c.stability.circleCriterion->verdict != CircleVerdict::Certified)
-        problems << tr("%1: %2.").arg(controllerLabel(c), QString::fromStdString(c.stability.circleCriterion->reason));
+      // Where no certificate holds, why, for each that applies and that the tuner cannot aim at
+      // (those have their "Tune under" link below).
+      if (c.ok()) {
+        const std::vector<CertificateRecord> records = certificateRecords(c.controller, c.stability);
+        if (!anyCertificateHolds(records))
+          for (const CertificateRecord& r : records)
+            if (r.applies && r.tuneConstraint.empty())
+              problems << tr("%1: %2.").arg(controllerLabel(c), QString::fromStdString(r.reason));
+      }
     }
   }
   problems_->setText(problems.join(QLatin1Char('\n')));
