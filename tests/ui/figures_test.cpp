@@ -21,6 +21,7 @@
 #include "resetlab/design/design_io.hpp"
 #include "resetlab/study/study.hpp"
 #include "test_helpers.hpp"
+#include "test_sources.hpp"
 
 using namespace resetlab;
 using namespace resetlab::ui;
@@ -52,6 +53,21 @@ bool hasText(const QCustomPlot& plot, const QString& needle) {
   for (int i = 0; i < plot.itemCount(); ++i)
     if (auto* t = qobject_cast<QCPItemText*>(plot.item(i)); t && t->text().contains(needle)) return true;
   return false;
+}
+
+// The study the report's figures draw from (every part but the landscape), into `study`, and the
+// figure data on it.
+FigureData figureStudy(const Design& design, std::shared_ptr<const StudyResult>& study) {
+  StudyRequest request;
+  request.responses = true;
+  request.harmonics = true;
+  request.timeDomain = true;
+  request.identification = true;
+  study = runStudy(design, request);
+  FigureData data;
+  data.study = study.get();
+  data.identified = identifiedPoints(*study);
+  return data;
 }
 
 // Paper eq. pid1 and the mass-spring-damper written out by hand: L(jω) = C(jω)·P(jω).
@@ -89,6 +105,7 @@ private Q_SLOTS:
   void reusedLayoutBuildsWhatAFreshPlotBuilds();
   void compactLegendsNameTheCurvesAndFitThePlot();
   void crossoverMarkersLabelEachFrequencyOnce();
+  void resetBandLabelsStayInsideThePlot();
 
 private:
   std::shared_ptr<const StudyResult> study_;
@@ -96,15 +113,7 @@ private:
 };
 
 void FiguresTest::initTestCase() {
-  // What the report asks of the pipeline: every part but the landscape.
-  StudyRequest request;
-  request.responses = true;
-  request.harmonics = true;
-  request.timeDomain = true;
-  request.identification = true;
-  study_ = runStudy(paperDesign(), request);
-  data_.study = study_.get();
-  data_.identified = identifiedPoints(*study_);
+  data_ = figureStudy(paperDesign(), study_);
   for (const ControllerResult& c : study_->controllers) {
     QVERIFY(c.ok());
     QVERIFY(c.tracking && c.noise && c.identification);
@@ -557,6 +566,51 @@ void FiguresTest::crossoverMarkersLabelEachFrequencyOnce() {
     texts.sort();
     QCOMPARE(texts, (QStringList{QStringLiteral("f_c 150 Hz"), QStringLiteral("f_c 200 Hz")}));
     QVERIFY(labels[0]->position->coords().y() != labels[1]->position->coords().y());
+  }
+}
+
+// The labels of the bands where a loop resets (or a HIGS switches) more than twice per period lie
+// whole inside the S plot, one below the other: in the window's narrow plot, where the HIGS
+// design's longest label, read from its band, would run past the right edge, and in the report's
+// wide and short one, where 7.5 % of the plot's height is less than a line.
+void FiguresTest::resetBandLabelsStayInsideThePlot() {
+  const Design design =
+      readDesignFile((sourceDir() + QStringLiteral("/resources/examples/higs_design.json")).toStdString()).design;
+  std::shared_ptr<const StudyResult> study;
+  FigureData fd = figureStudy(design, study);
+  for (const bool compact : {true, false}) {
+    fd.compact = compact;
+    QCustomPlot plot;
+    plot.resize(compact ? 250 : 1000, compact ? 420 : 300);
+    buildFigure(FigureKind::Sensitivity, plot, fd);
+    plot.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&plot));
+    plot.replot();
+    std::vector<QRectF> placed;
+    for (int i = 0; i < plot.itemCount(); ++i) {
+      auto* t = qobject_cast<QCPItemText*>(plot.item(i));
+      if (!t || !QString(t->text()).replace(QLatin1Char('\n'), QLatin1Char(' ')).contains(QStringLiteral("period")))
+        continue;
+      const QRect area = t->clipAxisRect()->rect();
+      const QSize size = QFontMetrics(t->font()).size(0, t->text());
+      const int width = size.width() + t->padding().left() + t->padding().right();
+      const double x = t->position->pixelPosition().x();
+      const double left = t->positionAlignment() & Qt::AlignRight ? x - width : x;
+      const double top = t->positionAlignment() & Qt::AlignBottom ? t->position->pixelPosition().y() - size.height()
+                                                                  : t->position->pixelPosition().y();
+      const QRectF box(left, top, width, size.height());
+      for (const QRectF& other : placed)
+        QVERIFY2(!box.adjusted(0, 1, 0, -1).intersects(other), qPrintable(QStringLiteral("'%1' overlaps a label").arg(t->text())));
+      placed.push_back(box);
+      QVERIFY2(left >= area.left() - 1 && left + width <= area.right() + 1,
+               qPrintable(QStringLiteral("'%1': %2 to %3 px in %4 to %5")
+                              .arg(t->text())
+                              .arg(left)
+                              .arg(left + width)
+                              .arg(area.left())
+                              .arg(area.right())));
+    }
+    QVERIFY2(placed.size() >= 3, qPrintable(QString::number(placed.size())));  // A, B and the HIGS lead
   }
 }
 

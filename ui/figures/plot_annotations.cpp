@@ -10,9 +10,65 @@
 
 namespace resetlab::ui {
 
-void addVerticalMarker(QCPAxisRect* rect, double x, const QColor& color, const QString& label, Qt::PenStyle style,
-                       int labelRow, bool labelLeft) {
-  if (!std::isfinite(x)) return;
+namespace {
+
+// `text` broken at spaces into lines no wider than `width` pixels in `font` (a word wider than
+// that stands on a line of its own); its own line breaks stay.
+QString wrapped(const QString& text, const QFont& font, int width) {
+  const QFontMetrics metrics(font);
+  QStringList lines;
+  for (const QString& paragraph : text.split(QLatin1Char('\n'))) {
+    QString line;
+    for (const QString& word : paragraph.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+      const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
+      if (!line.isEmpty() && metrics.horizontalAdvance(longer) > width) {
+        lines << line;
+        line = word;
+      } else {
+        line = longer;
+      }
+    }
+    lines << line;
+  }
+  return lines.join(QLatin1Char('\n'));
+}
+
+// Keeps the label of a vertical marker at plot x whole within its rect, once the layout has sized
+// it: read from x towards the side `left` names where it fits there, else ending at the rect's
+// edge on that side, and broken into lines where it is wider than the rect. Its row (as
+// addVerticalMarker's labelRow) lies 7.5 % of the rect's height from the next, or one line where
+// that is less, so that stacked labels do not overlap in a short plot. The connection ends with
+// the label.
+void keepWithinRect(QCPItemText* label, double x, bool left, int row) {
+  const QString text = label->text();
+  QObject::connect(label->parentPlot(), &QCustomPlot::afterLayout, label, [label, x, left, row, text] {
+    const QCPAxisRect* area = label->clipAxisRect();
+    QCPAxis* keys = label->position->keyAxis();
+    if (!area || !keys || area->height() <= 0) return;
+    const QMargins padding = label->padding();
+    const int room = area->width() - padding.left() - padding.right() - 4;
+    const QFontMetrics metrics(label->font());
+    const QString shown = room > 0 && metrics.horizontalAdvance(text) > room ? wrapped(text, label->font(), room) : text;
+    label->setText(shown);
+    const double width = metrics.size(0, shown).width() + padding.left() + padding.right();
+    const double px = keys->coordToPixel(x);
+    const bool fits = left ? px - width >= area->left() : px + width <= area->right();
+    const double edge = left ? area->left() + 1.0 : area->right() - 1.0;
+    const Qt::Alignment vertical = label->positionAlignment() & Qt::AlignVertical_Mask;
+    // Ending at the far edge reads the other way from it.
+    label->setPositionAlignment(((left == fits) ? Qt::AlignRight : Qt::AlignLeft) | vertical);
+    const double h = area->height();
+    const double pitch = std::max(0.075 * h, static_cast<double>(metrics.lineSpacing() + padding.top() + padding.bottom()));
+    const double fromEdge = (0.02 * h + (row >= 0 ? row : -row - 1) * pitch) / h;
+    label->position->setCoords(fits ? x : keys->pixelToCoord(edge), row >= 0 ? fromEdge : 1.0 - fromEdge);
+  });
+}
+
+}  // namespace
+
+QCPItemText* addVerticalMarker(QCPAxisRect* rect, double x, const QColor& color, const QString& label,
+                               Qt::PenStyle style, int labelRow, bool labelLeft) {
+  if (!std::isfinite(x)) return nullptr;
   QCustomPlot& plot = *rect->parentPlot();
   QCPAxis* xa = rect->axis(QCPAxis::atBottom);
   QCPAxis* ya = rect->axis(QCPAxis::atLeft);
@@ -23,7 +79,7 @@ void addVerticalMarker(QCPAxisRect* rect, double x, const QColor& color, const Q
   line->point2->setCoords(x, 1.0);
   line->setPen(QPen(color, 1.1, style));
   line->setLayer(QStringLiteral("grid"));
-  if (label.isEmpty()) return;
+  if (label.isEmpty()) return nullptr;
   auto* text = new QCPItemText(&plot);
   text->setClipAxisRect(rect);
   text->position->setAxes(xa, ya);
@@ -41,6 +97,8 @@ void addVerticalMarker(QCPAxisRect* rect, double x, const QColor& color, const Q
   text->setText(label);
   text->setColor(color);
   text->setFont(plotFont(plot, kNoteFontPt));
+  keepWithinRect(text, x, labelLeft, labelRow);
+  return text;
 }
 
 void addCrossoverMarkers(const std::vector<QCPAxisRect*>& rects, const std::vector<CrossoverMark>& marks, bool labelled) {
@@ -127,30 +185,6 @@ void addBand(QCPAxisRect* rect, double x0, double x1, const QColor& fill) {
   band->setLayer(QStringLiteral("grid"));
 }
 
-namespace {
-
-// `text` broken at spaces into lines no wider than `width` pixels in `font` (a word wider than
-// that stands on a line of its own); its own line breaks stay.
-QString wrapped(const QString& text, const QFont& font, int width) {
-  const QFontMetrics metrics(font);
-  QStringList lines;
-  for (const QString& paragraph : text.split(QLatin1Char('\n'))) {
-    QString line;
-    for (const QString& word : paragraph.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
-      const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
-      if (!line.isEmpty() && metrics.horizontalAdvance(longer) > width) {
-        lines << line;
-        line = word;
-      } else {
-        line = longer;
-      }
-    }
-    lines << line;
-  }
-  return lines.join(QLatin1Char('\n'));
-}
-
-}  // namespace
 
 void wrapWithinRect(QCPItemText* note, const QString& text) {
   // The note is clipped to its rect, whose width is known once the layout has sized it. The

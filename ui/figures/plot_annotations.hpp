@@ -14,9 +14,11 @@ namespace resetlab::ui {
 /// A vertical line at x across `rect`, with an optional label near its top.
 /// `labelRow` stacks labels of nearby markers: row 0 at the top, each row one line lower; row −1 at the
 /// bottom, −2 one line above it, and so on. The label reads to the right of the line, or to its left
-/// with `labelLeft` (a line near the right edge).
-void addVerticalMarker(QCPAxisRect* rect, double x, const QColor& color, const QString& label = {},
-                       Qt::PenStyle style = Qt::DashLine, int labelRow = 0, bool labelLeft = false);
+/// with `labelLeft` (a line near the right edge); where it would run out of the rect it ends at the
+/// rect's edge instead, and where it is wider than the rect it is broken into lines. Returns the
+/// label (null without one).
+QCPItemText* addVerticalMarker(QCPAxisRect* rect, double x, const QColor& color, const QString& label = {},
+                               Qt::PenStyle style = Qt::DashLine, int labelRow = 0, bool labelLeft = false);
 /// A controller's crossover, for addCrossoverMarkers.
 struct CrossoverMark {
   double hz = 0.0;

@@ -42,7 +42,9 @@ bool drawUnreliableBands(QCPAxisRect* rect, const IdentifiedPoints& id, const Sh
                                  : QStringLiteral("%1: up to %2 %3 per period (%4–%5 Hz): the DF does not hold")
                                        .arg(s.label, QString::number(b.maxResetsPerPeriod), events,
                                             displayFixed(b.lowHz, 0), displayFixed(b.highHz, 0));
-    addVerticalMarker(rect, lo, s.color, text, Qt::NoPen, row);
+    // On a pale ground: in a short plot the stacked labels reach down to the curves.
+    if (QCPItemText* label = addVerticalMarker(rect, lo, s.color, text, Qt::NoPen, row))
+      label->setBrush(QColor(255, 255, 255, 200));
   }
   return true;
 }
