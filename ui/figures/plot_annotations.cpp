@@ -185,7 +185,6 @@ void addBand(QCPAxisRect* rect, double x0, double x1, const QColor& fill) {
   band->setLayer(QStringLiteral("grid"));
 }
 
-
 void wrapWithinRect(QCPItemText* note, const QString& text) {
   // The note is clipped to its rect, whose width is known once the layout has sized it. The
   // connection ends with the note.

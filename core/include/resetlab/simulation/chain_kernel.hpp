@@ -73,7 +73,7 @@ class ChainKernel final : public LoopKernel {
     double yAhead = 0.0, measuredAhead = 0.0;  // ahead: y_k and its reading, from the sample before
     if constexpr (kAhead) {
       yAhead = cp_.dot(xp_);
-      if (count > 0) measuredAhead = path.measure(n ? yAhead + n[0] : yAhead);
+      if (count > 0) measuredAhead = path.read(yAhead, n, 0);
     }
     std::size_t i = 0;
     for (; i < count; ++i) {
@@ -88,11 +88,17 @@ class ChainKernel final : public LoopKernel {
         tp_.noalias() = ap_ * xp_;
         tp_.noalias() += bp_ * path.due();
         yNext = cp_.dot(tp_);
-        if (i + 1 < count) measuredNext = path.measure(n ? yNext + n[i + 1] : yNext);
+        if (i + 1 < count) measuredNext = path.read(yNext, n, i + 1);
       }
       const double ri = r ? r[i] : 0.0;
-      double measured = kAhead ? measuredAhead : n ? y + n[i] : y;
-      if constexpr (kMode == RigMode::Now) measured = path.measure(measured);
+      double measured;
+      if constexpr (kAhead) {
+        measured = measuredAhead;
+      } else if constexpr (kMode == RigMode::Now) {
+        measured = path.read(y, n, i);
+      } else {
+        measured = n ? y + n[i] : y;
+      }
       const double e = ri - measured;
       const double v = pre_.step(e);
       double trigger = v;

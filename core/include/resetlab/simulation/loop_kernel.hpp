@@ -144,8 +144,11 @@ struct RigPath {
     std::size_t mask, delay, sample;
     double last;  ///< with d_c = 1, the ring's one entry, held in a register
 
-    /// y_meas = Q_s(v).
-    double measure(double v) const { return quantiseSensor ? sensor(v) : v; }
+    /// The reading of sample i: y_meas = Q_s(y + n_i) (n null: no noise).
+    double read(double y, const double* n, std::size_t i) const {
+      const double v = n ? y + n[i] : y;
+      return quantiseSensor ? sensor(v) : v;
+    }
     /// u_dac = Q_u(sat(u_cmd)), the force a command becomes (u finite: the kernels stop before a
     /// non-finite one). Without a computation delay the plant receives it at once.
     double convert(double u) const {
